@@ -1,0 +1,1 @@
+# exi_protocol: see docs/architecture.md

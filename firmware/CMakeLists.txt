@@ -1,0 +1,4 @@
+add_subdirectory(hal)
+add_subdirectory(lib)
+add_subdirectory(ports)
+add_subdirectory(apps)

@@ -1,0 +1,1 @@
+bluefoot_firmware_library(bluefoot_common)

@@ -1,0 +1,2 @@
+# Repository-wide checks and the system/regression scenarios. Unit tests live beside their code.
+add_subdirectory(repo)

@@ -1,0 +1,49 @@
+"""The repository keeps the shape the design fixes, and the entry point behaves as documented."""
+import os
+import subprocess
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BLUEFOOT = os.path.join(REPO, "tools", "bluefoot")
+
+
+def test_top_level_layout():
+    for name in ["CMakeLists.txt", "CMakePresets.json", ".clang-format", "README.md", "LICENSE",
+                 ".ci/run", "cmake", "exi_protocol", "firmware", "sim", "upper_brain", "tools",
+                 "tests", "docs"]:
+        assert os.path.exists(os.path.join(REPO, name)), name
+
+
+def test_license_is_bsd3():
+    with open(os.path.join(REPO, "LICENSE")) as f:
+        assert "BSD 3-Clause" in f.read()
+
+
+def test_ci_runs_the_readme_test_command_and_nothing_else():
+    with open(os.path.join(REPO, ".ci", "run")) as f:
+        lines = [ln.strip() for ln in f if ln.strip() and not ln.startswith("#")]
+    cmds = [ln for ln in lines if not ln.startswith("set ")]
+    assert cmds == ['exec tools/bluefoot test'] or cmds[-1].endswith("tools/bluefoot test"), cmds
+    with open(os.path.join(REPO, "README.md")) as f:
+        readme = f.read()
+    assert "tools/bluefoot test" in readme and "tools/bluefoot sim" in readme
+
+
+def _run(*args):
+    return subprocess.run([BLUEFOOT, *args], capture_output=True, text=True)
+
+
+def test_help_for_every_command():
+    r = _run("--help")
+    assert r.returncode == 0
+    words = [ln.split()[0] for ln in r.stdout.split("COMMAND\n", 2)[-1].splitlines()
+             if ln.startswith("    ") and not ln.startswith("     ")]
+    assert {"setup", "build", "test", "sim"} <= set(words), words
+    for w in words:
+        h = _run(w, "--help")
+        assert h.returncode == 0 and "usage:" in h.stdout, w
+
+
+def test_unknown_command_fails_clearly():
+    r = _run("no-such-command")
+    assert r.returncode != 0
+    assert "invalid choice: 'no-such-command'" in r.stderr

@@ -1,0 +1,59 @@
+"""Argument parsing and dispatch. Each command is a module in bluefoot_cli/commands/ with
+
+    NAME = "sim"            # the sub-command word
+    HELP = "one line"       # shown by `tools/bluefoot --help`
+    NEEDS_VENV = True       # re-run inside .venv (after set-up) before run() is called
+    def add_arguments(parser): ...
+    def run(args) -> int: ...
+"""
+import argparse
+import importlib
+import os
+import pkgutil
+import sys
+
+from . import paths
+from .commands import __path__ as _commands_path
+
+
+def _load_commands():
+    mods = []
+    for info in sorted(pkgutil.iter_modules(_commands_path), key=lambda m: m.name):
+        mod = importlib.import_module(f"bluefoot_cli.commands.{info.name}")
+        if hasattr(mod, "NAME"):
+            mods.append(mod)
+    return mods
+
+
+def build_parser(mods):
+    parser = argparse.ArgumentParser(
+        prog="tools/bluefoot",
+        description="BlueFoot quadruped: set-up, build, simulation, tests and tools.",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for mod in mods:
+        p = sub.add_parser(mod.NAME, help=mod.HELP, description=mod.HELP)
+        mod.add_arguments(p)
+        p.set_defaults(_module=mod)
+    return parser
+
+
+def main(argv):
+    mods = _load_commands()
+    parser = build_parser(mods)
+    if not argv:
+        parser.print_help()
+        return 2
+    args = parser.parse_args(argv)
+    mod = getattr(args, "_module", None)
+    if mod is None:
+        parser.print_help()
+        return 2
+    if getattr(mod, "NEEDS_VENV", False) and not paths.in_venv():
+        from .commands import setup
+
+        rc = setup.ensure(quiet=True)
+        if rc != 0:
+            return rc
+        os.execv(paths.VENV_PYTHON, [paths.VENV_PYTHON, os.path.join(paths.TOOLS, "bluefoot")] + argv)
+    return mod.run(args)

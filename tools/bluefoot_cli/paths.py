@@ -1,0 +1,18 @@
+"""Where things are in the repository and its build trees."""
+import os
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+TOOLS = os.path.join(REPO, "tools")
+VENV = os.path.join(REPO, ".venv")
+VENV_PYTHON = os.path.join(VENV, "bin", "python")
+BUILD = os.path.join(REPO, "build")
+PRESETS = ("host", "host-asan", "tm4c123", "rm48")
+
+
+def build_dir(preset: str) -> str:
+    """The binary directory CMakePresets.json gives `preset`."""
+    return os.path.join(BUILD, preset)
+
+
+def in_venv() -> bool:
+    return os.path.realpath(os.sys.prefix) == os.path.realpath(VENV)

@@ -1,0 +1,1 @@
+# upper_brain: see docs/architecture.md
