@@ -1,0 +1,1 @@
+"""Benchmarks behind `tools/bluefoot bench` (one module each)."""
