@@ -1,1 +1,1 @@
-# exi_protocol: see docs/architecture.md
+# The EXI inter-processor packet protocol: see docs/protocol.md (not started yet).

@@ -1,1 +1,1 @@
-# upper_brain: see docs/architecture.md
+# The ODROID "upper brain" (LIDAR, camera goal tracking, point clouds, navigation): not started yet.
