@@ -47,3 +47,30 @@ def test_unknown_command_fails_clearly():
     r = _run("no-such-command")
     assert r.returncode != 0
     assert "invalid choice: 'no-such-command'" in r.stderr
+
+
+def test_setup_is_quiet_and_idempotent_when_everything_is_installed():
+    # The suite runs after set-up, so everything is there: a second set-up must change nothing and
+    # print nothing with --quiet, and say so without it.
+    r = _run("setup", "--quiet")
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == "" and r.stderr == ""
+    r = _run("setup")
+    assert r.returncode == 0
+    assert r.stdout.strip() == "setup: everything was already installed"
+
+
+def test_every_debian_package_is_named_and_installed():
+    # Installing comes from the project's own files: the package list must name real packages.
+    with open(os.path.join(REPO, "tools", "setup", "debian-packages.txt")) as f:
+        pkgs = [ln.split("#")[0].strip() for ln in f if ln.split("#")[0].strip()]
+    assert len(pkgs) > 10
+    for p in pkgs:
+        r = subprocess.run(["dpkg-query", "-W", "-f=${Status}", p], capture_output=True, text=True)
+        assert "install ok installed" in r.stdout, p
+
+
+def test_requirements_are_pinned():
+    with open(os.path.join(REPO, "tools", "setup", "requirements.txt")) as f:
+        reqs = [ln.strip() for ln in f if ln.strip() and not ln.startswith("#")]
+    assert reqs and all("==" in r for r in reqs), reqs
