@@ -22,6 +22,7 @@ option(BLUEFOOT_WERROR "Treat warnings in project code as errors" OFF)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(BlueFootOptions)
 include(BlueFootDependencies)
+include(BlueFootTarget)
 
 enable_testing()
 

@@ -1,0 +1,64 @@
+# Firmware images and on-target tests (docs/firmware.md).
+#
+# bluefoot_add_target_test(NAME n SOURCES ... [LIBS ...] [TOLERANCE rel])
+#   One test source (it defines bluefoot_target_test_run(), see
+#   firmware/ports/target_test/include/bluefoot/target_test/target_test.h), three builds:
+#   host preset:    a native program build/host/target_tests/<n>_native, ctest `native.<n>`;
+#   tm4c123 preset: an ELF for QEMU mps2-an386 (Cortex-M4F), ctest `qemu.<n>`;
+#   rm48 preset:    an ELF for QEMU -M none -cpu cortex-r5f (Cortex-R4F code), ctest `qemu.<n>`.
+#   In a chip preset a second ctest `qemu.<n>.vs_host` runs the QEMU ELF and the host program and
+#   compares every reported number (float32 within TOLERANCE, relative, default 1e-5; integers
+#   exactly). It needs the host preset built first (tools/bluefoot test builds host first).
+#
+# bluefoot_add_firmware_image(<target> LINKER_SCRIPT ld [STACKS name=bytes ...])
+#   Turns an executable into a chip image: linker script, map file, .bin beside the ELF, the
+#   -fstack-usage/-fcallgraph-info files the stack check reads, and the budget test
+#   `image.<target>.budgets` (size vs flash/RAM budget, no heap symbols, worst stack path per stack).
+
+set(BLUEFOOT_HOST_BUILD_DIR ${CMAKE_SOURCE_DIR}/build/host
+    CACHE PATH "host preset build tree whose native test programs the QEMU results are compared with")
+set(BLUEFOOT_QEMU_RUNNER ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/qemu.py)
+
+set(_tt ${CMAKE_SOURCE_DIR}/firmware/ports/target_test/ld)
+if(BLUEFOOT_TARGET STREQUAL "tm4c123")
+  set(BLUEFOOT_QEMU_MACHINE m4)
+  set(BLUEFOOT_TARGET_TEST_LD ${_tt}/mps2_an386.ld)
+elseif(BLUEFOOT_TARGET STREQUAL "rm48")
+  set(BLUEFOOT_QEMU_MACHINE r5)
+  set(BLUEFOOT_TARGET_TEST_LD ${_tt}/r5f_none.ld)
+endif()
+
+function(bluefoot_add_target_test)
+  cmake_parse_arguments(ARG "" "NAME;TOLERANCE" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_TOLERANCE)
+    set(ARG_TOLERANCE 1e-5)
+  endif()
+  set(exe target_test_${ARG_NAME})
+  add_executable(${exe} ${ARG_SOURCES})
+  target_link_libraries(${exe} PRIVATE bluefoot_target_test_rt ${ARG_LIBS})
+  bluefoot_project_flags(${exe})
+  bluefoot_firmware_flags(${exe})
+  if(BLUEFOOT_TARGET STREQUAL "host")
+    set_target_properties(${exe} PROPERTIES OUTPUT_NAME ${ARG_NAME}_native
+                                            RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/target_tests)
+    add_test(NAME native.${ARG_NAME}
+             COMMAND ${Python3_EXECUTABLE} ${BLUEFOOT_QEMU_RUNNER} native $<TARGET_FILE:${exe}>)
+    set_tests_properties(native.${ARG_NAME} PROPERTIES LABELS "target_test" TIMEOUT 30)
+    return()
+  endif()
+  set_target_properties(${exe} PROPERTIES OUTPUT_NAME ${ARG_NAME} SUFFIX .elf
+                                          RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/target_tests)
+  target_link_options(${exe} PRIVATE -T${BLUEFOOT_TARGET_TEST_LD}
+                      -Wl,-Map=${CMAKE_BINARY_DIR}/target_tests/${ARG_NAME}.map)
+  set_property(TARGET ${exe} APPEND PROPERTY LINK_DEPENDS ${BLUEFOOT_TARGET_TEST_LD})
+  add_test(NAME qemu.${ARG_NAME}
+           COMMAND ${Python3_EXECUTABLE} ${BLUEFOOT_QEMU_RUNNER} run --machine ${BLUEFOOT_QEMU_MACHINE}
+                   $<TARGET_FILE:${exe}>)
+  add_test(NAME qemu.${ARG_NAME}.vs_host
+           COMMAND ${Python3_EXECUTABLE} ${BLUEFOOT_QEMU_RUNNER} compare --machine ${BLUEFOOT_QEMU_MACHINE}
+                   --tolerance ${ARG_TOLERANCE}
+                   --native ${BLUEFOOT_HOST_BUILD_DIR}/target_tests/${ARG_NAME}_native
+                   $<TARGET_FILE:${exe}>)
+  set_tests_properties(qemu.${ARG_NAME} qemu.${ARG_NAME}.vs_host
+                       PROPERTIES LABELS "target_test;qemu" TIMEOUT 60)
+endfunction()

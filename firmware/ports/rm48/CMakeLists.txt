@@ -1,0 +1,1 @@
+# RM48 port (in progress)

@@ -1,0 +1,17 @@
+# Runtime of the on-target tests (see cmake/BlueFootTarget.cmake, bluefoot_add_target_test):
+# host: a native main(); tm4c123 preset: QEMU mps2-an386 (Cortex-M4F); rm48 preset: QEMU
+# `-M none -cpu cortex-r5f` (the Cortex-R4F code runs unchanged there, toolchain.md 4).
+if(BLUEFOOT_TARGET STREQUAL "host")
+  add_library(bluefoot_target_test_rt OBJECT src/target_test.cpp src/host_platform.cpp)
+elseif(BLUEFOOT_TARGET STREQUAL "tm4c123")
+  add_library(bluefoot_target_test_rt OBJECT src/target_test.cpp src/target_platform.cpp
+                                              src/startup_mps2_an386.cpp)
+else()
+  add_library(bluefoot_target_test_rt OBJECT src/target_test.cpp src/target_platform.cpp
+                                              src/startup_r5f.S)
+endif()
+target_include_directories(bluefoot_target_test_rt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+bluefoot_project_flags(bluefoot_target_test_rt)
+bluefoot_firmware_flags(bluefoot_target_test_rt)
+
+bluefoot_add_target_test(NAME float_math SOURCES tests/float_math_test.cpp)

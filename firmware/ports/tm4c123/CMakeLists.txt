@@ -1,0 +1,1 @@
+# TM4C123 port (in progress)
