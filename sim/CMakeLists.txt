@@ -1,1 +1,19 @@
-# The ODE simulator and the software-in-the-loop harness: see docs/simulator.md (not started yet).
+# The ODE simulator and the software-in-the-loop harness: see docs/simulator.md.
+add_subdirectory(lcmtypes)
+
+# bluefoot_check_failed() for host programs and tests (prints and aborts).
+add_library(bluefoot_sim_check STATIC support/check_failed.cpp)
+bluefoot_project_flags(bluefoot_sim_check)
+
+# Links, harness and logging (no physics): what a SIL node needs.
+add_library(bluefoot_sim_link STATIC
+  support/rng.cpp support/event_log.cpp
+  link/uart_line.cpp link/lcm_uart.cpp
+  harness/sil_harness.cpp)
+target_include_directories(bluefoot_sim_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bluefoot_sim_link PUBLIC bluefoot_port_host bluefoot_lcmtypes bluefoot::lcm)
+bluefoot_project_flags(bluefoot_sim_link)
+
+bluefoot_add_gtest(bluefoot_sim_link_test
+  SOURCES link/uart_line_test.cpp link/lcm_uart_test.cpp
+  LIBS bluefoot_sim_link bluefoot_sim_check)

@@ -1,0 +1,50 @@
+// The host port's UART: a transmit ring the simulated line drains at the baud rate, and a receive
+// ring the line fills when bytes arrive (sim/link). The application sees only hal::Uart.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "bluefoot/hal/uart.h"
+#include "bluefoot/ports/host/byte_ring.h"
+
+namespace bluefoot::ports::host {
+
+class HostUart final : public hal::Uart {
+ public:
+  /// Ring sizes, bytes (as the chip drivers' software rings).
+  static constexpr size_t kTxRingBytes = 512;
+  static constexpr size_t kRxRingBytes = 512;
+
+  HostUart() = default;
+  explicit HostUart(uint32_t baud_bps) : baud_bps_(baud_bps) {}
+
+  // hal::Uart
+  size_t write(const uint8_t* data, size_t len) override;
+  size_t read(uint8_t* out, size_t max_len) override;
+  size_t available() const override { return rx_.size(); }
+  bool tx_complete() const override { return tx_.empty() && !line_busy_; }
+  uint32_t rx_overruns() const override { return rx_overruns_; }
+  uint32_t baud() const override { return baud_bps_; }
+
+  // Simulator side (the line model in sim/link calls these between application steps).
+  /// Sets the line rate, bit/s.
+  void set_baud(uint32_t baud_bps) { baud_bps_ = baud_bps; }
+  /// Bytes written by the application and not yet taken by the line.
+  size_t tx_pending() const { return tx_.size(); }
+  /// Takes the oldest byte waiting for the line; false if none.
+  bool pop_tx(uint8_t& b) { return tx_.pop(b); }
+  /// Hands a received byte to the application; counts an overrun (and loses the byte) if full.
+  bool push_rx(uint8_t b);
+  /// True while the last byte taken is still being shifted out (affects tx_complete()).
+  void set_line_busy(bool busy) { line_busy_ = busy; }
+
+ private:
+  ByteRing<kTxRingBytes> tx_;
+  ByteRing<kRxRingBytes> rx_;
+  uint32_t baud_bps_ = 0;
+  uint32_t rx_overruns_ = 0;
+  bool line_busy_ = false;
+};
+
+}  // namespace bluefoot::ports::host

@@ -1,0 +1,102 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bluefoot/ports/host/host_board.h"
+
+namespace bluefoot::ports::host {
+namespace {
+
+TEST(HostUart, WriteIsBoundedByTheRingAndReadIsFifo) {
+  HostUart u(1000000);
+  uint8_t buf[HostUart::kTxRingBytes + 10];
+  for (size_t i = 0; i < sizeof(buf); ++i) {
+    buf[i] = static_cast<uint8_t>(i);
+  }
+  EXPECT_EQ(u.write(buf, sizeof(buf)), HostUart::kTxRingBytes);
+  EXPECT_FALSE(u.tx_complete());
+  uint8_t b = 0;
+  ASSERT_TRUE(u.pop_tx(b));
+  EXPECT_EQ(b, 0);
+  ASSERT_TRUE(u.push_rx(7));
+  ASSERT_TRUE(u.push_rx(8));
+  uint8_t out[4] = {};
+  EXPECT_EQ(u.available(), 2u);
+  EXPECT_EQ(u.read(out, 4), 2u);
+  EXPECT_EQ(out[0], 7);
+  EXPECT_EQ(out[1], 8);
+  EXPECT_EQ(u.write(nullptr, 3), 0u);
+}
+
+TEST(HostUart, FullReceiveRingCountsOverruns) {
+  HostUart u(57600);
+  for (size_t i = 0; i < HostUart::kRxRingBytes; ++i) {
+    ASSERT_TRUE(u.push_rx(1));
+  }
+  EXPECT_FALSE(u.push_rx(2));
+  EXPECT_FALSE(u.push_rx(3));
+  EXPECT_EQ(u.rx_overruns(), 2u);
+}
+
+TEST(HostUart, TxCompleteWaitsForTheLine) {
+  HostUart u(1000000);
+  EXPECT_TRUE(u.tx_complete());
+  const uint8_t x = 0x55;
+  u.write(&x, 1);
+  uint8_t b;
+  u.pop_tx(b);
+  u.set_line_busy(true);
+  EXPECT_FALSE(u.tx_complete());
+  u.set_line_busy(false);
+  EXPECT_TRUE(u.tx_complete());
+}
+
+TEST(HostBoard, HalBundleHasOnlyEnabledUarts) {
+  HostBoard board;
+  board.enable_uart(hal::UartId::kMotionBrain, 223400);
+  hal::Hal h = board.hal();
+  EXPECT_EQ(h.uart_for(hal::UartId::kServoBus), nullptr);
+  ASSERT_NE(h.uart_for(hal::UartId::kMotionBrain), nullptr);
+  EXPECT_EQ(h.uart_for(hal::UartId::kMotionBrain)->baud(), 223400u);
+  board.clock.set_now_us(1234);
+  EXPECT_EQ(h.clock->now_us(), 1234u);
+  h.gpio->write(hal::DigitalOut::kStatusLed, true);
+  h.gpio->write(hal::DigitalOut::kStatusLed, false);
+  EXPECT_EQ(board.gpio.toggles(hal::DigitalOut::kStatusLed), 2u);
+  board.gpio.set_input(hal::DigitalIn::kFootContact3, true);
+  EXPECT_TRUE(h.gpio->read(hal::DigitalIn::kFootContact3));
+  EXPECT_FALSE(h.gpio->read(hal::DigitalIn::kFootContact1));
+}
+
+TEST(HostAdc, NeverReturnsNan) {
+  HostAdc adc;
+  adc.set_pin_volts(hal::AnalogIn::kBatteryMotorNet, std::nanf(""));
+  EXPECT_EQ(adc.read_pin_volts(hal::AnalogIn::kBatteryMotorNet), 0.0f);
+  adc.set_pin_volts(hal::AnalogIn::kBatteryMotorNet, 2.5f);
+  EXPECT_EQ(adc.read_pin_volts(hal::AnalogIn::kBatteryMotorNet), 2.5f);
+}
+
+TEST(HostImu, ReadReturnsEachSampleOnce) {
+  HostImu imu;
+  hal::ImuSample s{};
+  EXPECT_FALSE(imu.read_sample(s));
+  hal::ImuSample in{};
+  in.stamp_us = 5;
+  in.valid = true;
+  imu.set_sample(in);
+  ASSERT_TRUE(imu.read_sample(s));
+  EXPECT_EQ(s.stamp_us, 5u);
+  EXPECT_FALSE(imu.read_sample(s));
+}
+
+TEST(HostSafeState, KeepsTheFirstReason) {
+  HostSafeState ss;
+  EXPECT_FALSE(ss.active());
+  ss.enter(hal::PanicReason::kLowBattery);
+  ss.enter(hal::PanicReason::kWatchdog);
+  EXPECT_TRUE(ss.active());
+  EXPECT_EQ(ss.reason(), hal::PanicReason::kLowBattery);
+}
+
+}  // namespace
+}  // namespace bluefoot::ports::host

@@ -1,0 +1,87 @@
+// The software-in-the-loop harness: simulated processors (each a HostBoard and an application
+// step) at their own rates inside the simulator's fixed step, wired by simulated UARTs over LCM.
+//
+// One tick at time t: (1) bytes that have arrived by t reach the receiving UARTs; (2) pre-step
+// hooks (sensors -> boards); (3) every processor due at t steps once; (4) each line carries the
+// bytes that start in [t, t + step); (5) post-step hooks (physics); (6) LCM messages are handled.
+// In multi-process mode (sim/harness/lockstep.h) the same tick runs split across processes.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "bluefoot/ports/host/host_board.h"
+#include "link/lcm_uart.h"
+
+namespace bluefoot::sim {
+
+struct SimProcessor {
+  std::string name;
+  int64_t period_us = 1000;      ///< the application's tick, microseconds
+  bool local = true;             ///< stepped in this process
+  ports::host::HostBoard board;  ///< its drivers
+  std::function<void()> step;    ///< one period of the application
+  int64_t steps = 0;             ///< how often it has stepped
+};
+
+/// A UART connection between two processors: one channel per direction.
+struct UartConnection {
+  std::string from, to;
+  hal::UartId from_uart, to_uart;
+  std::string channel;
+  LineConfig config;
+};
+
+class SilHarness {
+ public:
+  explicit SilHarness(lcm::LCM& lcm, int64_t step_us = 1000);
+
+  /// Adds a processor stepping every `period_us` (a multiple of the step). The board lives as long
+  /// as the harness; the application is bound afterwards with set_step().
+  SimProcessor& add_processor(const std::string& name, int64_t period_us, bool local = true);
+  SimProcessor* processor(const std::string& name);
+  /// One direction of a UART from `from`'s `from_uart` to `to`'s `to_uart` on LCM `channel`.
+  /// Creates the sender where `from` is local and the receiver where `to` is local.
+  void connect(const std::string& channel, const std::string& from, hal::UartId from_uart,
+               const std::string& to, hal::UartId to_uart, const LineConfig& config);
+
+  void add_pre_step(std::function<void(int64_t t_us)> hook) { pre_.push_back(std::move(hook)); }
+  void add_post_step(std::function<void(int64_t t_us)> hook) { post_.push_back(std::move(hook)); }
+
+  /// Runs one whole tick in this process (memq:// or single-process udpm).
+  void step();
+
+  // The pieces of step(), for the lockstep node (multi-process).
+  void deliver_and_step_processors();
+  void pump_lines();
+  void run_post_hooks();
+  void handle_pending_messages();
+  void advance() { now_us_ += step_us_; }
+
+  int64_t now_us() const { return now_us_; }
+  const int64_t* now_us_ptr() const { return &now_us_; }
+  int64_t step_us() const { return step_us_; }
+  lcm::LCM& lcm() { return lcm_; }
+  const std::vector<std::unique_ptr<LcmUartSender>>& senders() const { return senders_; }
+  const std::vector<std::unique_ptr<LcmUartReceiver>>& receivers() const { return receivers_; }
+  const std::vector<std::unique_ptr<SimProcessor>>& processors() const { return processors_; }
+  /// Publishes lcmt_link_stats for every local sender.
+  void publish_link_stats();
+
+ private:
+  lcm::LCM& lcm_;
+  int64_t step_us_;
+  int64_t now_us_ = 0;
+  std::vector<std::unique_ptr<SimProcessor>> processors_;
+  std::vector<std::unique_ptr<LcmUartSender>> senders_;
+  std::vector<std::unique_ptr<LcmUartReceiver>> receivers_;
+  std::vector<UartConnection> connections_;
+  std::vector<std::function<void(int64_t)>> pre_, post_;
+};
+
+}  // namespace bluefoot::sim

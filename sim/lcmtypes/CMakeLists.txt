@@ -1,0 +1,25 @@
+# LCM message types of the simulator (lcmt_<thing>, utime first, units in field comments).
+# lcm-gen runs at build time: C++ headers for the simulator, Python modules for the tools.
+file(GLOB _lcm_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.lcm)
+set(_gen ${CMAKE_CURRENT_BINARY_DIR}/gen)
+set(_hpp "")
+set(_py "")
+foreach(_f ${_lcm_files})
+  get_filename_component(_n ${_f} NAME_WE)
+  list(APPEND _hpp ${_gen}/cpp/bluefoot/${_n}.hpp)
+  list(APPEND _py ${_gen}/python/bluefoot/${_n}.py)
+endforeach()
+add_custom_command(
+  OUTPUT ${_hpp} ${_py}
+  COMMAND ${LCM_GEN} --cpp --cpp-hpath ${_gen}/cpp ${_lcm_files}
+  COMMAND ${LCM_GEN} --python --ppath ${_gen}/python ${_lcm_files}
+  DEPENDS ${_lcm_files}
+  COMMENT "lcm-gen: simulator message types")
+add_custom_target(bluefoot_lcmtypes_gen DEPENDS ${_hpp} ${_py})
+add_library(bluefoot_lcmtypes INTERFACE)
+add_dependencies(bluefoot_lcmtypes bluefoot_lcmtypes_gen)
+# SYSTEM: lcm-gen's code warns under -Wmaybe-uninitialized (toolchain.md 1).
+target_include_directories(bluefoot_lcmtypes SYSTEM INTERFACE ${_gen}/cpp)
+target_link_libraries(bluefoot_lcmtypes INTERFACE bluefoot::lcm)
+# Where tools/bluefoot finds the Python modules (BLUEFOOT_BUILD_DIR/sim/lcmtypes/gen/python).
+set(BLUEFOOT_LCMTYPES_PYTHON ${_gen}/python CACHE INTERNAL "")

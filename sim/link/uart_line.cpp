@@ -1,0 +1,70 @@
+#include "link/uart_line.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bluefoot::sim {
+
+namespace {
+constexpr double kBitsPerByte = 10.0;  // 8N1: start + 8 data + stop
+constexpr int kDataBits = 8;
+}  // namespace
+
+UartLine::UartLine(const LineConfig& config)
+    : config_(config),
+      byte_time_ns_(kBitsPerByte * 1e9 /
+                    static_cast<double>(std::max<uint32_t>(config.baud_bps, 1))),
+      rng_(config.seed) {
+  if (config_.faults.bit_error_rate > 0.0) {
+    bits_to_next_error_ = rng_.geometric(config_.faults.bit_error_rate);
+  }
+}
+
+bool UartLine::in_cut(double start_ns, double end_ns) const {
+  const LineFaults& f = config_.faults;
+  return f.cut_end_ns > f.cut_start_ns && start_ns < static_cast<double>(f.cut_end_ns) &&
+         end_ns > static_cast<double>(f.cut_start_ns);
+}
+
+void UartLine::pump(ports::host::HostUart& tx, int64_t now_ns, int64_t until_ns,
+                    std::vector<LineByte>& out) {
+  const LineFaults& f = config_.faults;
+  line_free_ns_ = std::max(line_free_ns_, static_cast<double>(now_ns));
+  uint8_t b = 0;
+  while (line_free_ns_ < static_cast<double>(until_ns) && tx.pop_tx(b)) {
+    const double start = line_free_ns_;
+    const double end = start + byte_time_ns_;
+    line_free_ns_ = end;
+    ++stats_.bytes_sent;
+    // The cut is checked first so that a cut window loses exactly the bytes inside it.
+    if (in_cut(start, end)) {
+      ++stats_.bytes_cut;
+      continue;
+    }
+    if (f.drop_probability > 0.0 && rng_.uniform() < f.drop_probability) {
+      ++stats_.bytes_dropped;
+      continue;
+    }
+    if (f.bit_error_rate > 0.0) {
+      // Bit errors as a Bernoulli stream over the data bits, sampled by geometric gaps.
+      int flipped = 0;
+      for (int bit = 0; bit < kDataBits; ++bit) {
+        if (bits_to_next_error_ == 0) {
+          b = static_cast<uint8_t>(b ^ (1u << bit));
+          ++flipped;
+          bits_to_next_error_ = rng_.geometric(f.bit_error_rate);
+        } else {
+          --bits_to_next_error_;
+        }
+      }
+      if (flipped > 0) {
+        ++stats_.bytes_corrupted;
+        stats_.bits_flipped += flipped;
+      }
+    }
+    out.push_back(LineByte{b, static_cast<int64_t>(std::llround(end)) + config_.latency_ns});
+  }
+  tx.set_line_busy(line_free_ns_ > static_cast<double>(until_ns));
+}
+
+}  // namespace bluefoot::sim

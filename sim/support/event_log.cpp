@@ -1,0 +1,30 @@
+#include "support/event_log.h"
+
+namespace bluefoot::sim {
+
+EventLogWriter::EventLogWriter(lcm::LCM& lcm, const std::string& path, const int64_t* utime)
+    : lcm_(lcm), log_(std::make_unique<lcm::LogFile>(path, "w")), utime_(utime) {
+  if (!log_->good()) {
+    log_.reset();
+    return;
+  }
+  sub_ = lcm_.subscribe(".*", &EventLogWriter::on_message, this);
+}
+
+EventLogWriter::~EventLogWriter() {
+  if (sub_ != nullptr) {
+    lcm_.unsubscribe(sub_);
+  }
+}
+
+void EventLogWriter::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  lcm::LogEvent ev;
+  ev.eventnum = events_++;
+  ev.timestamp = *utime_;  // simulation time, never the wall clock
+  ev.channel = channel;
+  ev.datalen = static_cast<int32_t>(rbuf->data_size);
+  ev.data = rbuf->data;
+  log_->writeEvent(&ev);
+}
+
+}  // namespace bluefoot::sim
