@@ -17,3 +17,14 @@ bluefoot_project_flags(bluefoot_sim_link)
 bluefoot_add_gtest(bluefoot_sim_link_test
   SOURCES link/uart_line_test.cpp link/lcm_uart_test.cpp
   LIBS bluefoot_sim_link bluefoot_sim_check)
+
+# The ODE world: robot from the robot model, servo model, terrain, contacts, disturbances.
+add_library(bluefoot_sim_world STATIC
+  world/link_frames.cpp world/servo_model.cpp world/terrain.cpp world/world.cpp)
+target_include_directories(bluefoot_sim_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bluefoot_sim_world PUBLIC bluefoot_robot_model bluefoot::eigen PkgConfig::ODE)
+bluefoot_project_flags(bluefoot_sim_world)
+
+bluefoot_add_gtest(bluefoot_sim_world_test
+  SOURCES world/servo_model_test.cpp world/world_test.cpp
+  LIBS bluefoot_sim_world bluefoot_sim_link bluefoot_sim_check)

@@ -1,0 +1,72 @@
+#include "world/servo_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bluefoot::sim {
+
+namespace {
+double d(float v) {
+  return static_cast<double>(v);
+}
+}  // namespace
+
+int32_t servo_steps_from_rad(const ServoModel& s, double q_rad) {
+  if (!std::isfinite(q_rad)) {
+    return s.center_step;  // never NaN to a servo: a non-finite goal holds the centre
+  }
+  const double steps = std::round(q_rad / static_cast<double>(s.rad_per_step)) + s.center_step;
+  return static_cast<int32_t>(std::clamp(steps, 0.0, static_cast<double>(s.position_steps - 1)));
+}
+
+double servo_rad_from_steps(const ServoModel& s, int32_t steps) {
+  return static_cast<double>(steps - s.center_step) * static_cast<double>(s.rad_per_step);
+}
+
+double servo_quantise_rad(const ServoModel& s, double q_rad) {
+  return servo_rad_from_steps(s, servo_steps_from_rad(s, q_rad));
+}
+
+int16_t servo_load_raw(const ServoModel& s, double tau_Nm) {
+  const double frac = std::min(std::fabs(tau_Nm) / d(s.stall_torque_Nm), 1.0);
+  const int mag = static_cast<int>(std::lround(frac * 1023.0));
+  return static_cast<int16_t>(mag | (tau_Nm < 0.0 ? 1024 : 0));
+}
+
+double servo_load_Nm_from_raw(const ServoModel& s, int16_t raw) {
+  const double mag = static_cast<double>(raw & 1023) / 1023.0 * d(s.stall_torque_Nm);
+  return (raw & 1024) != 0 ? -mag : mag;
+}
+
+double servo_line_damping_Nms_per_rad(const ServoModel& s) {
+  return d(s.stall_torque_Nm) / d(s.max_speed_radps);
+}
+
+ServoMotorCommand servo_motor_command(const ServoModel& s, double q_ref_rad, double q_rad,
+                                      double qd_radps, bool enabled) {
+  const double b = servo_line_damping_Nms_per_rad(s);
+  ServoMotorCommand c{};
+  // Gearbox friction: viscous plus a Coulomb term smoothed over 0.2 rad/s, explicit.
+  c.friction_torque_Nm = -d(s.joint_viscous_Nms_per_rad) * qd_radps -
+                         d(s.joint_coulomb_Nm) * std::tanh(qd_radps / 0.2);
+  if (!enabled) {
+    c.target_velocity_radps = 0.0;
+    c.max_torque_Nm = 0.0;
+    c.cfm = 1e-5;
+    return c;
+  }
+  const double v = d(s.k_s_Nm_per_rad) / b * (q_ref_rad - q_rad);  // eq. 4.18 as a velocity target
+  c.target_velocity_radps = std::clamp(v, -static_cast<double>(s.max_speed_radps),
+                                       static_cast<double>(s.max_speed_radps));
+  c.max_torque_Nm = d(s.stall_torque_Nm);
+  c.cfm = 1.0 / b;
+  return c;
+}
+
+double servo_torque_Nm(const ServoModel& s, double q_ref_rad, double q_rad, double qd_radps) {
+  const ServoMotorCommand c = servo_motor_command(s, q_ref_rad, q_rad, qd_radps, true);
+  const double tau = servo_line_damping_Nms_per_rad(s) * (c.target_velocity_radps - qd_radps);
+  return std::clamp(tau, -c.max_torque_Nm, c.max_torque_Nm);
+}
+
+}  // namespace bluefoot::sim

@@ -1,0 +1,144 @@
+// The ODE world of one run: the robot built from the robot model (17 boxes: trunk + 16 links,
+// the foot spheres fixed to link 4; 16 hinges on the DH axes), the servo model on every hinge,
+// the terrain, contacts with Coulomb friction and ERP/CFM softness, and trunk disturbances.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include <Eigen/Geometry>
+
+#include "bluefoot/robot_model/robot_model.h"
+#include "world/link_frames.h"
+#include "world/terrain.h"
+
+namespace bluefoot::sim {
+
+struct PhysicsConfig {
+  bool quickstep = true;     ///< dWorldQuickStep (true) or the exact dWorldStep
+  int iterations = 20;       ///< QuickStep iterations
+  double step_s = 0.001;     ///< 1 kHz (thesis 4.3)
+  double erp = 0.2;          ///< joint error reduction
+  double cfm = 1e-9;         ///< joint constraint force mixing
+  double friction = 0.8;     ///< Coulomb coefficient mu, robot against everything
+  double contact_erp = 0.2;  ///< contact softness
+  double contact_cfm = 1e-5;
+  int max_contacts = 4;            ///< per geom pair
+  double contact_switch_N = 0.05;  ///< a foot switch closes above this normal force, N
+};
+
+/// A push on the trunk: a force over [time, time + duration), or an impulse at `time`.
+struct Disturbance {
+  double time_s = 0.0;
+  double duration_s = 0.0;  ///< force duration, s (impulses: ignored)
+  Eigen::Vector3d force_W_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d impulse_W_Ns = Eigen::Vector3d::Zero();
+  Eigen::Vector3d point_B_m = Eigen::Vector3d::Zero();  ///< where on the trunk, body frame
+};
+
+struct WorldConfig {
+  PhysicsConfig physics;
+  TerrainConfig terrain;
+  std::vector<BoxObstacle> obstacles;
+  std::vector<Disturbance> disturbances;
+  double gravity_mps2 = 9.81;
+};
+
+/// Which robot part a geom is (for contacts).
+struct GeomTag {
+  int leg = -1;   ///< 0..3, or -1 for the trunk
+  int link = -1;  ///< 0..3 link, 4 = foot sphere, -1 trunk
+};
+
+class World {
+ public:
+  World(const RobotModel& model, const WorldConfig& config);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Puts the robot at trunk pose `T_WB` (body frame O_b) with joint angles `q_rad`, at rest,
+  /// and sets every servo reference to its (quantised) angle.
+  void place_robot(const Pose& T_WB, const std::array<double, kJointCount>& q_rad);
+
+  /// A goal position arrives at servo `joint` (0..15): quantised to the AX-12A's steps.
+  void set_goal(int joint, double q_rad);
+  /// Servo power of `leg` (GPIO power switch): off leaves its joints limp.
+  void set_leg_power(int leg, bool on);
+
+  /// One physics step of config().physics.step_s.
+  void step();
+
+  double time_s() const { return static_cast<double>(steps_) * config_.physics.step_s; }
+  int64_t steps() const { return steps_; }
+
+  // --- truth ---
+  Pose trunk_pose() const;                   ///< T_WB of O_b
+  Eigen::Vector3d trunk_velocity_W() const;  ///< of O_b's origin, m/s
+  Eigen::Vector3d trunk_angular_velocity_W() const;
+  double q(int joint) const;
+  double qd(int joint) const;
+  double q_ref(int joint) const { return q_ref_[static_cast<size_t>(joint)]; }
+  double tau(int joint) const { return tau_[static_cast<size_t>(joint)]; }  ///< last step, N m
+  bool foot_contact(int leg) const { return foot_contact_[static_cast<size_t>(leg)]; }
+  Eigen::Vector3d foot_force_W(int leg) const { return foot_force_[static_cast<size_t>(leg)]; }
+  Eigen::Vector3d total_contact_force_W() const { return total_force_; }
+  int contact_count() const { return contact_count_; }
+
+  const Terrain& terrain() const { return *terrain_; }
+  const RobotModel& model() const { return model_; }
+  const WorldConfig& config() const { return config_; }
+  dSpaceID environment_space() const { return env_space_; }
+  dBodyID trunk_body() const { return trunk_; }
+  dBodyID link_body(int leg, int link) const {
+    return links_[static_cast<size_t>(leg)][static_cast<size_t>(link)];
+  }
+  dWorldID ode_world() const { return world_; }
+
+ private:
+  static void near_callback(void* data, dGeomID a, dGeomID b);
+  void collide_pair(dGeomID a, dGeomID b);
+  void build_robot();
+  void apply_servos();
+  void apply_disturbances();
+  void gather_contacts();
+
+  const RobotModel& model_;
+  WorldConfig config_;
+  dWorldID world_ = nullptr;
+  dSpaceID space_ = nullptr;      // the robot's geoms
+  dSpaceID env_space_ = nullptr;  // terrain and obstacles
+  dJointGroupID contact_group_ = nullptr;
+  Terrain* terrain_ = nullptr;
+
+  dBodyID trunk_ = nullptr;
+  std::array<std::array<dBodyID, kJointsPerLeg>, kLegCount> links_{};
+  std::array<dJointID, kJointCount> hinges_{};
+  std::array<dJointFeedback, kJointCount> hinge_fb_{};
+  std::vector<dGeomID> robot_geoms_;
+  std::array<GeomTag, 1 + kJointCount + kLegCount> tags_{};
+  Eigen::Vector3d trunk_com_B_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d link_com_L_[kJointsPerLeg];  // link 4's includes the foot
+
+  std::array<double, kJointCount> q_ref_{};
+  std::array<double, kJointCount> tau_{};
+  std::array<bool, kLegCount> leg_power_{};
+
+  // Contacts of the current step (feedback read after the step).
+  struct ContactRecord {
+    int leg;  // -1: trunk or link of no foot
+    bool foot;
+    dJointID joint;
+  };
+  std::vector<ContactRecord> contacts_;
+  std::vector<dJointFeedback> contact_fb_;
+  std::array<bool, kLegCount> foot_contact_{};
+  std::array<Eigen::Vector3d, kLegCount> foot_force_{};
+  Eigen::Vector3d total_force_ = Eigen::Vector3d::Zero();
+  int contact_count_ = 0;
+  int64_t steps_ = 0;
+};
+
+}  // namespace bluefoot::sim
