@@ -35,3 +35,27 @@ bluefoot_add_gtest(exi_test
 target_compile_definitions(exi_test PRIVATE BLUEFOOT_EXI_GOLDEN="${EXI_GOLDEN}")
 
 bluefoot_add_pytest(exi.python ${CMAKE_CURRENT_SOURCE_DIR}/python/tests)
+
+# Deterministic mutation fuzz loop, 10^6 inputs, with ASan + UBSan on this target only: the codec
+# sources are compiled into it again, instrumented, instead of linking the plain library.
+add_executable(exi_mutation_fuzz fuzz/mutation_fuzz_test.cpp src/crc16.cpp src/frame.cpp
+                                 src/stream_decoder.cpp ${EXI_GEN_DIR}/packets.cpp)
+target_include_directories(exi_mutation_fuzz PRIVATE include ${EXI_GEN_DIR})
+set(EXI_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+target_compile_options(exi_mutation_fuzz PRIVATE ${EXI_SANITIZE} -O1 -g)
+target_link_options(exi_mutation_fuzz PRIVATE ${EXI_SANITIZE})
+bluefoot_project_flags(exi_mutation_fuzz)
+add_test(NAME exi.mutation_fuzz COMMAND exi_mutation_fuzz 1000000 1)
+set_tests_properties(exi.mutation_fuzz PROPERTIES TIMEOUT 120 LABELS "fuzz")
+
+option(BLUEFOOT_EXI_LIBFUZZER "Build the libFuzzer target exi_libfuzzer (clang only)" OFF)
+if(BLUEFOOT_EXI_LIBFUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BLUEFOOT_EXI_LIBFUZZER needs clang++ (CMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_executable(exi_libfuzzer fuzz/stream_decoder_libfuzzer.cpp src/crc16.cpp src/frame.cpp
+                               src/stream_decoder.cpp ${EXI_GEN_DIR}/packets.cpp)
+  target_include_directories(exi_libfuzzer PRIVATE include ${EXI_GEN_DIR})
+  target_compile_options(exi_libfuzzer PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
+  target_link_options(exi_libfuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()
