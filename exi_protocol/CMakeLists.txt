@@ -59,3 +59,8 @@ if(BLUEFOOT_EXI_LIBFUZZER)
   target_compile_options(exi_libfuzzer PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
   target_link_options(exi_libfuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 endif()
+
+# Encode/decode throughput (a host program, not a test): tools/bluefoot bench exi --run.
+add_executable(exi_bench bench/exi_bench.cpp)
+target_link_libraries(exi_bench PRIVATE bluefoot_exi benchmark::benchmark)
+bluefoot_project_flags(exi_bench)

@@ -27,6 +27,7 @@ size_t StreamDecoder::push(const uint8_t* data, size_t n) {
 
 void StreamDecoder::reset() {
   len_ = 0;
+  checked_len_ = 0;
   have_seq_ = false;
 }
 
@@ -34,6 +35,10 @@ void StreamDecoder::reset() {
 // names the counter. Checks that need bytes not yet received answer kMore.
 StreamDecoder::Step StreamDecoder::examine(uint32_t** reason, size_t* frame_len) {
   *reason = nullptr;
+  if (checked_len_ != 0) {
+    // The header was checked on an earlier byte: only the frame's completion is left.
+    return finish(reason, frame_len);
+  }
   if (buf_[0] != kSync0) {
     return Step::kDrop;
   }
@@ -72,15 +77,23 @@ StreamDecoder::Step StreamDecoder::examine(uint32_t** reason, size_t* frame_len)
     *reason = &counters_.bad_length;
     return Step::kDrop;
   }
-  const size_t total = kHeaderSize + n + kCrcSize;
+  checked_len_ = kHeaderSize + n + kCrcSize;
+  checked_type_ = type;
+  return finish(reason, frame_len);
+}
+
+StreamDecoder::Step StreamDecoder::finish(uint32_t** reason, size_t* frame_len) {
+  const size_t total = checked_len_;
+  const size_t n = total - kHeaderSize - kCrcSize;
   if (len_ < total) {
     return Step::kMore;
   }
+  checked_len_ = 0;  // from here on the buffer start changes, whatever the outcome
   if (crc16_ccitt_false(buf_, total - kCrcSize) != wire::get_u16(buf_ + total - kCrcSize)) {
     *reason = &counters_.bad_crc;
     return Step::kDrop;
   }
-  if (!payload_valid(type->fields, type->field_count, buf_ + kHeaderSize, n)) {
+  if (!payload_valid(checked_type_->fields, checked_type_->field_count, buf_ + kHeaderSize, n)) {
     *reason = &counters_.bad_value;
     return Step::kDrop;
   }

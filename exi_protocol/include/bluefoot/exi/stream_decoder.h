@@ -69,6 +69,7 @@ class StreamDecoder {
  private:
   enum class Step : uint8_t { kMore, kDrop, kDeliver };
   Step examine(uint32_t** reason, size_t* frame_len);
+  Step finish(uint32_t** reason, size_t* frame_len);
   size_t process();
   void drop_to_next_sync();
   void count_seq(uint8_t seq);
@@ -77,6 +78,8 @@ class StreamDecoder {
   void* context_ = nullptr;
   uint8_t buf_[kMaxFrame] = {};
   size_t len_ = 0;
+  size_t checked_len_ = 0;  ///< frame length once buf_'s header passed its checks, else 0
+  const TypeInfo* checked_type_ = nullptr;
   bool have_seq_ = false;
   uint8_t last_seq_ = 0;
   DecoderCounters counters_ = {};
