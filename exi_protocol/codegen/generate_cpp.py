@@ -57,7 +57,7 @@ def header(sch):
              f"kStatusSize == {S.STATUS_SIZE}, \"frame.h and the schema loader disagree\");\n\n")
     o.append("/// Packet type ids (header byte 3).\nenum class PacketType : uint8_t {\n")
     for p in sch.packets:
-        o.append(f"  k{p.name} = {p.id},  ///< {p.link}\n")
+        o.append(f"  k{p.name} = {p.id},  ///< {p.link.doc}\n")
     o.append("};\n\n")
     o.append("/// X-macro over every packet struct: BLUEFOOT_EXI_PACKETS(X) expands X(Name) per type.\n")
     o.append("#define BLUEFOOT_EXI_PACKETS(X) " + " ".join(f"X({p.name})" for p in sch.packets) + "\n\n")
@@ -73,7 +73,7 @@ def header(sch):
                      f"inline constexpr unsigned {base}Mask = 0x{(1 << b.width) - 1:X}u;\n")
     o.append("}  // namespace status_bits\n\n")
     for p in sch.packets:
-        o.append(f"/// {p.doc}\n/// Link: {p.link}, nominal {p.rate_hz:g} Hz.\nstruct {p.name} {{\n")
+        o.append(f"/// {p.doc}\n/// Link: {p.link.doc} ({p.link.baud} baud), {p.rate_hz:g} Hz.\nstruct {p.name} {{\n")
         o.append(f"  static constexpr PacketType kType = PacketType::k{p.name};\n")
         o.append(f"  static constexpr uint16_t kSchemaHash = 0x{p.schema_hash:04X};\n")
         o.append(f"  static constexpr size_t kMinPayload = {p.min_payload};  ///< bytes\n")

@@ -241,7 +241,7 @@ def types_description() -> List[Dict[str, object]]:
                 d["bits"] = [{"name": b.name, "shift": b.shift, "width": b.width, "doc": b.doc}
                              for b in f.bits]
             fields.append(d)
-        out.append({"name": p.name, "id": p.id, "link": p.link, "rate_hz": p.rate_hz, "doc": p.doc,
+        out.append({"name": p.name, "id": p.id, "link": p.link.name, "baud": p.link.baud, "rate_hz": p.rate_hz, "doc": p.doc,
                     "schema_hash": f"0x{p.schema_hash:04X}", "min_payload": p.min_payload,
                     "max_payload": p.max_payload, "max_frame": p.max_frame, "fields": fields})
     return out

@@ -59,11 +59,23 @@ class Field:
 
 
 @dataclass(frozen=True)
+class Link:
+    name: str
+    doc: str
+    baud: int                     # bits per second on the wire
+    bits_per_byte: int = 10       # UART 8N1: start bit, 8 data bits, stop bit
+
+    @property
+    def bytes_per_s(self) -> float:
+        return self.baud / self.bits_per_byte
+
+
+@dataclass(frozen=True)
 class PacketType:
     name: str
     id: int
-    link: str
-    rate_hz: float
+    link: Link
+    rate_hz: float                # nominal (for event packets: the most) packets per second
     doc: str
     fields: List[Field]           # status fields first, then the packet's own
     schema_hash: int
@@ -86,6 +98,7 @@ class Schema:
     sync: tuple
     status_doc: str
     status_fields: List[Field]
+    links: List[Link]
     packets: List[PacketType]
     source_text: str
 
@@ -166,6 +179,11 @@ def load(path: str = SCHEMA_PATH) -> Schema:
         raise SchemaError(f"the status vector must be {STATUS_SIZE} bytes (errata 5)")
     if any(f.is_text or f.array for f in status_fields):
         raise SchemaError("status fields must be scalars")
+    links = {}
+    for rl in raw["link"]:
+        if rl["name"] in links or int(rl["baud"]) <= 0:
+            raise SchemaError(f"link '{rl['name']}' must be unique and have a positive baud")
+        links[rl["name"]] = Link(rl["name"], rl["doc"], int(rl["baud"]), int(rl.get("bits_per_byte", 10)))
     packets = []
     ids, names, hashes = set(), set(), set()
     for rp in raw["packet"]:
@@ -187,10 +205,12 @@ def load(path: str = SCHEMA_PATH) -> Schema:
         min_payload = max_payload - (text.size if text else 0)
         if max_payload > 255:
             raise SchemaError(f"packet {name}: payload {max_payload} bytes exceeds the 1-byte length")
-        packets.append(PacketType(name, pid, rp["link"], float(rp["rate_hz"]), rp["doc"], fields, h,
+        if rp["link"] not in links:
+            raise SchemaError(f"packet {name}: unknown link '{rp['link']}'")
+        packets.append(PacketType(name, pid, links[rp["link"]], float(rp["rate_hz"]), rp["doc"], fields, h,
                                   min_payload, max_payload))
         ids.add(pid)
         names.add(name)
         hashes.add(h)
-    return Schema(proto["name"], version, sync, raw["status"]["doc"], status_fields, packets,
+    return Schema(proto["name"], version, sync, raw["status"]["doc"], status_fields, list(links.values()), packets,
                   raw_bytes.decode("utf-8"))
