@@ -67,3 +67,17 @@ function(bluefoot_add_pytest name path)
   set_tests_properties(${name} PROPERTIES LABELS "python;${ARG_LABELS}"
                        ENVIRONMENT "BLUEFOOT_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endfunction()
+
+# add_subdirectory() for every sub-folder of the current one that has a CMakeLists.txt, in name
+# order, except those listed after EXCEPT (added by hand, e.g. because others depend on them).
+function(bluefoot_add_subdirectories)
+  cmake_parse_arguments(ARG "" "" "EXCEPT" ${ARGN})
+  file(GLOB _dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  list(SORT _dirs)
+  foreach(_d ${_dirs})
+    get_filename_component(_name ${_d} NAME)
+    if(IS_DIRECTORY ${_d} AND EXISTS ${_d}/CMakeLists.txt AND NOT _name IN_LIST ARG_EXCEPT)
+      add_subdirectory(${_d})
+    endif()
+  endforeach()
+endfunction()
