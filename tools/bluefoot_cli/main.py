@@ -16,13 +16,18 @@ from . import paths
 from .commands import __path__ as _commands_path
 
 
-def _load_commands():
+def load_modules(package_path, package):
+    """The modules of `package` that define NAME (sub-commands, benchmarks), in name order."""
     mods = []
-    for info in sorted(pkgutil.iter_modules(_commands_path), key=lambda m: m.name):
-        mod = importlib.import_module(f"bluefoot_cli.commands.{info.name}")
+    for info in sorted(pkgutil.iter_modules(package_path), key=lambda m: m.name):
+        mod = importlib.import_module(f"{package}.{info.name}")
         if hasattr(mod, "NAME"):
             mods.append(mod)
     return mods
+
+
+def _load_commands():
+    return load_modules(_commands_path, "bluefoot_cli.commands")
 
 
 def build_parser(mods):

@@ -2,9 +2,6 @@
 
 Each benchmark is a module in bluefoot_cli/bench/ with NAME, HELP, add_arguments(parser), run(args).
 """
-import importlib
-import pkgutil
-
 from ..bench import __path__ as _bench_path
 
 NAME = "bench"
@@ -13,12 +10,9 @@ NEEDS_VENV = True
 
 
 def _modules():
-    mods = []
-    for info in sorted(pkgutil.iter_modules(_bench_path), key=lambda m: m.name):
-        mod = importlib.import_module(f"bluefoot_cli.bench.{info.name}")
-        if hasattr(mod, "NAME"):
-            mods.append(mod)
-    return mods
+    from ..main import load_modules
+
+    return load_modules(_bench_path, "bluefoot_cli.bench")
 
 
 def add_arguments(parser):
