@@ -21,13 +21,26 @@ set(EXI_SOURCES src/crc16.cpp src/frame.cpp src/stream_decoder.cpp ${EXI_GEN_SOU
 bluefoot_firmware_library(bluefoot_exi SOURCES ${EXI_SOURCES})
 target_include_directories(bluefoot_exi PUBLIC ${EXI_GEN_DIR})
 
+# On-target test: golden vectors and a damaged stream through the codec natively, on QEMU's
+# Cortex-M4F and Cortex-R5F, each chip run compared with the host run (qemu.exi.vs_host).
+set(EXI_GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden/vectors.json)
+set(EXI_GOLDEN_INC ${EXI_GEN_DIR}/golden_vectors.inc)
+add_custom_command(
+  OUTPUT ${EXI_GOLDEN_INC}
+  COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/codegen/generate_golden_inc.py
+          --golden ${EXI_GOLDEN} --out ${EXI_GOLDEN_INC}
+  DEPENDS ${EXI_GOLDEN} ${CMAKE_CURRENT_SOURCE_DIR}/codegen/generate_golden_inc.py
+  COMMENT "Generating the EXI golden vectors include"
+  VERBATIM)
+bluefoot_add_target_test(NAME exi SOURCES src/exi_target_test.cpp ${EXI_GOLDEN_INC} LIBS bluefoot_exi)
+target_include_directories(target_test_exi PRIVATE ${EXI_GEN_DIR})
+
 if(NOT BLUEFOOT_TARGET STREQUAL "host")
   return()
 endif()
 
 # ---- Host only: tests, fuzz loop, benchmark ----
 find_package(nlohmann_json 3 REQUIRED)
-set(EXI_GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden/vectors.json)
 
 bluefoot_add_gtest(exi_test
   SOURCES src/crc16_test.cpp src/codec_test.cpp src/stream_decoder_test.cpp src/golden_test.cpp
