@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -188,6 +189,41 @@ TEST(Golden, CppDecodesEveryVectorToItsFields) {
     }
   }
   EXPECT_EQ(dec.counters().delivered, doc.at("vectors").size());
+}
+
+// The damaged stream of the golden file: the C++ decoder delivers the same frames as the Python
+// one and ends with the same counters, kind by kind.
+TEST(Golden, DamagedStreamGivesTheSameFramesAndCountersAsPython) {
+  const json doc = load_vectors();
+  const json& s = doc.at("stream");
+  std::map<std::string, Bytes> by_name;
+  for (const json& v : doc.at("vectors")) {
+    by_name[v.at("name")] = from_hex(v.at("hex"));
+  }
+  const Bytes stream = from_hex(s.at("hex"));
+  testing::Collector got;
+  StreamDecoder dec(&testing::Collector::on_frame, &got);
+  dec.push(stream.data(), stream.size());
+  ASSERT_EQ(got.frames.size(), s.at("delivered").size());
+  for (size_t i = 0; i < got.frames.size(); ++i) {
+    EXPECT_EQ(got.frames[i], by_name.at(s.at("delivered").at(i))) << i;
+  }
+  const json& want = s.at("counters");
+  const DecoderCounters& c = dec.counters();
+  EXPECT_EQ(c.delivered, want.at("delivered").get<uint32_t>());
+  EXPECT_EQ(c.bad_header_crc, want.at("bad_header_crc").get<uint32_t>());
+  EXPECT_EQ(c.version_mismatch, want.at("version_mismatch").get<uint32_t>());
+  EXPECT_EQ(c.oversize, want.at("oversize").get<uint32_t>());
+  EXPECT_EQ(c.unknown_type, want.at("unknown_type").get<uint32_t>());
+  EXPECT_EQ(c.schema_mismatch, want.at("schema_mismatch").get<uint32_t>());
+  EXPECT_EQ(c.bad_length, want.at("bad_length").get<uint32_t>());
+  EXPECT_EQ(c.bad_crc, want.at("bad_crc").get<uint32_t>());
+  EXPECT_EQ(c.bad_value, want.at("bad_value").get<uint32_t>());
+  EXPECT_EQ(c.seq_gaps, want.at("seq_gaps").get<uint32_t>());
+  EXPECT_EQ(c.seq_resets, want.at("seq_resets").get<uint32_t>());
+  EXPECT_EQ(c.discarded_bytes, want.at("discarded_bytes").get<uint32_t>());
+  EXPECT_EQ(dec.buffered(), want.at("buffered_bytes").get<size_t>());
+  EXPECT_GT(c.bad_crc + c.bad_header_crc, 10u);  // the stream really is damaged
 }
 
 }  // namespace

@@ -211,3 +211,14 @@ def test_types_description_lists_units():
         for f in d["fields"]:
             assert f["unit"] and f["type"] and f["doc"]
     json.dumps(desc)
+
+
+def test_golden_damaged_stream():
+    doc = load_golden()
+    s = doc["stream"]
+    raw = {v["name"]: bytes.fromhex(v["hex"]) for v in doc["vectors"]}
+    dec = exi.StreamDecoder()
+    got = dec.push(bytes.fromhex(s["hex"]))
+    assert [exi.encode(p.type, p.fields, seq=p.seq) for p in got] == [raw[n] for n in s["delivered"]]
+    assert dict(dec.counters, buffered_bytes=len(dec._buf)) == s["counters"]
+    assert s["counters"]["bad_crc"] + s["counters"]["bad_header_crc"] > 10
