@@ -53,7 +53,9 @@ void fill_text(char (&dst)[N], uint8_t* len, const json& hex) {
   const Bytes b = from_hex(hex.get<std::string>());
   ASSERT_LE(b.size(), N);
   *len = static_cast<uint8_t>(b.size());
-  std::memcpy(dst, b.data(), b.size());
+  if (!b.empty()) {
+    std::memcpy(dst, b.data(), b.size());
+  }
 }
 
 // Builds the typed struct of vector `v` and encodes it; returns the bytes (empty if unknown).
@@ -129,7 +131,8 @@ TEST(Golden, EveryTypeHasVectors) {
 }
 
 TEST(Golden, CppEncodesEveryVectorToItsBytes) {
-  for (const json& v : load_vectors().at("vectors")) {
+  const json doc = load_vectors();  // kept alive: a range-for over a temporary's member dangles
+  for (const json& v : doc.at("vectors")) {
     EXPECT_EQ(encode_vector(v), from_hex(v.at("hex"))) << v.at("name");
   }
 }
