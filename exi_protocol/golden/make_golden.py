@@ -105,7 +105,7 @@ def damaged_stream(vectors):
     got = dec.push(bytes(out))
     assert len(got) == len(delivered)
     return {"hex": bytes(out).hex(), "delivered": delivered,
-            "counters": dict(dec.counters, buffered_bytes=len(dec._buf))}
+            "counters": dict(dec.counters, buffered_bytes=dec.buffered)}
 
 
 def main():

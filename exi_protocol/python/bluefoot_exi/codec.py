@@ -150,6 +150,11 @@ class StreamDecoder:
         self._buf = bytearray()
         self._last_seq = None
 
+    @property
+    def buffered(self) -> int:
+        """Bytes held for a frame not yet complete."""
+        return len(self._buf)
+
     def push(self, data: bytes) -> List[Packet]:
         """Feed bytes; returns the packets completed by them, in order."""
         out = []

@@ -167,7 +167,7 @@ def test_garbage_between_frames_loses_nothing_and_invents_nothing():
         assert exi.encode(p.type, p.fields, seq=p.seq) == raw
     c = dec.counters
     delivered_bytes = sum(len(r) for r in expected)
-    assert delivered_bytes + c["discarded_bytes"] + len(dec._buf) == pushed
+    assert delivered_bytes + c["discarded_bytes"] + dec.buffered == pushed
 
 
 def test_counters_by_kind():
@@ -220,5 +220,5 @@ def test_golden_damaged_stream():
     dec = exi.StreamDecoder()
     got = dec.push(bytes.fromhex(s["hex"]))
     assert [exi.encode(p.type, p.fields, seq=p.seq) for p in got] == [raw[n] for n in s["delivered"]]
-    assert dict(dec.counters, buffered_bytes=len(dec._buf)) == s["counters"]
+    assert dict(dec.counters, buffered_bytes=dec.buffered) == s["counters"]
     assert s["counters"]["bad_crc"] + s["counters"]["bad_header_crc"] > 10

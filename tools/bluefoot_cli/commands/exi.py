@@ -82,7 +82,7 @@ def run_decode(args):
         fields = {k: _json_value(v) for k, v in pkt.fields.items()}
         out.write(json.dumps({"type": pkt.type, "seq": pkt.seq, "fields": fields}) + "\n")
     counters = dict(dec.counters)
-    counters["buffered_bytes"] = len(dec._buf)
+    counters["buffered_bytes"] = dec.buffered
     out.write(json.dumps({"counters": counters}) + "\n")
     return 0
 
