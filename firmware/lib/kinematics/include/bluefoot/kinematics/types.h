@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross()
 #include <cstdint>
 
 #include "bluefoot/robot_model/robot_model.h"
