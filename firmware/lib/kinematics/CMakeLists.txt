@@ -5,3 +5,21 @@ bluefoot_firmware_library(bluefoot_kinematics SOURCES src/kinematics_float.cpp
 bluefoot_add_gtest(bluefoot_kinematics_test
                    SOURCES src/leg_fk_test.cpp src/leg_ik_test.cpp src/leg_velocity_test.cpp src/cog_test.cpp
                    LIBS bluefoot_kinematics)
+
+# Fails if FK/IK/Jacobian/COG touch the heap (operator new replaced, malloc & co. wrapped).
+bluefoot_add_gtest(bluefoot_kinematics_no_alloc_test SOURCES src/no_alloc_test.cpp
+                   LIBS bluefoot_kinematics)
+if(TARGET bluefoot_kinematics_no_alloc_test)
+  target_link_options(bluefoot_kinematics_no_alloc_test PRIVATE
+    -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign)
+endif()
+
+# The same float32 code on the chips under QEMU (and natively), compared value by value.
+bluefoot_add_target_test(NAME kinematics SOURCES src/kinematics_target_test.cpp
+                         LIBS bluefoot_kinematics)
+if(NOT BLUEFOOT_TARGET STREQUAL "host")
+  # The chip ELF links no heap: no malloc, free, _sbrk or operator new in its symbol table.
+  add_test(NAME kinematics.heap_free
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_no_heap.py
+                   --nm arm-none-eabi-nm $<TARGET_FILE:target_test_kinematics>)
+endif()
