@@ -23,3 +23,11 @@ if(NOT BLUEFOOT_TARGET STREQUAL "host")
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_no_heap.py
                    --nm arm-none-eabi-nm $<TARGET_FILE:target_test_kinematics>)
 endif()
+
+# Performance: a Google Benchmark program (never a ctest test). tools/bluefoot bench kinematics.
+if(BLUEFOOT_TARGET STREQUAL "host")
+  add_executable(bluefoot_kinematics_benchmark src/kinematics_benchmark.cpp)
+  target_link_libraries(bluefoot_kinematics_benchmark PRIVATE bluefoot_kinematics
+                                                              benchmark::benchmark)
+  bluefoot_project_flags(bluefoot_kinematics_benchmark)
+endif()

@@ -14,7 +14,7 @@ def main():
     ap.add_argument("elf")
     a = ap.parse_args()
     out = subprocess.run([a.nm, a.elf], capture_output=True, text=True, check=True).stdout
-    names = {ln.split()[-1] for ln in out.splitlines() if ln.strip()}
+    names = {ln.split()[-1].split("@")[0] for ln in out.splitlines() if ln.strip()}
     if len(names) < 10:
         print(f"{a.elf}: only {len(names)} symbols, not a real image?")
         return 1

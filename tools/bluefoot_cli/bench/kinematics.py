@@ -1,0 +1,39 @@
+"""`tools/bluefoot bench kinematics`: ns per call of FK/IK (all four legs), Jacobian, DLS, COG.
+
+Builds and runs the Google Benchmark program bluefoot_kinematics_benchmark of the host preset.
+"""
+import json
+import os
+import subprocess
+import sys
+
+from .. import paths
+
+NAME = "kinematics"
+HELP = "ns/call of the float32 kinematics on this host (Google Benchmark)"
+
+
+def add_arguments(parser):
+    parser.add_argument("--min-time", type=float, default=0.5, help="seconds per benchmark")
+
+
+def run(args):
+    exe = os.path.join(paths.build_dir("host"), "firmware", "lib", "kinematics",
+                       "bluefoot_kinematics_benchmark")
+    r = subprocess.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
+                        "bluefoot_kinematics_benchmark"], cwd=paths.REPO)
+    if r.returncode != 0 or not os.path.exists(exe):
+        sys.stderr.write("bench kinematics: building the benchmark failed (configure the host "
+                         "preset first: tools/bluefoot build host)\n")
+        return 1
+    out = subprocess.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.stderr.write(out.stderr)
+        return out.returncode
+    data = json.loads(out.stdout)
+    print(f"{'benchmark':28s} {'ns/call':>10s}")
+    for b in data["benchmarks"]:
+        scale = {"ns": 1.0, "us": 1e3, "ms": 1e6}[b.get("time_unit", "ns")]
+        print(f"{b['name']:28s} {b['cpu_time'] * scale:10.1f}")
+    return 0
