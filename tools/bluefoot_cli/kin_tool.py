@@ -1,0 +1,50 @@
+"""Runs bluefoot_kin_tool, the host build of the firmware's robot model and kinematics (C++), so
+that the Python tools never carry a copy of a robot number or of the kinematics."""
+import json
+import os
+import subprocess
+
+from . import paths
+
+TARGET = "bluefoot_kin_tool"
+
+
+class KinToolError(RuntimeError):
+    pass
+
+
+def executable(build=True):
+    """Path of the tool in the host build tree (BLUEFOOT_BUILD_DIR overrides); built if missing."""
+    build_dir = os.environ.get("BLUEFOOT_BUILD_DIR") or paths.build_dir("host")
+    exe = os.path.join(build_dir, "tools", "kinematics_cli", TARGET)
+    if not os.path.exists(exe) and build:
+        if not os.path.exists(os.path.join(build_dir, "CMakeCache.txt")):
+            r = subprocess.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO,
+                               stdout=subprocess.DEVNULL)
+            if r.returncode != 0:
+                raise KinToolError("configuring the host preset failed")
+        r = subprocess.run(["cmake", "--build", build_dir, "-j", "2", "--target", TARGET],
+                           cwd=paths.REPO, stdout=subprocess.DEVNULL)
+        if r.returncode != 0:
+            raise KinToolError(f"building {TARGET} failed")
+    if not os.path.exists(exe):
+        raise KinToolError(f"{exe} not found (tools/bluefoot build host)")
+    return exe
+
+
+def run_text(*args):
+    """Runs the tool with `args` and returns its JSON output as text."""
+    r = subprocess.run([executable(), *[str(a) for a in args]], capture_output=True, text=True)
+    if r.returncode != 0:
+        raise KinToolError(r.stderr.strip() or f"{TARGET} failed with code {r.returncode}")
+    return r.stdout
+
+
+def run(*args):
+    """Runs the tool with `args` and returns its parsed JSON output."""
+    return json.loads(run_text(*args))
+
+
+def model():
+    """The default RobotModel as a dict (field names as in robot_model.h)."""
+    return run("model")

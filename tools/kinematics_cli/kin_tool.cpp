@@ -1,0 +1,223 @@
+// bluefoot_kin_tool: the host front end of the kinematics library, behind `tools/bluefoot kin` and
+// `tools/bluefoot model` (so that the tools run the firmware's own float32 code, not a copy).
+//   bluefoot_kin_tool model
+//   bluefoot_kin_tool fk  --leg N --q q1 q2 q3 q4 [--trunk x y z roll pitch yaw]
+//   bluefoot_kin_tool ik  --leg N --p x y z --gamma g [--trunk ...] [--frame world|hip]
+//   bluefoot_kin_tool cog --q q1 .. q16 [--trunk ...]
+// Legs are numbered 1..4 as in the thesis (front-left, rear-left, rear-right, front-right).
+// Output is JSON on stdout; usage errors go to stderr with exit code 2.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "bluefoot/kinematics/kinematics.h"
+#include "json_out.h"
+#include "model_json.h"
+
+namespace {
+
+using namespace bluefoot;
+using namespace bluefoot::cli;
+
+const char* const kLegNames[kLegCount] = {"front_left", "rear_left", "rear_right", "front_right"};
+
+int usage(const std::string& why) {
+  std::fprintf(stderr,
+               "bluefoot_kin_tool: %s\n"
+               "usage: bluefoot_kin_tool model\n"
+               "       bluefoot_kin_tool fk --leg N --q q1 q2 q3 q4 [--trunk x y z r p y]\n"
+               "       bluefoot_kin_tool ik --leg N --p x y z --gamma g [--trunk ...] "
+               "[--frame world|hip]\n"
+               "       bluefoot_kin_tool cog --q q1 .. q16 [--trunk ...]\n",
+               why.c_str());
+  return 2;
+}
+
+struct Args {
+  std::vector<std::string> words;
+  // The n numbers after option `name`; false (and a message) if absent or malformed.
+  bool numbers(const char* name, int n, float* out, bool required, std::string& err) const {
+    for (size_t k = 0; k < words.size(); ++k) {
+      if (words[k] != name) {
+        continue;
+      }
+      for (int i = 0; i < n; ++i) {
+        if (k + 1 + i >= words.size()) {
+          err = std::string(name) + " needs " + std::to_string(n) + " numbers";
+          return false;
+        }
+        const std::string& w = words[k + 1 + i];
+        char* end = nullptr;
+        out[i] = std::strtof(w.c_str(), &end);
+        if (w.empty() || *end != '\0') {
+          err = std::string(name) + ": '" + w + "' is not a number";
+          return false;
+        }
+      }
+      if (k + 1 + n < words.size() && words[k + 1 + n].rfind("--", 0) != 0) {
+        err = std::string(name) + " takes exactly " + std::to_string(n) + " numbers";
+        return false;
+      }
+      return true;
+    }
+    if (required) {
+      err = std::string(name) + " is required";
+    }
+    return !required;
+  }
+  std::string text(const char* name, const char* fallback) const {
+    for (size_t k = 0; k + 1 < words.size(); ++k) {
+      if (words[k] == name) {
+        return words[k + 1];
+      }
+    }
+    return fallback;
+  }
+};
+
+bool parse_leg(const Args& a, int& leg, std::string& err) {
+  float v = 0;
+  if (!a.numbers("--leg", 1, &v, true, err)) {
+    return false;
+  }
+  if (!(v == 1 || v == 2 || v == 3 || v == 4)) {
+    err = "--leg must be 1, 2, 3 or 4 (front-left, rear-left, rear-right, front-right)";
+    return false;
+  }
+  leg = static_cast<int>(v) - 1;
+  return true;
+}
+
+bool parse_trunk(const Args& a, TrunkPose& t, std::string& err) {
+  float v[6] = {0, 0, 0, 0, 0, 0};
+  if (!a.numbers("--trunk", 6, v, false, err)) {
+    return false;
+  }
+  t.position_m = Vec3f(v[0], v[1], v[2]);
+  t.rpy_rad = Vec3f(v[3], v[4], v[5]);
+  return true;
+}
+
+std::string trunk_json(const TrunkPose& t) {
+  return "{" + key("position_m") + vec(t.position_m) + ", " + key("rpy_rad") + vec(t.rpy_rad) + "}";
+}
+
+std::string points_json(const LegPoints& p) {
+  std::string s = "{" + key("joints_m") + "[";
+  for (int j = 0; j < kJointsPerLeg; ++j) {
+    s += (j ? ", " : "") + vec(p.joint_m[j]);
+  }
+  return s + "], " + key("foot_m") + vec(p.foot_m) + "}";
+}
+
+int cmd_fk(const Args& a) {
+  const RobotModel& m = bluefoot_default_model();
+  std::string err;
+  int leg = 0;
+  float q[kJointsPerLeg];
+  TrunkPose trunk;
+  if (!parse_leg(a, leg, err) || !a.numbers("--q", 4, q, true, err) ||
+      !parse_trunk(a, trunk, err)) {
+    return usage(err);
+  }
+  LegPoints hip, world;
+  leg_fk_hip<float>(m, q, hip);
+  leg_fk_world<float>(m, leg, trunk, q, world);
+  std::printf("{%s%d, %s\"%s\", %s%s, %s%s, %s%s,\n %s%s,\n %s%s}\n", key("leg").c_str(), leg + 1,
+              key("leg_name").c_str(), kLegNames[leg], key("q_rad").c_str(), arr(q, 4).c_str(),
+              key("gamma_rad").c_str(), num(q[1] + q[2] + q[3]).c_str(), key("trunk").c_str(),
+              trunk_json(trunk).c_str(), key("hip_frame").c_str(), points_json(hip).c_str(),
+              key("world").c_str(), points_json(world).c_str());
+  return 0;
+}
+
+std::string status_json(std::uint8_t st) {
+  std::string s = "[";
+  const char* sep = "";
+  const struct {
+    std::uint8_t bit;
+    const char* name;
+  } flags[] = {{kIkOutOfReach, "out_of_reach"},
+               {kIkJointLimit, "joint_limit"},
+               {kIkInvalidInput, "invalid_input"}};
+  for (const auto& f : flags) {
+    if (st & f.bit) {
+      s += std::string(sep) + "\"" + f.name + "\"";
+      sep = ", ";
+    }
+  }
+  return s + "]";
+}
+
+int cmd_ik(const Args& a) {
+  const RobotModel& m = bluefoot_default_model();
+  std::string err;
+  int leg = 0;
+  float p[3], gamma = 0;
+  TrunkPose trunk;
+  if (!parse_leg(a, leg, err) || !a.numbers("--p", 3, p, true, err) ||
+      !a.numbers("--gamma", 1, &gamma, true, err) || !parse_trunk(a, trunk, err)) {
+    return usage(err);
+  }
+  const std::string frame = a.text("--frame", "world");
+  if (frame != "world" && frame != "hip") {
+    return usage("--frame must be world or hip");
+  }
+  const Vec3f target(p[0], p[1], p[2]);
+  const IkResult r = frame == "hip" ? leg_ik_hip<float>(m, target, gamma)
+                                    : leg_ik_world<float>(m, leg, trunk, target, gamma);
+  std::printf(
+      "{%s%d, %s\"%s\", %s\"%s\", %s%s, %s%s, %s%s,\n %s%s, %s%d, %s%s, %s%s,\n %s%s, %s%s}\n",
+      key("leg").c_str(), leg + 1, key("leg_name").c_str(), kLegNames[leg], key("frame").c_str(),
+      frame.c_str(), key("target_m").c_str(), vec(target).c_str(), key("gamma_rad").c_str(),
+      num(gamma).c_str(), key("trunk").c_str(), trunk_json(trunk).c_str(), key("q_rad").c_str(),
+      arr(r.q_rad, 4).c_str(), key("status").c_str(), r.status, key("status_flags").c_str(),
+      status_json(r.status).c_str(), key("ok").c_str(), r.status == kIkOk ? "true" : "false",
+      key("foot_m").c_str(), vec(r.foot_m).c_str(), key("error_m").c_str(),
+      num((r.foot_m - target).norm()).c_str());
+  return 0;
+}
+
+int cmd_cog(const Args& a) {
+  const RobotModel& m = bluefoot_default_model();
+  std::string err;
+  float q[kJointCount];
+  TrunkPose trunk;
+  if (!a.numbers("--q", kJointCount, q, true, err) || !parse_trunk(a, trunk, err)) {
+    return usage(err);
+  }
+  float total = 0;
+  const Vec3f cog = robot_cog_world<float>(m, trunk, q, &total);
+  std::printf("{%s%s, %s%s, %s%s, %s%s}\n", key("cog_m").c_str(), vec(cog).c_str(),
+              key("total_mass_kg").c_str(), num(total).c_str(), key("trunk").c_str(),
+              trunk_json(trunk).c_str(), key("q_rad").c_str(), arr(q, kJointCount).c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    return usage("no command");
+  }
+  Args a;
+  for (int k = 2; k < argc; ++k) {
+    a.words.emplace_back(argv[k]);
+  }
+  const std::string cmd = argv[1];
+  if (cmd == "model") {
+    std::fputs(model_json(bluefoot_default_model()).c_str(), stdout);
+    return 0;
+  }
+  if (cmd == "fk") {
+    return cmd_fk(a);
+  }
+  if (cmd == "ik") {
+    return cmd_ik(a);
+  }
+  if (cmd == "cog") {
+    return cmd_cog(a);
+  }
+  return usage("unknown command '" + cmd + "'");
+}
