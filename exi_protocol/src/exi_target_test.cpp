@@ -142,6 +142,54 @@ void damaged_stream() {
   tt::report_int("stream_reencoded_crc", rt.crc_of_all);
 }
 
+// Instruction counts on the chip (BENCH lines; read by `tools/bluefoot bench exi --chips` under
+// QEMU -icount; not compared with the host): encode and the receive path per frame.
+void bench() {
+  const GoldenVector* fb = nullptr;
+  for (const GoldenVector& v : kGolden) {
+    if (std::strcmp(v.name, "tm4c_rm48_standing") == 0) {
+      fb = &v;
+    }
+  }
+  BF_EXPECT(fb != nullptr);
+  if (fb == nullptr) {
+    return;
+  }
+  const Frame f{fb->bytes[3], fb->bytes[4], fb->bytes + kHeaderSize,
+                fb->size - kHeaderSize - kCrcSize};
+  Tm4cToRm48 p{};
+  BF_EXPECT(decode(f, &p));
+  constexpr int kFrames = 100;
+  uint8_t out[kMaxFrame];
+  size_t bytes = 0;
+  uint64_t t0 = tt::cycle_counter();
+  for (int i = 0; i < kFrames; ++i) {
+    bytes += encode(p, static_cast<uint8_t>(i), out, sizeof out);
+  }
+  uint64_t t1 = tt::cycle_counter();
+  BF_EXPECT(bytes == kFrames * fb->size);
+  tt::report_bench("encode_tm4c_rm48_x100", (t1 - t0) * tt::instructions_per_count());
+
+  RoundTrip rt;
+  StreamDecoder dec(&RoundTrip::on_frame, &rt);  // decode + re-encode per frame in the handler
+  StreamDecoder plain;
+  t0 = tt::cycle_counter();
+  for (int i = 0; i < kFrames; ++i) {
+    plain.push(fb->bytes, fb->size);
+  }
+  t1 = tt::cycle_counter();
+  BF_EXPECT(plain.counters().delivered == kFrames);
+  tt::report_bench("stream_decode_tm4c_rm48_x100", (t1 - t0) * tt::instructions_per_count());
+  tt::report_bench("stream_decode_bytes", kFrames * fb->size);
+  t0 = tt::cycle_counter();
+  for (int i = 0; i < kFrames; ++i) {
+    dec.push(fb->bytes, fb->size);
+  }
+  t1 = tt::cycle_counter();
+  BF_EXPECT(rt.frames == kFrames && rt.mismatches == 0);
+  tt::report_bench("stream_decode_typed_tm4c_rm48_x100", (t1 - t0) * tt::instructions_per_count());
+}
+
 }  // namespace
 
 void bluefoot_target_test_run() {
@@ -149,4 +197,5 @@ void bluefoot_target_test_run() {
   golden_vectors_round_trip();
   golden_fields();
   damaged_stream();
+  bench();
 }

@@ -21,6 +21,9 @@ LIMIT = 0.60  # largest fraction of a link's capacity the protocol may use
 def add_arguments(parser):
     parser.add_argument("--run", action="store_true",
                         help="also run build/host/exi_protocol/exi_bench (Google Benchmark)")
+    parser.add_argument("--chips", action="store_true",
+                        help="also count instructions of encode/decode on both chips under QEMU -icount "
+                             "(needs the tm4c123 and rm48 presets built)")
     parser.add_argument("--bench-args", default="",
                         help="extra arguments for exi_bench, e.g. '--benchmark_min_time=0.5'")
 
@@ -58,8 +61,32 @@ def print_budget(out=sys.stdout):
     return worst_ok
 
 
+def chip_costs(out=sys.stdout):
+    """Instruction counts of the on-target test's BENCH section on each chip (QEMU -icount)."""
+    from .. import qemu
+    rc = 0
+    out.write("\nInstructions on the chips (QEMU -icount shift=0; Tm4cToRm48, 51-byte frames)\n\n")
+    out.write(f"{'chip':10s} {'encode/frame':>13s} {'decode/byte':>12s} {'decode/frame':>13s} "
+              f"{'+typed decode/frame':>20s}\n")
+    for preset, machine in (("tm4c123", "m4"), ("rm48", "r5")):
+        elf = os.path.join(paths.build_dir(preset), "target_tests", "exi.elf")
+        code, lines = qemu.run_qemu(machine, elf, icount=True)
+        b = qemu.parse(lines)["bench"]
+        if code != 0 or "stream_decode_bytes" not in b:
+            out.write(f"{preset:10s} not available ({elf}: build the {preset} preset)\n")
+            rc = 1
+            continue
+        n = 100
+        dec = b["stream_decode_tm4c_rm48_x100"]
+        out.write(f"{preset:10s} {b['encode_tm4c_rm48_x100'] / n:13.0f} {dec / b['stream_decode_bytes']:12.1f} "
+                  f"{dec / n:13.0f} {b['stream_decode_typed_tm4c_rm48_x100'] / n:20.0f}\n")
+    return rc
+
+
 def run(args):
     ok = print_budget()
+    if args.chips and chip_costs() != 0:
+        return 1
     if not ok:
         sys.stderr.write(f"bench exi: a link is at or above {LIMIT:.0%} of its capacity\n")
     if args.run:
