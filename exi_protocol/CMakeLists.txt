@@ -34,6 +34,12 @@ add_custom_command(
   VERBATIM)
 bluefoot_add_target_test(NAME exi SOURCES src/exi_target_test.cpp ${EXI_GOLDEN_INC} LIBS bluefoot_exi)
 target_include_directories(target_test_exi PRIVATE ${EXI_GEN_DIR})
+if(NOT BLUEFOOT_TARGET STREQUAL "host")
+  # The chip ELF with the codec and decoder links no heap (the kinematics check, reused).
+  add_test(NAME exi.heap_free
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/firmware/lib/kinematics/check_no_heap.py
+                   --nm arm-none-eabi-nm $<TARGET_FILE:target_test_exi>)
+endif()
 
 if(NOT BLUEFOOT_TARGET STREQUAL "host")
   return()
