@@ -53,6 +53,10 @@ bluefoot_add_gtest(exi_test
   LIBS bluefoot_exi nlohmann_json::nlohmann_json)
 target_compile_definitions(exi_test PRIVATE BLUEFOOT_EXI_GOLDEN="${EXI_GOLDEN}")
 
+# The C++ decoder as a stdin filter, for the Python-vs-C++ parity test in python/tests.
+add_executable(exi_decoder_parity fuzz/decoder_parity_test.cpp)
+target_link_libraries(exi_decoder_parity PRIVATE bluefoot_exi)
+bluefoot_project_flags(exi_decoder_parity)
 bluefoot_add_pytest(exi.python ${CMAKE_CURRENT_SOURCE_DIR}/python/tests)
 
 # Deterministic mutation fuzz loop, 10^6 inputs, with ASan + UBSan on this target only: the codec
