@@ -62,3 +62,31 @@ function(bluefoot_add_target_test)
   set_tests_properties(qemu.${ARG_NAME} qemu.${ARG_NAME}.vs_host
                        PROPERTIES LABELS "target_test;qemu" TIMEOUT 60)
 endfunction()
+
+# Stack use per function and the call graph, for the stack check of every chip image.
+if(NOT BLUEFOOT_TARGET STREQUAL "host")
+  add_compile_options($<$<COMPILE_LANGUAGE:C,CXX>:-fstack-usage> $<$<COMPILE_LANGUAGE:C,CXX>:-fcallgraph-info=su>)
+endif()
+
+set(BLUEFOOT_FIRMWARE_REPORT ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/commands/firmware_report.py)
+
+function(bluefoot_add_firmware_image target)
+  cmake_parse_arguments(ARG "" "LINKER_SCRIPT" "" ${ARGN})
+  if(BLUEFOOT_TARGET STREQUAL "host")
+    message(FATAL_ERROR "bluefoot_add_firmware_image(${target}) is for the chip presets only")
+  endif()
+  set(dir ${CMAKE_BINARY_DIR}/images)
+  set_target_properties(${target} PROPERTIES SUFFIX .elf RUNTIME_OUTPUT_DIRECTORY ${dir})
+  target_link_options(${target} PRIVATE -T${ARG_LINKER_SCRIPT} -Wl,-Map=${dir}/${target}.map)
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${ARG_LINKER_SCRIPT})
+  add_custom_command(TARGET ${target} POST_BUILD
+                     COMMAND ${CMAKE_OBJCOPY} -O binary $<TARGET_FILE:${target}> ${dir}/${target}.bin
+                     COMMENT "raw image ${target}.bin")
+  file(GENERATE OUTPUT ${dir}/${target}.json CONTENT
+"{\"name\": \"${target}\", \"chip\": \"${BLUEFOOT_TARGET}\", \"elf\": \"$<TARGET_FILE:${target}>\",
+ \"bin\": \"${dir}/${target}.bin\", \"map\": \"${dir}/${target}.map\", \"build_dir\": \"${CMAKE_BINARY_DIR}\"}
+")
+  add_test(NAME image.${target}.budgets
+           COMMAND ${Python3_EXECUTABLE} ${BLUEFOOT_FIRMWARE_REPORT} check ${dir}/${target}.json)
+  set_tests_properties(image.${target}.budgets PROPERTIES LABELS "image" TIMEOUT 60)
+endfunction()

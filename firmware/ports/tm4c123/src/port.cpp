@@ -1,0 +1,128 @@
+// Composition root of the TM4C123 port (style: ArduPilot's HAL_ChibiOS): static drivers, the
+// interrupt handlers that feed them, the HAL bundle.
+#include "bluefoot/tm4c123/port.h"
+
+#include "../board/autopilot_board.h"
+#include "bluefoot/tm4c123/adc_driver.h"
+#include "bluefoot/tm4c123/gpio_driver.h"
+#include "bluefoot/tm4c123/sysctl.h"
+#include "bluefoot/tm4c123/systick_clock.h"
+#include "bluefoot/tm4c123/uart_driver.h"
+#include "safe_state.h"
+
+namespace bluefoot::tm4c123 {
+namespace {
+
+// The clock the drivers are set up for; port_init() lowers it if the PLL does not lock.
+uint32_t g_clock_hz = kSystemClock_Hz;
+
+Tm4cUart g_uart0(board::kUartGroundStation, kSystemClock_Hz);
+Tm4cUart g_uart1(board::kUartMotionBrain, kSystemClock_Hz);
+Tm4cUart g_uart2(board::kUartServoBus, kSystemClock_Hz);
+Tm4cGpio g_gpio(board::kGpio);
+Tm4cAdc g_adc(board::kAdc);
+SysTickClock g_clock;
+Tm4cSafeState g_safe(board::kGpio);
+PortHealth g_health{};
+uint32_t g_next_period_tick = 0;
+
+hal::Hal g_hal{
+    {&g_uart0, &g_uart1, &g_uart2, nullptr, nullptr}, &g_gpio, &g_adc, nullptr, &g_clock,
+    &g_safe};
+
+constexpr uint32_t kTicksPerPeriod = board::kControlPeriod_us / (1000000U / board::kTick_Hz);
+// A period is 20 ticks; WFI also wakes on UART interrupts. More wake-ups than this without the
+// period arriving means the tick has stopped.
+constexpr uint32_t kMaxWakeupsPerPeriod = 1000000U;
+
+}  // namespace
+
+const hal::Hal& port_init() {
+  g_health.clock_80mhz = sysctl_clock_80mhz();
+  // GPIO first: servo power is driven off before anything else can fail.
+  g_health.gpio = g_gpio.init();
+  if (!g_health.clock_80mhz) {
+    g_clock_hz = 16000000U;
+  }
+  g_health.uart[0] = g_uart0.init();
+  g_health.uart[1] = g_uart1.init();
+  g_health.uart[2] = g_uart2.init();
+  g_health.adc = g_adc.init();
+  g_health.tick = g_clock.init(g_clock_hz, board::kTick_Hz);
+  g_next_period_tick = g_clock.ticks() + kTicksPerPeriod;
+  const bool ok = g_health.clock_80mhz && g_health.gpio && g_health.uart[0] &&
+                  g_health.uart[1] && g_health.uart[2] && g_health.adc && g_health.tick;
+  if (!ok) {
+    g_safe.enter(hal::PanicReason::kFault);
+  }
+  return g_hal;
+}
+
+const PortHealth& port_health() { return g_health; }
+
+uint32_t port_wait_period() {
+  uint32_t missed = 0;
+  const uint32_t late = g_clock.ticks() - g_next_period_tick;
+  if (static_cast<int32_t>(late) >= 0) {
+    missed = late / kTicksPerPeriod;
+    g_next_period_tick += missed * kTicksPerPeriod;
+  }
+  uint32_t last_tick = g_clock.ticks();
+  for (uint32_t i = 0; i < kMaxWakeupsPerPeriod; ++i) {
+    const uint32_t now = g_clock.ticks();
+    if (static_cast<int32_t>(now - g_next_period_tick) >= 0) {
+      g_next_period_tick += kTicksPerPeriod;
+      return missed;
+    }
+    if (now != last_tick) {
+      last_tick = now;
+      g_adc.service();
+    }
+    asm volatile("wfi");
+  }
+  g_safe.enter(hal::PanicReason::kWatchdog);
+  return missed;
+}
+
+uint32_t port_uart_rx_errors(int uart_index) {
+  switch (uart_index) {
+    case 0:
+      return g_uart0.rx_errors();
+    case 1:
+      return g_uart1.rx_errors();
+    case 2:
+      return g_uart2.rx_errors();
+    default:
+      return 0U;
+  }
+}
+
+}  // namespace bluefoot::tm4c123
+
+// Interrupt handlers (names of the vector table in startup/startup_tm4c123.cpp).
+extern "C" {
+void SysTick_Handler() { bluefoot::tm4c123::g_clock.isr(); }
+void UART0_Handler() { bluefoot::tm4c123::g_uart0.isr(); }
+void UART1_Handler() { bluefoot::tm4c123::g_uart1.isr(); }
+void UART2_Handler() { bluefoot::tm4c123::g_uart2.isr(); }
+
+/// Every CPU fault and unexpected interrupt: servo power off, then stop here (the debugger or a
+/// reset takes it from there). Repeats the power-off so a half-ready GPIO port still gets it.
+[[noreturn]] void bluefoot_tm4c_fault() {
+  asm volatile("cpsid i");
+  for (;;) {
+    bluefoot::tm4c123::safe_state_power_off(bluefoot::tm4c123::board::kGpio);
+  }
+}
+
+/// A failed BF_CHECK: safe state through the HAL object (latches the reason), then halt.
+void bluefoot_check_failed(const char* file, int line, const char* expr) {
+  (void)file;
+  (void)line;
+  (void)expr;
+  bluefoot::tm4c123::g_safe.enter(bluefoot::hal::PanicReason::kCheckFailed);
+  bluefoot_tm4c_fault();
+}
+
+void __cxa_pure_virtual() { bluefoot_tm4c_fault(); }
+}
