@@ -48,8 +48,9 @@ CHIPS = {
         "stacks": [
             {"name": "sys", "size_symbol": "_sys_stack_size", "roots": [r"^bluefoot_rm48_c_start$"],
              "preempt": [], "frame": 0},
+            # The IRQ entry (startup_rm48.S) pushes r0-r3, r12, lr, FPSCR (+pad), d0-d7: 96 B.
             {"name": "irq", "size_symbol": "_irq_stack_size",
-             "roots": [r"^bluefoot_rm48_irq_dispatch$"], "preempt": [], "frame": 0},
+             "roots": [r"^bluefoot_rm48_irq_dispatch$"], "preempt": [], "frame": 0, "entry": 96},
             {"name": "abt/und/svc/fiq", "size_symbol": "_abt_stack_size",
              "roots": [r"^bluefoot_rm48_fault$"], "preempt": [], "frame": 0},
         ],
@@ -137,7 +138,7 @@ def vtable_targets(elf, syms):
                 start = off + addr - saddr
                 for i in range(0, size, 4):
                     word = int.from_bytes(blob[start + i:start + i + 4], "little")
-                    if (word & ~1) in funcs:
+                    if word != 0 and (word & ~1) in funcs:
                         targets.add(funcs[word & ~1])
     return targets
 
@@ -257,6 +258,7 @@ def stack_report(image, syms):
             d, p = sa.depth(r)
             if d > worst:
                 worst, path = d, p
+        worst += st.get("entry", 0)
         total, parts = worst, [f"{worst} thread ({' > '.join(_demangle(path[:6]))})"]
         for pre in st["preempt"]:
             cands = [f for f in funcs if re.search(pre, f)]

@@ -1,0 +1,127 @@
+// Composition root of the RM48 port: static drivers, the IRQ dispatch, the HAL bundle.
+#include "bluefoot/rm48/port.h"
+
+#include "../board/autopilot_board.h"
+#include "bluefoot/hal/safe_state.h"
+#include "bluefoot/mmio/mmio.h"
+#include "bluefoot/rm48/regs/vim.h"
+#include "bluefoot/rm48/rti_clock.h"
+#include "bluefoot/rm48/sci_uart.h"
+
+namespace bluefoot::rm48 {
+namespace {
+
+Rm48Sci g_lin(board::kSciLowerBrain, reg::kVclk_Hz);
+Rm48Sci g_sci(board::kSciUpperBrain, reg::kVclk_Hz);
+RtiClock g_clock;
+
+/// The motion brain's safe state: stop commanding the lower brain (which then times out and
+/// powers the servos down on its own, thesis 3.1.1 safety routine).
+class Rm48SafeState final : public hal::SafeState {
+ public:
+  void enter(hal::PanicReason reason) override {
+    g_lin.block_tx();
+    if (!active_) {
+      reason_ = reason;
+    }
+    active_ = true;
+  }
+  bool active() const override { return active_; }
+
+ private:
+  volatile bool active_ = false;
+  hal::PanicReason reason_ = hal::PanicReason::kFault;
+};
+
+Rm48SafeState g_safe;
+PortHealth g_health{};
+uint32_t g_next_period_tick = 0;
+constexpr uint32_t kTicksPerPeriod = board::kControlPeriod_us / board::kTick_us;
+constexpr uint32_t kMaxWakeupsPerPeriod = 1000000U;
+
+hal::Hal g_hal{
+    {nullptr, nullptr, nullptr, &g_lin, &g_sci}, nullptr, nullptr, nullptr, &g_clock, &g_safe};
+
+}  // namespace
+
+const hal::Hal& port_init(bool clock_ok) {
+  g_health.clock_220mhz = clock_ok;
+  g_lin.init();
+  g_sci.init();
+  g_health.tick = g_clock.init(reg::kVclk_Hz, board::kTick_us);
+  g_next_period_tick = g_clock.ticks() + kTicksPerPeriod;
+  asm volatile("cpsie i");
+  if (!clock_ok || !g_health.tick) {
+    g_safe.enter(hal::PanicReason::kFault);
+  }
+  return g_hal;
+}
+
+const PortHealth& port_health() {
+  return g_health;
+}
+
+uint32_t port_wait_period() {
+  uint32_t missed = 0;
+  const uint32_t late = g_clock.ticks() - g_next_period_tick;
+  if (static_cast<int32_t>(late) >= 0) {
+    missed = late / kTicksPerPeriod;
+    g_next_period_tick += missed * kTicksPerPeriod;
+  }
+  for (uint32_t i = 0; i < kMaxWakeupsPerPeriod; ++i) {
+    if (static_cast<int32_t>(g_clock.ticks() - g_next_period_tick) >= 0) {
+      g_next_period_tick += kTicksPerPeriod;
+      return missed;
+    }
+    asm volatile("wfi");
+  }
+  g_safe.enter(hal::PanicReason::kWatchdog);
+  return missed;
+}
+
+}  // namespace bluefoot::rm48
+
+extern "C" {
+
+/// Called by the IRQ entry (startup/startup_rm48.S) in IRQ mode: VIM IRQINDEX names the channel.
+void bluefoot_rm48_irq_dispatch() {
+  using namespace bluefoot::rm48;  // NOLINT
+  const uint32_t index = BF_MMIO32(reg::VIM_IRQINDEX);
+  if (index == 0U) {
+    return;  // phantom interrupt
+  }
+  switch (index - 1U) {
+    case reg::VIM_CH_RTI_COMP0:
+      g_clock.isr();
+      break;
+    case reg::VIM_CH_LIN_LVL0:
+      g_lin.isr();
+      break;
+    case reg::VIM_CH_SCI_LVL0:
+      g_sci.isr();
+      break;
+    default:
+      break;
+  }
+}
+
+/// Aborts, undefined instructions, unexpected SVC/FIQ: safe state, then stop here.
+[[noreturn]] void bluefoot_rm48_fault() {
+  asm volatile("cpsid if");
+  bluefoot::rm48::g_safe.enter(bluefoot::hal::PanicReason::kFault);
+  for (;;) {
+  }
+}
+
+void bluefoot_check_failed(const char* file, int line, const char* expr) {
+  (void)file;
+  (void)line;
+  (void)expr;
+  bluefoot::rm48::g_safe.enter(bluefoot::hal::PanicReason::kCheckFailed);
+  bluefoot_rm48_fault();
+}
+
+void __cxa_pure_virtual() {
+  bluefoot_rm48_fault();
+}
+}

@@ -1,0 +1,32 @@
+// RM48 start-up, C++ half (after startup_rm48.S has initialised the registers, the stacks, the
+// VFP and the RAM ECC): clocks, .data copy, .bss zero, static constructors, main().
+#include <cstdint>
+
+#include "bluefoot/rm48/system.h"
+
+extern "C" {
+extern uint32_t _sidata[], _sdata[], _edata[], _sbss[], _ebss[];
+extern void (*__init_array_start[])();
+extern void (*__init_array_end[])();
+int bluefoot_app_main() asm("main");
+[[noreturn]] void bluefoot_rm48_fault();
+
+/// Whether PLL1 locked (read by the bring-up application through rm48::port_init()).
+bool bluefoot_rm48_clock_ok = false;
+
+[[noreturn]] void bluefoot_rm48_c_start() {
+  const bool clock_ok = bluefoot::rm48::system_clock_220mhz();
+  for (uint32_t *src = _sidata, *dst = _sdata; dst < _edata;) {
+    *dst++ = *src++;
+  }
+  for (uint32_t* dst = _sbss; dst < _ebss;) {
+    *dst++ = 0U;
+  }
+  bluefoot_rm48_clock_ok = clock_ok;
+  for (void (**f)() = __init_array_start; f < __init_array_end; ++f) {
+    (*f)();
+  }
+  bluefoot_app_main();
+  bluefoot_rm48_fault();
+}
+}
