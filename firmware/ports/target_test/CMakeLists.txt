@@ -15,3 +15,5 @@ bluefoot_project_flags(bluefoot_target_test_rt)
 bluefoot_firmware_flags(bluefoot_target_test_rt)
 
 bluefoot_add_target_test(NAME float_math SOURCES tests/float_math_test.cpp)
+bluefoot_add_target_test(NAME firmware_bench SOURCES tests/firmware_bench_test.cpp
+                         LIBS bluefoot_ring_buffer bluefoot_bringup_common)

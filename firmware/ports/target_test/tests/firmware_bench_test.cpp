@@ -1,0 +1,90 @@
+// Instruction counts of the heaviest calls the images run, for `tools/bluefoot bench firmware`
+// (which runs this program under `qemu -icount shift=0`; see docs/firmware.md "Cost"). Under
+// ctest it runs without -icount: the counts are then meaningless and only the checks and the
+// reported checksums (compared with the host) matter.
+//
+// Until the EXI protocol and the kinematics land, the workloads are the project's own code and a
+// float32 stand-in for the all-leg IK's transcendental functions (16 joints).
+#include <cmath>
+#include <cstdint>
+
+#include "bluefoot/bringup/bringup.h"
+#include "bluefoot/ring_buffer/byte_ring.h"
+#include "bluefoot/target_test/target_test.h"
+
+namespace tt = bluefoot::target_test;
+
+namespace {
+
+constexpr int kRuns = 20;
+
+/// Instructions per call of `work`, averaged over kRuns calls.
+template <typename F>
+uint64_t measure(F&& work) {
+  const uint64_t start = tt::cycle_counter();
+  for (int i = 0; i < kRuns; ++i) {
+    work(i);
+  }
+  const uint64_t counts = tt::cycle_counter() - start;
+  return counts * tt::instructions_per_count() / kRuns;
+}
+
+bluefoot::ring_buffer::ByteRing<512> g_ring;
+volatile uint32_t g_sink = 0;
+
+void ring_stream(int seed) {
+  // One 100-byte packet in through the ISR side and out through the main loop side, 10 times.
+  uint32_t sum = 0;
+  for (int p = 0; p < 10; ++p) {
+    for (int i = 0; i < 100; ++i) {
+      g_ring.push(static_cast<uint8_t>(i + p + seed));
+    }
+    uint8_t b = 0;
+    while (g_ring.pop(b)) {
+      sum += b;
+    }
+  }
+  g_sink = sum;
+}
+
+float g_angles[16];
+
+void trig_16_joints(int seed) {
+  // Per joint: atan2, acos (law of cosines), sqrt, and sin/cos for the forward check.
+  for (int j = 0; j < 16; ++j) {
+    const float x_m = 0.10F + 0.001F * static_cast<float>(j + seed);
+    const float z_m = -0.15F + 0.002F * static_cast<float>(j);
+    const float r_m = std::sqrt(x_m * x_m + z_m * z_m);
+    const float c = (r_m * r_m - 2.0F * 0.065F * 0.065F) / (2.0F * 0.065F * 0.065F);
+    const float knee_rad = std::acos(c > 1.0F ? 1.0F : (c < -1.0F ? -1.0F : c));
+    const float hip_rad = std::atan2(z_m, x_m);
+    g_angles[j] = hip_rad + std::sin(knee_rad) * std::cos(hip_rad);
+  }
+}
+
+void status_line(int seed) {
+  bluefoot::bringup::Counters c{};
+  c.periods = static_cast<uint32_t>(1000 + seed);
+  const uint32_t mv[2] = {11100, 12050};
+  char line[120];
+  g_sink = static_cast<uint32_t>(bluefoot::bringup::format_status(c, 0x1F, mv, line, 120));
+}
+
+}  // namespace
+
+void bluefoot_target_test_run() {
+  tt::report_bench("byte_ring_10x100B_packets", measure(ring_stream));
+  tt::report_int("ring_checksum", static_cast<int32_t>(g_sink));
+  BF_EXPECT(g_ring.empty());
+
+  tt::report_bench("float_ik_standin_16_joints", measure(trig_16_joints));
+  for (int j = 0; j < 16; j += 5) {
+    BF_EXPECT(std::isfinite(g_angles[j]));
+  }
+  tt::report_value("ik_standin_joint0", g_angles[0]);
+  tt::report_value("ik_standin_joint15", g_angles[15]);
+
+  tt::report_bench("bringup_status_line", measure(status_line));
+  BF_EXPECT(g_sink > 40U);
+  tt::report_int("status_len", static_cast<int32_t>(g_sink));
+}

@@ -1,0 +1,68 @@
+"""tools/bluefoot flash and the on-target result comparison, without a board or QEMU."""
+import os
+import subprocess
+import sys
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BLUEFOOT = os.path.join(REPO, "tools", "bluefoot")
+sys.path.insert(0, os.path.join(REPO, "tools", "bluefoot_cli"))
+
+import qemu  # noqa: E402
+
+
+def _flash(*args):
+    return subprocess.run([sys.executable, BLUEFOOT, "flash", *args], capture_output=True, text=True)
+
+
+def test_tm4c_dry_run_prints_the_lm4flash_command_for_the_raw_image(tmp_path):
+    elf = tmp_path / "app.elf"
+    elf.write_bytes(b"\x7fELF")
+    (tmp_path / "app.bin").write_bytes(b"\0" * 8)
+    r = _flash("tm4c", "--dry-run", "--image-file", str(elf))
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.splitlines()[0] == f"lm4flash -v {tmp_path / 'app.bin'}"
+
+
+def test_tm4c_openocd_uses_the_ek_board_file_and_the_elf(tmp_path):
+    elf = tmp_path / "app.elf"
+    elf.write_bytes(b"\x7fELF")
+    r = _flash("tm4c", "--dry-run", "--tool", "openocd", "--image-file", str(elf))
+    assert r.returncode == 0, r.stderr
+    assert "board/ti_ek-tm4c123gxl.cfg" in r.stdout
+    assert f"program {elf} verify reset exit" in r.stdout
+
+
+def test_missing_image_is_a_clear_error(tmp_path):
+    r = _flash("tm4c", "--dry-run", "--image-file", str(tmp_path / "none.elf"))
+    assert r.returncode == 1
+    assert "image not found" in r.stderr and "tools/bluefoot build firmware" in r.stderr
+
+
+def test_rm48_uses_dslite_and_refuses_openocd(tmp_path):
+    elf = tmp_path / "m.elf"
+    elf.write_bytes(b"\x7fELF")
+    r = _flash("rm48", "--dry-run", "--image-file", str(elf), "--ccxml", "x.ccxml")
+    assert r.returncode == 0, r.stderr
+    assert "--mode flash -c x.ccxml -e -f -v" in r.stdout
+    r = _flash("rm48", "--dry-run", "--tool", "openocd", "--image-file", str(elf))
+    assert r.returncode != 0
+    assert "OpenOCD cannot program the RM48" in r.stderr
+
+
+def test_compare_accepts_float32_rounding_and_rejects_real_differences():
+    host = qemu.parse(["VALUE a 0x3f800000", "INT n 7", "RESULT checks=1 failures=0"])
+    same = qemu.parse(["VALUE a 0x3f800001", "INT n 7"])  # 1 ulp
+    assert qemu.compare(host, same, 1e-5) == []
+    off = qemu.parse(["VALUE a 0x3f810000", "INT n 7"])  # 1.0 vs 1.0078
+    assert len(qemu.compare(host, off, 1e-5)) == 1
+    assert len(qemu.compare(host, qemu.parse(["VALUE a 0x3f800000", "INT n 8"]), 1e-5)) == 1
+    assert len(qemu.compare(host, qemu.parse(["INT n 7"]), 1e-5)) == 1  # value missing
+    nan = qemu.parse(["VALUE a 0x7fc00000", "INT n 7"])
+    assert len(qemu.compare(host, nan, 1e-5)) == 1
+
+
+def test_check_run_fails_on_failed_expectations_and_on_no_checks(capsys):
+    assert qemu.check_run("t", 0, ["RESULT checks=3 failures=0"]) == 0
+    assert qemu.check_run("t", 1, ["FAIL x", "RESULT checks=3 failures=1"]) == 1
+    assert qemu.check_run("t", 0, ["RESULT checks=0 failures=0"]) == 1
+    assert qemu.check_run("t", 134, ["qemu: fatal: Lockup"]) == 1
