@@ -3,14 +3,19 @@
 // ctest it runs without -icount: the counts are then meaningless and only the checks and the
 // reported checksums (compared with the host) matter.
 //
-// Until the EXI protocol and the kinematics land, the workloads are the project's own code and a
-// float32 stand-in for the all-leg IK's transcendental functions (16 joints).
+// Workloads: EXI decode of a full packet stream (every golden frame with garbage between them),
+// the motion brain's EXI traffic of one 10 ms period, the UART byte ring, the bring-up status
+// line, and - until the kinematics library lands - a float32 stand-in for the all-leg IK's
+// transcendental functions (16 joints).
 #include <cmath>
 #include <cstdint>
 
 #include "bluefoot/bringup/bringup.h"
+#include "bluefoot/exi/packets.h"
+#include "bluefoot/exi/stream_decoder.h"
 #include "bluefoot/ring_buffer/byte_ring.h"
 #include "bluefoot/target_test/target_test.h"
+#include "exi_stream.h"
 
 namespace tt = bluefoot::target_test;
 
@@ -70,9 +75,72 @@ void status_line(int seed) {
   g_sink = static_cast<uint32_t>(bluefoot::bringup::format_status(c, 0x1F, mv, line, 120));
 }
 
+namespace exi = bluefoot::exi;
+
+uint8_t g_stream[1536];
+size_t g_stream_len = 0;
+uint32_t g_frames = 0;
+
+void count_frame(void* ctx, const exi::Frame&) {
+  ++*static_cast<uint32_t*>(ctx);
+}
+
+void exi_decode_stream(int) {
+  exi::StreamDecoder dec(count_frame, &g_frames);
+  dec.push(g_stream, g_stream_len);
+}
+
+// One period of the motion brain's links: decode a Tm4cToRm48 and an OdroidToRm48, encode a
+// Rm48ToTm4c and a Rm48ToOdroid.
+uint8_t g_in[2][exi::kMaxFrame];
+size_t g_in_len[2] = {0, 0};
+exi::Tm4cToRm48 g_feedback{};
+exi::OdroidToRm48 g_command{};
+uint32_t g_period_ok = 0;
+
+void on_period_frame(void*, const exi::Frame& f) {
+  if (f.type_id == static_cast<uint8_t>(exi::PacketType::kTm4cToRm48)) {
+    g_period_ok += exi::decode(f, &g_feedback) ? 1U : 0U;
+  } else if (f.type_id == static_cast<uint8_t>(exi::PacketType::kOdroidToRm48)) {
+    g_period_ok += exi::decode(f, &g_command) ? 1U : 0U;
+  }
+}
+
+void rm48_period_io(int seed) {
+  exi::StreamDecoder from_tm4c(on_period_frame, nullptr);
+  exi::StreamDecoder from_odroid(on_period_frame, nullptr);
+  from_tm4c.push(g_in[0], g_in_len[0]);
+  from_odroid.push(g_in[1], g_in_len[1]);
+  exi::Rm48ToTm4c cmd{};
+  for (int j = 0; j < 16; ++j) {
+    cmd.joint_command_100urad[j] =
+        static_cast<int16_t>(g_feedback.joint_position_100urad[j] + seed);
+  }
+  exi::Rm48ToOdroid state{};
+  state.trunk_position_m[0] = g_command.trunk_position_m[0];
+  uint8_t out[exi::kMaxFrame];
+  g_sink = static_cast<uint32_t>(exi::encode(cmd, static_cast<uint8_t>(seed), out, sizeof(out)) +
+                                 exi::encode(state, static_cast<uint8_t>(seed), out, sizeof(out)));
+}
+
 }  // namespace
 
 void bluefoot_target_test_run() {
+  int frames = 0;
+  int damaged = 0;
+  g_stream_len = tt::build_exi_stream(1, g_stream, sizeof(g_stream), &frames, &damaged);
+  tt::report_bench("exi_decode_stream_1round", measure(exi_decode_stream));
+  BF_EXPECT(g_frames == static_cast<uint32_t>(frames * kRuns));
+  tt::report_int("exi_stream_bytes", static_cast<int32_t>(g_stream_len));
+
+  exi::Tm4cToRm48 fb{};
+  exi::OdroidToRm48 od{};
+  od.forward_velocity_mps = 0.06F;
+  g_in_len[0] = exi::encode(fb, 1, g_in[0], sizeof(g_in[0]));
+  g_in_len[1] = exi::encode(od, 1, g_in[1], sizeof(g_in[1]));
+  tt::report_bench("exi_rm48_period_io", measure(rm48_period_io));
+  BF_EXPECT(g_period_ok == 2U * kRuns);
+
   tt::report_bench("byte_ring_10x100B_packets", measure(ring_stream));
   tt::report_int("ring_checksum", static_cast<int32_t>(g_sink));
   BF_EXPECT(g_ring.empty());

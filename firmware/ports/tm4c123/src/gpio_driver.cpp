@@ -11,7 +11,9 @@ using namespace reg;  // NOLINT: register names as the datasheet spells them
 
 namespace {
 
-void unlock_if_needed(const Pin& p) { gpio_pin_unlock_if_needed(p.port_base, p.pin); }
+void unlock_if_needed(const Pin& p) {
+  gpio_pin_unlock_if_needed(p.port_base, p.pin);
+}
 
 bool enable_port(uint32_t base) {
   return sysctl_enable(SYSCTL_RCGCGPIO, SYSCTL_PRGPIO, 1U << gpio_port_index(base));
@@ -21,8 +23,8 @@ bool enable_port(uint32_t base) {
 
 /// PD7 and PF0 are locked (NMI / JTAG-safe pins): GPIOLOCK key, then GPIOCR (hardware.md 2).
 void gpio_pin_unlock_if_needed(uint32_t port_base, uint8_t pin) {
-  const bool locked = (port_base == GPIO_PORTD_BASE && pin == 7U) ||
-                      (port_base == GPIO_PORTF_BASE && pin == 0U);
+  const bool locked =
+      (port_base == GPIO_PORTD_BASE && pin == 7U) || (port_base == GPIO_PORTF_BASE && pin == 0U);
   if (locked) {
     BF_MMIO32(port_base + GPIOLOCK) = GPIO_LOCK_KEY;
     BF_MMIO32(port_base + GPIOCR) |= 1U << pin;

@@ -27,8 +27,7 @@ PortHealth g_health{};
 uint32_t g_next_period_tick = 0;
 
 hal::Hal g_hal{
-    {&g_uart0, &g_uart1, &g_uart2, nullptr, nullptr}, &g_gpio, &g_adc, nullptr, &g_clock,
-    &g_safe};
+    {&g_uart0, &g_uart1, &g_uart2, nullptr, nullptr}, &g_gpio, &g_adc, nullptr, &g_clock, &g_safe};
 
 constexpr uint32_t kTicksPerPeriod = board::kControlPeriod_us / (1000000U / board::kTick_Hz);
 // A period is 20 ticks; WFI also wakes on UART interrupts. More wake-ups than this without the
@@ -50,15 +49,17 @@ const hal::Hal& port_init() {
   g_health.adc = g_adc.init();
   g_health.tick = g_clock.init(g_clock_hz, board::kTick_Hz);
   g_next_period_tick = g_clock.ticks() + kTicksPerPeriod;
-  const bool ok = g_health.clock_80mhz && g_health.gpio && g_health.uart[0] &&
-                  g_health.uart[1] && g_health.uart[2] && g_health.adc && g_health.tick;
+  const bool ok = g_health.clock_80mhz && g_health.gpio && g_health.uart[0] && g_health.uart[1] &&
+                  g_health.uart[2] && g_health.adc && g_health.tick;
   if (!ok) {
     g_safe.enter(hal::PanicReason::kFault);
   }
   return g_hal;
 }
 
-const PortHealth& port_health() { return g_health; }
+const PortHealth& port_health() {
+  return g_health;
+}
 
 uint32_t port_wait_period() {
   uint32_t missed = 0;
@@ -101,10 +102,18 @@ uint32_t port_uart_rx_errors(int uart_index) {
 
 // Interrupt handlers (names of the vector table in startup/startup_tm4c123.cpp).
 extern "C" {
-void SysTick_Handler() { bluefoot::tm4c123::g_clock.isr(); }
-void UART0_Handler() { bluefoot::tm4c123::g_uart0.isr(); }
-void UART1_Handler() { bluefoot::tm4c123::g_uart1.isr(); }
-void UART2_Handler() { bluefoot::tm4c123::g_uart2.isr(); }
+void SysTick_Handler() {
+  bluefoot::tm4c123::g_clock.isr();
+}
+void UART0_Handler() {
+  bluefoot::tm4c123::g_uart0.isr();
+}
+void UART1_Handler() {
+  bluefoot::tm4c123::g_uart1.isr();
+}
+void UART2_Handler() {
+  bluefoot::tm4c123::g_uart2.isr();
+}
 
 /// Every CPU fault and unexpected interrupt: servo power off, then stop here (the debugger or a
 /// reset takes it from there). Repeats the power-off so a half-ready GPIO port still gets it.
@@ -124,5 +133,7 @@ void bluefoot_check_failed(const char* file, int line, const char* expr) {
   bluefoot_tm4c_fault();
 }
 
-void __cxa_pure_virtual() { bluefoot_tm4c_fault(); }
+void __cxa_pure_virtual() {
+  bluefoot_tm4c_fault();
+}
 }

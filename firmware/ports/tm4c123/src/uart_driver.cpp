@@ -144,9 +144,13 @@ size_t Tm4cUart::write(const uint8_t* data, size_t len) {
   return n;
 }
 
-size_t Tm4cUart::read(uint8_t* out, size_t max_len) { return rx_.read(out, max_len); }
+size_t Tm4cUart::read(uint8_t* out, size_t max_len) {
+  return rx_.read(out, max_len);
+}
 
-size_t Tm4cUart::available() const { return rx_.size(); }
+size_t Tm4cUart::available() const {
+  return rx_.size();
+}
 
 bool Tm4cUart::tx_complete() const {
   return tx_.empty() && (BF_MMIO32(cfg_.base + UARTFR) & UARTFR_BUSY) == 0U &&

@@ -23,17 +23,17 @@ constexpr BaudDivisor uart_baud_divisor(uint32_t clock_hz, uint32_t baud) {
 
 /// Which UART, on which pins, at what rate: one entry of the board description.
 struct UartConfig {
-  uint32_t base;          ///< UARTn_BASE
-  uint32_t rcgc_bit;      ///< bit n of RCGCUART / PRUART
-  uint32_t irq_vector;    ///< INT_UARTn
-  uint32_t baud;          ///< bit/s
-  uint32_t gpio_base;     ///< port of the RX/TX pins
-  uint8_t rx_pin;         ///< pin number 0..7
-  uint8_t tx_pin;         ///< pin number 0..7
-  uint8_t pctl;           ///< GPIOPCTL function of both pins
-  bool half_duplex;       ///< drives `dir_gpio_base`/`dir_pin` high while transmitting
-  uint32_t dir_gpio_base; ///< port of the direction pin (half duplex only)
-  uint8_t dir_pin;        ///< pin number of the direction pin
+  uint32_t base;           ///< UARTn_BASE
+  uint32_t rcgc_bit;       ///< bit n of RCGCUART / PRUART
+  uint32_t irq_vector;     ///< INT_UARTn
+  uint32_t baud;           ///< bit/s
+  uint32_t gpio_base;      ///< port of the RX/TX pins
+  uint8_t rx_pin;          ///< pin number 0..7
+  uint8_t tx_pin;          ///< pin number 0..7
+  uint8_t pctl;            ///< GPIOPCTL function of both pins
+  bool half_duplex;        ///< drives `dir_gpio_base`/`dir_pin` high while transmitting
+  uint32_t dir_gpio_base;  ///< port of the direction pin (half duplex only)
+  uint8_t dir_pin;         ///< pin number of the direction pin
 };
 
 class Tm4cUart final : public hal::Uart {

@@ -13,7 +13,9 @@ constexpr uint32_t GPIO_PORTE_BASE = 0x40024000U;
 constexpr uint32_t GPIO_PORTF_BASE = 0x40025000U;
 
 /// GPIODATA is address-masked: address bits 9:2 select which pins a read or write touches.
-constexpr uint32_t GPIODATA_MASKED(uint32_t pin_mask) { return (pin_mask & 0xFFU) << 2; }
+constexpr uint32_t GPIODATA_MASKED(uint32_t pin_mask) {
+  return (pin_mask & 0xFFU) << 2;
+}
 constexpr uint32_t GPIODATA_ALL = 0x3FCU;
 constexpr uint32_t GPIODIR = 0x400U;
 constexpr uint32_t GPIOIS = 0x404U;

@@ -27,7 +27,8 @@ constexpr uint32_t SYSCTL_RCC2_USERCC2 = 0x80000000U;
 constexpr uint32_t SYSCTL_RCC2_DIV400 = 0x40000000U;
 constexpr uint32_t SYSCTL_RCC2_SYSDIV2_M = 0x1F800000U;  ///< SYSDIV2 bits 28:23
 constexpr uint32_t SYSCTL_RCC2_SYSDIV2LSB = 0x00400000U;
-constexpr uint32_t SYSCTL_RCC2_SYSDIV2_S = 22U;  ///< SYSDIV2:SYSDIV2LSB as one 7-bit field with DIV400
+constexpr uint32_t SYSCTL_RCC2_SYSDIV2_S =
+    22U;  ///< SYSDIV2:SYSDIV2LSB as one 7-bit field with DIV400
 constexpr uint32_t SYSCTL_RCC2_PWRDN2 = 0x00002000U;
 constexpr uint32_t SYSCTL_RCC2_BYPASS2 = 0x00000800U;
 constexpr uint32_t SYSCTL_RCC2_OSCSRC2_M = 0x00000070U;  ///< 0 = main oscillator
