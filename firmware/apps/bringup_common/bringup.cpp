@@ -1,5 +1,9 @@
 #include "bluefoot/bringup/bringup.h"
 
+#include <cstring>
+
+#include "bluefoot/exi/packets.h"
+
 namespace bluefoot::bringup {
 namespace {
 
@@ -57,13 +61,41 @@ void ax12_ping(uint8_t id, uint8_t out[6]) {
 size_t format_status(const Counters& c, uint32_t inputs_mask, const uint32_t adc_mv[2], char* out,
                      size_t cap) {
   Text t(out, cap);
-  t.str("BF p=").u32(c.periods).str(" miss=").u32(c.missed_periods).str(" echo=");
-  for (int i = 0; i < static_cast<int>(hal::UartId::kCount); ++i) {
-    t.u32(c.echoed_bytes[i]).str(i + 1 < static_cast<int>(hal::UartId::kCount) ? "," : "");
+  t.str("BF p=").u32(c.periods).str(" miss=").u32(c.missed_periods).str(" exi=");
+  for (int i = 0; i < kLinks; ++i) {
+    t.u32(c.echoed_frames[i]).str("/").u32(c.rejected_frames[i]).str("/").u32(c.echo_dropped[i]);
+    t.str(i + 1 < kLinks ? "," : "");
   }
   t.str(" ping=").u32(c.servo_pings).str("/").u32(c.servo_reply_bytes);
   t.str(" in=").hex8(inputs_mask).str(" mv=").u32(adc_mv[0]).str(",").u32(adc_mv[1]).str("\r\n");
   return t.len();
+}
+
+Bringup::Bringup(const hal::Hal& hal, const Config& config) : hal_(hal), cfg_(config) {
+  for (int i = 0; i < kLinks; ++i) {
+    links_[i] = Link{this, i};
+    decoders_[i].set_handler(on_frame, &links_[i]);
+  }
+}
+
+void Bringup::on_frame(void* context, const exi::Frame& frame) {
+  const Link& link = *static_cast<const Link*>(context);
+  Counters& c = link.app->counters_;
+  hal::Uart* u = link.app->hal_.uart_for(static_cast<hal::UartId>(link.index));
+  const exi::TypeInfo* type = exi::find_type(frame.type_id);
+  if (u == nullptr || type == nullptr || frame.payload_len > exi::kMaxPayload) {
+    return;
+  }
+  // Rebuild the frame from what the decoder checked: same type, sequence number and payload.
+  uint8_t out[exi::kMaxFrame];
+  std::memcpy(out + exi::kHeaderSize, frame.payload, frame.payload_len);
+  const size_t n =
+      exi::finish_frame(frame.type_id, type->schema_hash, frame.seq, out, frame.payload_len);
+  if (u->write(out, n) == n) {
+    ++c.echoed_frames[link.index];
+  } else {
+    ++c.echo_dropped[link.index];  // a partial frame went out: the far end's CRC rejects it
+  }
 }
 
 void Bringup::echo(hal::UartId id) {
@@ -71,10 +103,20 @@ void Bringup::echo(hal::UartId id) {
   if (u == nullptr) {
     return;
   }
+  const int i = static_cast<int>(id);
   uint8_t buf[64];
-  const size_t n = u->read(buf, sizeof(buf));
-  const size_t sent = u->write(buf, n);
-  counters_.echoed_bytes[static_cast<int>(id)] += static_cast<uint32_t>(sent);
+  // Bounded: at most 8 reads of 64 bytes per period (more than 223.4 kbit/s brings in 10 ms).
+  for (int k = 0; k < 8; ++k) {
+    const size_t n = u->read(buf, sizeof(buf));
+    if (n == 0U) {
+      break;
+    }
+    decoders_[i].push(buf, n);
+  }
+  const exi::DecoderCounters& d = decoders_[i].counters();
+  counters_.rejected_frames[i] = d.bad_header_crc + d.version_mismatch + d.oversize +
+                                 d.unknown_type + d.schema_mismatch + d.bad_length + d.bad_crc +
+                                 d.bad_value;
 }
 
 void Bringup::servo_bus() {

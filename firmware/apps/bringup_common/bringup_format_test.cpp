@@ -16,13 +16,15 @@ void bluefoot_target_test_run() {
   Counters c{};
   c.periods = 50;
   c.missed_periods = 1;
-  c.echoed_bytes[0] = 12;
+  c.echoed_frames[0] = 12;
+  c.rejected_frames[0] = 3;
   c.servo_pings = 7;
   c.servo_reply_bytes = 42;
   const uint32_t mv[2] = {2750, 3012};
   char line[120];
   const size_t n = bluefoot::bringup::format_status(c, 0x13, mv, line, sizeof(line));
-  const char* want = "BF p=50 miss=1 echo=12,0,0,0,0 ping=7/42 in=13 mv=2750,3012\r\n";
+  const char* want =
+      "BF p=50 miss=1 exi=12/3/0,0/0/0,0/0/0,0/0/0,0/0/0 ping=7/42 in=13 mv=2750,3012\r\n";
   BF_EXPECT(n == std::strlen(want));
   BF_EXPECT(std::memcmp(line, want, n) == 0);
   // Truncates to the buffer, never past it.
