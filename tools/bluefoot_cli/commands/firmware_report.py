@@ -288,6 +288,10 @@ def check_image(image, verbose=True):
         problems.append(f"RAM {sz['ram']} B = {100 * rpct:.1f} % > {100 * chip['ram_budget']:.0f} %")
     if not os.path.exists(image["bin"]):
         problems.append(f"no raw image {image['bin']}")
+    elif not sz["flash"] <= os.path.getsize(image["bin"]) <= sz["flash"] + 64:
+        # The raw image must be exactly flash contents from address 0 (no RAM-sized gap).
+        problems.append(f"raw image {os.path.getsize(image['bin'])} B does not match flash use "
+                        f"{sz['flash']} B")
     syms = symbols(elf)
     heap = sorted(HEAP_SYMBOLS & set(syms))
     if heap:
