@@ -20,11 +20,13 @@ bluefoot_add_gtest(bluefoot_sim_link_test
 
 # The ODE world: robot from the robot model, servo model, terrain, contacts, disturbances.
 add_library(bluefoot_sim_world STATIC
-  world/link_frames.cpp world/servo_model.cpp world/terrain.cpp world/world.cpp)
+  world/link_frames.cpp world/servo_model.cpp world/terrain.cpp world/world.cpp
+  sensors/imu_sensor.cpp sensors/lidar_sensor.cpp sensors/battery_model.cpp)
 target_include_directories(bluefoot_sim_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bluefoot_sim_world PUBLIC bluefoot_robot_model bluefoot::eigen PkgConfig::ODE)
+target_link_libraries(bluefoot_sim_world PUBLIC bluefoot_robot_model bluefoot_hal bluefoot::eigen
+                                                PkgConfig::ODE)
 bluefoot_project_flags(bluefoot_sim_world)
 
 bluefoot_add_gtest(bluefoot_sim_world_test
-  SOURCES world/servo_model_test.cpp world/world_test.cpp
+  SOURCES world/servo_model_test.cpp world/world_test.cpp sensors/sensors_test.cpp
   LIBS bluefoot_sim_world bluefoot_sim_link bluefoot_sim_check)

@@ -70,6 +70,9 @@ void set_mass(dBodyID body, double m, const Eigen::Matrix3d& I) {
 
 World::World(const RobotModel& model, const WorldConfig& config) : model_(model), config_(config) {
   ensure_ode_initialised();
+  // QuickStep reorders its constraints with ODE's own generator: seed it per world so that
+  // every run (and every world in one process) starts from the same state.
+  dRandSetSeed(0);
   world_ = dWorldCreate();
   dWorldSetGravity(world_, 0, 0, -config_.gravity_mps2);
   dWorldSetERP(world_, config_.physics.erp);
@@ -138,11 +141,9 @@ void World::build_robot() {
       dBodyID b = dBodyCreate(world_);
       links_[static_cast<size_t>(leg)][static_cast<size_t>(j)] = b;
       const BoxBody& box = model_.link[j];
-      if (j == last) {
-        set_mass(b, ml + mf, I4);
-      } else {
-        set_mass(b, box.mass_kg, vec3(box.inertia_kgm2).asDiagonal());
-      }
+      Eigen::Matrix3d I = (j == last) ? I4 : Eigen::Matrix3d(vec3(box.inertia_kgm2).asDiagonal());
+      I(2, 2) += config_.physics.armature_kgm2;
+      set_mass(b, (j == last) ? ml + mf : static_cast<double>(box.mass_kg), I);
       set_body_pose(b, L.rotation(), L * link_com_L_[j]);
       GeomTag& tag = tags_[static_cast<size_t>(1 + leg * kJointsPerLeg + j)];
       tag = GeomTag{leg, j};

@@ -25,7 +25,10 @@ struct PhysicsConfig {
   double friction = 0.8;     ///< Coulomb coefficient mu, robot against everything
   double contact_erp = 0.2;  ///< contact softness
   double contact_cfm = 1e-5;
-  int max_contacts = 4;            ///< per geom pair
+  int max_contacts = 4;  ///< per geom pair
+  /// Rotor inertia reflected through the servo gearbox, added to each link about its joint axis,
+  /// kg m^2 (ODE has no joint-space armature).
+  double armature_kgm2 = 0.0;
   double contact_switch_N = 0.05;  ///< a foot switch closes above this normal force, N
 };
 
