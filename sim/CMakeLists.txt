@@ -30,3 +30,17 @@ bluefoot_project_flags(bluefoot_sim_world)
 bluefoot_add_gtest(bluefoot_sim_world_test
   SOURCES world/servo_model_test.cpp world/world_test.cpp sensors/sensors_test.cpp
   LIBS bluefoot_sim_world bluefoot_sim_link bluefoot_sim_check)
+
+# Scenarios, the test controller, one run, the command-line program.
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+add_library(bluefoot_sim_run STATIC
+  scenario/scenario.cpp control/stand_controller.cpp run/metrics.cpp run/simulation.cpp)
+target_include_directories(bluefoot_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_sim_world bluefoot_sim_link bluefoot_kinematics
+                                              yaml-cpp)
+bluefoot_project_flags(bluefoot_sim_run)
+
+add_executable(bluefoot_sim app/bluefoot_sim_main.cpp)
+target_link_libraries(bluefoot_sim PRIVATE bluefoot_sim_run bluefoot_sim_check nlohmann_json::nlohmann_json)
+bluefoot_project_flags(bluefoot_sim)

@@ -1,0 +1,170 @@
+// bluefoot_sim: runs one scenario headless and prints its summary (tools/bluefoot sim drives it).
+//   bluefoot_sim --scenario FILE [--duration S] [--seed N] [--log FILE] [--friction MU]
+//                [--gait walk|trot] [--speed MPS] [--turn RADPS] [--progress] [--json]
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "run/simulation.h"
+#include "scenario/scenario.h"
+
+namespace {
+
+int usage(const char* why) {
+  std::fprintf(stderr,
+               "bluefoot_sim: %s\nusage: bluefoot_sim --scenario FILE [--duration S] [--seed N] "
+               "[--log FILE] [--friction MU] [--gait walk|trot] [--speed MPS] [--turn RADPS] "
+               "[--progress] [--json] [--no-sensors]\n",
+               why);
+  return 2;
+}
+
+bool parse_double(const char* s, double& out) {
+  char* end = nullptr;
+  out = std::strtod(s, &end);
+  return end != s && *end == '\0' && std::isfinite(out);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace bluefoot::sim;
+  std::string scenario_path, log_path, gait;
+  double duration = -1, friction = -1, speed = 0, turn = 0, seed = -1;
+  bool have_speed = false, have_turn = false, progress = false, json = false, sensors = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const char* name) -> const char* {
+      if (i + 1 >= argc) {
+        std::exit(usage((std::string(name) + " needs a value").c_str()));
+      }
+      return argv[++i];
+    };
+    auto number = [&](const char* name, double& out) {
+      if (!parse_double(value(name), out)) {
+        std::exit(usage((std::string(name) + " needs a number").c_str()));
+      }
+    };
+    if (a == "--scenario") {
+      scenario_path = value("--scenario");
+    } else if (a == "--log") {
+      log_path = value("--log");
+    } else if (a == "--duration") {
+      number("--duration", duration);
+    } else if (a == "--seed") {
+      number("--seed", seed);
+    } else if (a == "--friction") {
+      number("--friction", friction);
+    } else if (a == "--speed") {
+      number("--speed", speed);
+      have_speed = true;
+    } else if (a == "--turn") {
+      number("--turn", turn);
+      have_turn = true;
+    } else if (a == "--gait") {
+      gait = value("--gait");
+      if (gait != "walk" && gait != "trot") {
+        return usage("--gait must be walk or trot");
+      }
+    } else if (a == "--progress") {
+      progress = true;
+    } else if (a == "--json") {
+      json = true;
+    } else if (a == "--no-sensors") {
+      sensors = false;
+    } else {
+      return usage(("unknown option " + a).c_str());
+    }
+  }
+  if (scenario_path.empty()) {
+    return usage("--scenario is required");
+  }
+  Scenario sc;
+  try {
+    sc = load_scenario(scenario_path);
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
+    return 3;
+  }
+  if (duration > 0) {
+    sc.duration_s = duration;
+  } else if (duration == 0 || (duration < 0 && duration != -1)) {
+    return usage("--duration must be > 0");
+  }
+  if (seed >= 0) {
+    sc.seed = static_cast<uint64_t>(seed);
+  }
+  if (friction >= 0) {
+    sc.world.physics.friction = friction;
+  }
+  if (!gait.empty() || have_speed || have_turn) {
+    // The command overrides replace the scenario's command sequence by one segment.
+    CommandSegment seg = sc.commands.empty() ? CommandSegment{} : sc.commands.front();
+    seg.time_s = 0.0;
+    if (!gait.empty())
+      seg.gait = gait;
+    if (have_speed)
+      seg.speed_mps = speed;
+    if (have_turn)
+      seg.turn_radps = turn;
+    sc.commands = {seg};
+  }
+  RunOptions opt;
+  opt.log_path = log_path;
+  opt.sensors = sensors;
+  if (progress) {
+    opt.progress = [](double t, double total) {
+      std::fprintf(stderr, "progress %.3f %.3f\n", t, total);
+      std::fflush(stderr);
+    };
+  }
+  RunSummary r;
+  {
+    Simulation sim(sc, opt);
+    r = sim.run();
+  }  // the log is closed here
+  const auto& m = r.metrics;
+  nlohmann::ordered_json j;
+  j["scenario"] = sc.name;
+  j["sim_time_s"] = m.sim_time_s;
+  j["wall_time_s"] = r.wall_time_s;
+  j["real_time_factor"] = r.wall_time_s > 0 ? m.sim_time_s / r.wall_time_s : 0.0;
+  j["distance_m"] = m.distance_m;
+  j["mean_speed_mps"] = m.mean_speed_mps;
+  j["lateral_drift_m"] = m.lateral_drift_m;
+  j["rms_roll_rad"] = m.rms_roll_rad;
+  j["rms_pitch_rad"] = m.rms_pitch_rad;
+  j["peak_roll_rad"] = m.peak_roll_rad;
+  j["peak_pitch_rad"] = m.peak_pitch_rad;
+  j["falls"] = m.falls;
+  j["min_trunk_height_m"] = m.min_trunk_height_m;
+  j["seed"] = sc.seed;
+  j["steps"] = r.steps;
+  j["log_events"] = r.log_events;
+  j["us_per_step"] = r.steps > 0 ? 1e6 * r.wall_time_s / static_cast<double>(r.steps) : 0.0;
+  j["physics_us_per_step"] =
+      r.steps > 0 ? 1e6 * r.physics_wall_s / static_cast<double>(r.steps) : 0.0;
+  j["sensors_us_per_step"] =
+      r.steps > 0 ? 1e6 * r.sensors_wall_s / static_cast<double>(r.steps) : 0.0;
+  j["harness_log_us_per_step"] =
+      r.steps > 0 ? 1e6 * r.publish_wall_s / static_cast<double>(r.steps) : 0.0;
+  j["controller"] = sc.controller.type;
+  j["ik_status"] = r.ik_status;
+  j["friction"] = sc.world.physics.friction;
+  j["terrain"] = terrain_type_name(sc.world.terrain.type);
+  j["stepper"] = sc.world.physics.quickstep ? "quickstep" : "exact";
+  if (!sc.commands.empty()) {
+    j["command"] = {{"gait", sc.commands.front().gait},
+                    {"speed_mps", sc.commands.front().speed_mps},
+                    {"turn_radps", sc.commands.front().turn_radps}};
+  }
+  if (json) {
+    std::cout << j.dump() << std::endl;
+  } else {
+    std::cout << j.dump(2) << std::endl;
+  }
+  return 0;
+}
