@@ -1,6 +1,7 @@
 // bluefoot_sim: runs one scenario headless and prints its summary (tools/bluefoot sim drives it).
 //   bluefoot_sim --scenario FILE [--duration S] [--seed N] [--log FILE] [--friction MU]
-//                [--gait walk|trot] [--speed MPS] [--turn RADPS] [--progress] [--json]
+//                [--gait walk|trot] [--speed MPS] [--turn RADPS] [--stepper quickstep|exact]
+//                [--iterations N] [--progress] [--json] [--no-sensors]
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -14,11 +15,12 @@
 namespace {
 
 int usage(const char* why) {
-  std::fprintf(stderr,
-               "bluefoot_sim: %s\nusage: bluefoot_sim --scenario FILE [--duration S] [--seed N] "
-               "[--log FILE] [--friction MU] [--gait walk|trot] [--speed MPS] [--turn RADPS] "
-               "[--progress] [--json] [--no-sensors]\n",
-               why);
+  std::fprintf(
+      stderr,
+      "bluefoot_sim: %s\nusage: bluefoot_sim --scenario FILE [--duration S] [--seed N] "
+      "[--log FILE] [--friction MU] [--gait walk|trot] [--speed MPS] [--turn RADPS] "
+      "[--stepper quickstep|exact] [--iterations N] [--progress] [--json] [--no-sensors]\n",
+      why);
   return 2;
 }
 
@@ -34,6 +36,8 @@ int main(int argc, char** argv) {
   using namespace bluefoot::sim;
   std::string scenario_path, log_path, gait;
   double duration = -1, friction = -1, speed = 0, turn = 0, seed = -1;
+  std::string stepper;
+  double iterations = -1;
   bool have_speed = false, have_turn = false, progress = false, json = false, sensors = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -69,6 +73,16 @@ int main(int argc, char** argv) {
       if (gait != "walk" && gait != "trot") {
         return usage("--gait must be walk or trot");
       }
+    } else if (a == "--stepper") {
+      stepper = value("--stepper");
+      if (stepper != "quickstep" && stepper != "exact") {
+        return usage("--stepper must be quickstep or exact");
+      }
+    } else if (a == "--iterations") {
+      number("--iterations", iterations);
+      if (iterations < 1 || iterations > 1000) {
+        return usage("--iterations must be in 1..1000");
+      }
     } else if (a == "--progress") {
       progress = true;
     } else if (a == "--json") {
@@ -96,6 +110,12 @@ int main(int argc, char** argv) {
   }
   if (seed >= 0) {
     sc.seed = static_cast<uint64_t>(seed);
+  }
+  if (!stepper.empty()) {
+    sc.world.physics.quickstep = stepper == "quickstep";
+  }
+  if (iterations > 0) {
+    sc.world.physics.iterations = static_cast<int>(iterations);
   }
   if (friction >= 0) {
     sc.world.physics.friction = friction;
@@ -156,6 +176,7 @@ int main(int argc, char** argv) {
   j["friction"] = sc.world.physics.friction;
   j["terrain"] = terrain_type_name(sc.world.terrain.type);
   j["stepper"] = sc.world.physics.quickstep ? "quickstep" : "exact";
+  j["iterations"] = sc.world.physics.iterations;
   if (!sc.commands.empty()) {
     j["command"] = {{"gait", sc.commands.front().gait},
                     {"speed_mps", sc.commands.front().speed_mps},

@@ -308,7 +308,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
   {
     MapReader p = top.map("physics");
     PhysicsConfig& c = s.world.physics;
-    c.quickstep = p.choice("stepper", "quickstep", {"quickstep", "exact"}) == "quickstep";
+    c.quickstep = p.choice("stepper", "exact", {"quickstep", "exact"}) == "quickstep";
     c.iterations = static_cast<int>(p.integer("iterations", c.iterations, 1, 1000));
     c.friction = p.number("friction", c.friction, 0.0, 10.0, "Coulomb coefficient");
     c.contact_erp = p.number("contact_erp", c.contact_erp, 0.0, 1.0, "ERP");

@@ -5,8 +5,7 @@ seed: 1
 terrain:
   type: flat
 physics:
-  stepper: quickstep
-  iterations: 20
+  stepper: exact        # dWorldStep: QuickStep creeps on slopes (docs/simulator.md)
   friction: 0.8
 controller:
   type: stand

@@ -17,7 +17,7 @@
 namespace bluefoot::sim {
 
 struct PhysicsConfig {
-  bool quickstep = true;     ///< dWorldQuickStep (true) or the exact dWorldStep
+  bool quickstep = false;    ///< dWorldQuickStep (true) or the exact dWorldStep (default)
   int iterations = 20;       ///< QuickStep iterations
   double step_s = 0.001;     ///< 1 kHz (thesis 4.3)
   double erp = 0.2;          ///< joint error reduction

@@ -1,16 +1,116 @@
-"""`tools/bluefoot sim`: the headless software-in-the-loop simulation (the main job)."""
+"""`tools/bluefoot sim`: the headless software-in-the-loop simulation (the main job).
+
+Runs a scenario (default: the standing test, sim/scenarios/stand_flat.yaml) in the C++ simulator,
+shows progress on a terminal, prints a summary table (or one JSON object with --json), and with
+--out DIR writes the LCM event log, the summary and PNG plots there.
+"""
+import json
+import os
+import shutil
 import sys
+import tempfile
+
+from ..simtools import plots, runner
 
 NAME = "sim"
-HELP = "run the headless ODE simulation of BlueFoot walking (not built yet)"
+HELP = "run the headless ODE simulation of BlueFoot (default: stand on flat ground for 60 s)"
 NEEDS_VENV = True
+
+# The keys of --json the issue fixes, in order (others follow).
+KEYS = ["sim_time_s", "wall_time_s", "real_time_factor", "distance_m", "mean_speed_mps",
+        "lateral_drift_m", "rms_roll_rad", "rms_pitch_rad", "peak_roll_rad", "peak_pitch_rad",
+        "falls", "min_trunk_height_m", "seed", "log_sha256"]
 
 
 def add_arguments(parser):
-    parser.add_argument("--scenario", help="scenario name or file")
+    parser.add_argument("--scenario", help="scenario name in sim/scenarios/ or a YAML/JSON file "
+                        f"(default: {runner.DEFAULT_SCENARIO})")
+    parser.add_argument("--duration", type=float, help="simulated seconds (default: the scenario's)")
+    parser.add_argument("--seed", type=int, help="random seed (default: the scenario's)")
+    parser.add_argument("--out", help="directory for the LCM log (run.lcmlog), summary.json and plots")
+    parser.add_argument("--json", action="store_true", help="print the summary as one JSON object")
+    parser.add_argument("--gait", choices=["walk", "trot"], help="override the commanded gait")
+    parser.add_argument("--speed", type=float, metavar="MPS", help="override the commanded speed")
+    parser.add_argument("--turn", type=float, metavar="RADPS", help="override the turn rate")
+    parser.add_argument("--friction", type=float, metavar="MU", help="override the ground friction")
+    parser.add_argument("--stepper", choices=["exact", "quickstep"], help="override the ODE stepper")
+    parser.add_argument("--iterations", type=int, help="QuickStep iterations")
+    parser.add_argument("--no-plots", action="store_true", help="with --out: skip the PNG plots")
+
+
+def _table(summary):
+    rows = [k for k in KEYS if k in summary] + \
+        [k for k in ("scenario", "terrain", "friction", "stepper", "controller", "us_per_step",
+                     "physics_us_per_step") if k in summary]
+    width = max(len(k) for k in rows)
+    lines = []
+    for k in rows:
+        v = summary[k]
+        if isinstance(v, float):
+            v = f"{v:.6g}"
+        lines.append(f"  {k:<{width}}  {v}")
+    return "\n".join(lines)
 
 
 def run(args):
-    sys.stderr.write("sim: the simulator is not built yet (issue: the ODE simulator and SIL harness). "
-                     "Nothing was run.\n")
-    return 1
+    if args.duration is not None and not args.duration > 0:
+        sys.stderr.write("sim: --duration must be > 0\n")
+        return 2
+    if args.seed is not None and args.seed < 0:
+        sys.stderr.write("sim: --seed must be >= 0\n")
+        return 2
+    if args.friction is not None and args.friction < 0:
+        sys.stderr.write("sim: --friction must be >= 0\n")
+        return 2
+    try:
+        scenario = runner.resolve_scenario(args.scenario)
+    except ValueError as e:
+        sys.stderr.write(f"sim: {e}\n")
+        return 2
+    err = runner.ensure_built()
+    if err:
+        sys.stderr.write(f"sim: {err}\n")
+        return 1
+    extra = []
+    for flag, val in (("--duration", args.duration), ("--seed", args.seed),
+                      ("--gait", args.gait), ("--speed", args.speed), ("--turn", args.turn),
+                      ("--friction", args.friction), ("--stepper", args.stepper),
+                      ("--iterations", args.iterations)):
+        if val is not None:
+            extra += [flag, str(val)]
+    tmp = None
+    if args.out:
+        os.makedirs(args.out, exist_ok=True)
+        log_path = os.path.join(args.out, "run.lcmlog")
+    else:
+        tmp = tempfile.mkdtemp(prefix="bluefoot_sim_")
+        log_path = os.path.join(tmp, "run.lcmlog")
+    try:
+        rc, summary, err_text = runner.run_sim(scenario, log_path, extra,
+                                               progress=runner.progress_printer())
+        if rc != 0 or summary is None:
+            sys.stderr.write(err_text)
+            return rc or 1
+        if err_text:
+            sys.stderr.write(err_text)
+        ordered = {k: summary[k] for k in KEYS if k in summary}
+        ordered.update({k: v for k, v in summary.items() if k not in ordered})
+        if args.out:
+            with open(os.path.join(args.out, "summary.json"), "w") as f:
+                json.dump(ordered, f, indent=2)
+            if not args.no_plots:
+                files = plots.write_plots(log_path, args.out, runner.lcmtypes_python_path(),
+                                          title=summary.get("scenario", ""))
+                ordered["plots"] = files
+            ordered["log"] = log_path
+        if args.json:
+            print(json.dumps(ordered))
+        else:
+            print(f"sim: scenario {os.path.relpath(scenario)}")
+            print(_table(ordered))
+            if args.out:
+                print(f"  log and plots in {args.out}")
+        return 0
+    finally:
+        if tmp:
+            shutil.rmtree(tmp, ignore_errors=True)

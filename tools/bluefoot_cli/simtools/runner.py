@@ -1,0 +1,108 @@
+"""Runs the C++ simulator (build/host/sim/bluefoot_sim) and collects its summary."""
+import hashlib
+import json
+import os
+import subprocess
+import sys
+
+from .. import paths
+
+SCENARIOS = os.path.join(paths.REPO, "sim", "scenarios")
+DEFAULT_SCENARIO = "stand_flat"
+
+
+def exe_path():
+    return os.path.join(paths.build_dir("host"), "sim", "bluefoot_sim")
+
+
+def lcmtypes_python_path():
+    return os.path.join(paths.build_dir("host"), "sim", "lcmtypes", "gen", "python")
+
+
+def ensure_built(quiet=True):
+    """Configures the host preset if needed and builds the simulator; returns an error or None."""
+    out = subprocess.DEVNULL if quiet else None
+    if not os.path.exists(os.path.join(paths.build_dir("host"), "build.ninja")):
+        r = subprocess.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO, stdout=out)
+        if r.returncode != 0:
+            return "configuring the host preset failed"
+    r = subprocess.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
+                        "bluefoot_sim", "bluefoot_lcmtypes_gen"], cwd=paths.REPO, stdout=out)
+    if r.returncode != 0 or not os.path.exists(exe_path()):
+        return "building the simulator failed (see the compiler output above)"
+    return None
+
+
+def resolve_scenario(name_or_file):
+    """A scenario name (sim/scenarios/NAME.yaml) or a file path; raises ValueError if neither."""
+    if name_or_file is None:
+        name_or_file = DEFAULT_SCENARIO
+    if os.path.isfile(name_or_file):
+        return os.path.abspath(name_or_file)
+    for ext in (".yaml", ".yml", ".json"):
+        p = os.path.join(SCENARIOS, name_or_file + ext)
+        if os.path.isfile(p):
+            return p
+    known = sorted(os.path.splitext(f)[0] for f in os.listdir(SCENARIOS)
+                   if f.endswith((".yaml", ".yml", ".json")))
+    raise ValueError(f"no scenario '{name_or_file}': neither a file nor one of {', '.join(known)}")
+
+
+def sha256_file(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def run_sim(scenario_file, log_path, extra_args=(), progress=None):
+    """Runs one simulation; returns (returncode, summary dict or None, stderr text).
+
+    progress(t, total) is called for each progress line when given.
+    """
+    cmd = [exe_path(), "--scenario", scenario_file, "--json"]
+    if log_path:
+        cmd += ["--log", log_path]
+    if progress is not None:
+        cmd.append("--progress")
+    cmd += list(extra_args)
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    err_lines = []
+    for line in proc.stderr:
+        if line.startswith("progress ") and progress is not None:
+            parts = line.split()
+            try:
+                progress(float(parts[1]), float(parts[2]))
+            except (IndexError, ValueError):
+                err_lines.append(line)
+        else:
+            err_lines.append(line)
+    out = proc.stdout.read()
+    rc = proc.wait()
+    summary = None
+    if rc == 0:
+        try:
+            summary = json.loads(out.strip().splitlines()[-1])
+        except (ValueError, IndexError):
+            err_lines.append("bluefoot_sim printed no summary\n")
+            rc = 1
+    if summary is not None and log_path and os.path.exists(log_path):
+        summary["log_sha256"] = sha256_file(log_path)
+    return rc, summary, "".join(err_lines)
+
+
+def progress_printer(stream=sys.stderr):
+    """A one-line progress bar for terminals (None when `stream` is not a terminal)."""
+    if not stream.isatty():
+        return None
+
+    def show(t, total):
+        frac = 0.0 if total <= 0 else min(1.0, t / total)
+        bar = "#" * int(30 * frac)
+        stream.write(f"\rsim: [{bar:30s}] {t:7.1f} / {total:.1f} s")
+        if frac >= 1.0:
+            stream.write("\n")
+        stream.flush()
+
+    return show
