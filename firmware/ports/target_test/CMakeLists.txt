@@ -34,4 +34,4 @@ bluefoot_add_target_test(NAME exi_decode SOURCES tests/exi_decode_test.cpp
                          LIBS bluefoot_exi bluefoot_exi_stream)
 bluefoot_add_target_test(NAME firmware_bench SOURCES tests/firmware_bench_test.cpp
                          LIBS bluefoot_ring_buffer bluefoot_bringup_common bluefoot_exi
-                              bluefoot_exi_stream)
+                              bluefoot_exi_stream bluefoot_kinematics)

@@ -4,15 +4,15 @@
 // reported checksums (compared with the host) matter.
 //
 // Workloads: EXI decode of a full packet stream (every golden frame with garbage between them),
-// the motion brain's EXI traffic of one 10 ms period, the UART byte ring, the bring-up status
-// line, and - until the kinematics library lands - a float32 stand-in for the all-leg IK's
-// transcendental functions (16 joints).
+// the motion brain's EXI traffic of one 10 ms period, the all-leg IK and FK (float32,
+// bluefoot_kinematics), the UART byte ring and the bring-up status line.
 #include <cmath>
 #include <cstdint>
 
 #include "bluefoot/bringup/bringup.h"
 #include "bluefoot/exi/packets.h"
 #include "bluefoot/exi/stream_decoder.h"
+#include "bluefoot/kinematics/kinematics.h"
 #include "bluefoot/ring_buffer/byte_ring.h"
 #include "bluefoot/target_test/target_test.h"
 #include "exi_stream.h"
@@ -52,19 +52,43 @@ void ring_stream(int seed) {
   g_sink = sum;
 }
 
-float g_angles[16];
+// All four legs: IK of foot targets around the standing pose (eq. 4.10, as the kinematics library
+// derives it), then FK of the result.
+bluefoot::TrunkPose g_trunk;
+bluefoot::Vec3f g_feet[bluefoot::kLegCount];
+float g_q[bluefoot::kJointCount];
+uint8_t g_ik_status = 0;
 
-void trig_16_joints(int seed) {
-  // Per joint: atan2, acos (law of cosines), sqrt, and sin/cos for the forward check.
-  for (int j = 0; j < 16; ++j) {
-    const float x_m = 0.10F + 0.001F * static_cast<float>(j + seed);
-    const float z_m = -0.15F + 0.002F * static_cast<float>(j);
-    const float r_m = std::sqrt(x_m * x_m + z_m * z_m);
-    const float c = (r_m * r_m - 2.0F * 0.065F * 0.065F) / (2.0F * 0.065F * 0.065F);
-    const float knee_rad = std::acos(c > 1.0F ? 1.0F : (c < -1.0F ? -1.0F : c));
-    const float hip_rad = std::atan2(z_m, x_m);
-    g_angles[j] = hip_rad + std::sin(knee_rad) * std::cos(hip_rad);
+void prepare_feet() {
+  const bluefoot::RobotModel& m = bluefoot::bluefoot_default_model();
+  g_trunk.position_m = bluefoot::Vec3f(0.0F, 0.0F, 0.15F);
+  g_trunk.rpy_rad = bluefoot::Vec3f(0.02F, -0.03F, 0.1F);
+  const float q_stand[bluefoot::kJointsPerLeg] = {0.0F, 0.4F, -1.2F, 0.3F};
+  for (int i = 0; i < bluefoot::kLegCount; ++i) {
+    bluefoot::LegPoints p;
+    bluefoot::leg_fk_world<float>(m, i, g_trunk, q_stand, p);
+    g_feet[i] = p.foot_m;
   }
+}
+
+void robot_ik(int seed) {
+  const bluefoot::RobotModel& m = bluefoot::bluefoot_default_model();
+  bluefoot::Vec3f targets[bluefoot::kLegCount];
+  float gamma_rad[bluefoot::kLegCount];
+  for (int i = 0; i < bluefoot::kLegCount; ++i) {
+    targets[i] = g_feet[i] + bluefoot::Vec3f(0.0005F * static_cast<float>(seed % 5), 0.0F, 0.0F);
+    gamma_rad[i] = 0.4F - 1.2F + 0.3F;
+  }
+  bluefoot::IkResult results[bluefoot::kLegCount];
+  g_ik_status = bluefoot::robot_ik_world<float>(m, g_trunk, targets, gamma_rad, g_q, results);
+}
+
+bluefoot::RobotPoints g_points;
+
+void robot_fk(int seed) {
+  const bluefoot::RobotModel& m = bluefoot::bluefoot_default_model();
+  g_q[0] = 0.001F * static_cast<float>(seed);
+  bluefoot::robot_fk_world<float>(m, g_trunk, g_q, g_points);
 }
 
 void status_line(int seed) {
@@ -145,12 +169,16 @@ void bluefoot_target_test_run() {
   tt::report_int("ring_checksum", static_cast<int32_t>(g_sink));
   BF_EXPECT(g_ring.empty());
 
-  tt::report_bench("float_ik_standin_16_joints", measure(trig_16_joints));
-  for (int j = 0; j < 16; j += 5) {
-    BF_EXPECT(std::isfinite(g_angles[j]));
+  prepare_feet();
+  tt::report_bench("kinematics_ik_all_4_legs", measure(robot_ik));
+  BF_EXPECT(g_ik_status == bluefoot::kIkOk);
+  for (int j = 0; j < bluefoot::kJointCount; ++j) {
+    BF_EXPECT(std::isfinite(g_q[j]));
   }
-  tt::report_value("ik_standin_joint0", g_angles[0]);
-  tt::report_value("ik_standin_joint15", g_angles[15]);
+  tt::report_value("ik_q_leg1_knee", g_q[2]);
+  tt::report_value("ik_q_leg4_ankle", g_q[15]);
+  tt::report_bench("kinematics_fk_all_4_legs", measure(robot_fk));
+  tt::report_value("fk_leg3_foot_z", g_points.leg[2].foot_m(2));
 
   tt::report_bench("bringup_status_line", measure(status_line));
   BF_EXPECT(g_sink > 40U);
