@@ -66,3 +66,46 @@ def test_check_run_fails_on_failed_expectations_and_on_no_checks(capsys):
     assert qemu.check_run("t", 1, ["FAIL x", "RESULT checks=3 failures=1"]) == 1
     assert qemu.check_run("t", 0, ["RESULT checks=0 failures=0"]) == 1
     assert qemu.check_run("t", 134, ["qemu: fatal: Lockup"]) == 1
+
+
+sys.path.insert(0, os.path.join(REPO, "tools", "bluefoot_cli", "commands"))
+import firmware_report as fr  # noqa: E402
+
+
+def _node(stack, calls=(), indirect=False, dynamic=False):
+    return {"stack": stack, "dynamic": dynamic, "calls": set(calls), "indirect": indirect}
+
+
+def test_stack_analysis_follows_direct_and_virtual_calls():
+    graph = {"main": _node(16, ["step"]), "step": _node(32, indirect=True),
+             "Uart_write": _node(48, ["memcpy"]), "Gpio_write": _node(8)}
+    sa = fr.StackAnalysis(graph, {"Uart_write", "Gpio_write"}, {})
+    depth, path = sa.depth("main")
+    assert depth == 16 + 32 + 48 + fr.UNKNOWN_FUNCTION_BYTES  # memcpy has no record
+    assert path[:3] == ["main", "step", "Uart_write"]
+    assert sa.unknown == {"memcpy"}
+
+
+def test_stack_analysis_reports_recursion_and_dynamic_frames():
+    graph = {"a": _node(8, ["b"]), "b": _node(8, ["a"]), "c": _node(8, dynamic=True)}
+    sa = fr.StackAnalysis(graph, set(), {})
+    sa.depth("a")
+    sa.depth("c")
+    assert sa.recursion and sa.dynamic == {"c"}
+
+
+def test_weak_aliases_resolve_to_the_function_at_their_address():
+    graph = {"Default_Handler": _node(40)}
+    sa = fr.StackAnalysis(graph, set(), {"UART3_Handler": "Default_Handler"})
+    assert sa.depth("UART3_Handler")[0] == 40
+
+
+def test_heap_symbol_list_covers_newlib_and_operator_new():
+    assert {"malloc", "_sbrk", "_malloc_r", "_Znwj", "free"} <= fr.HEAP_SYMBOLS
+
+
+def test_budgets_are_the_issue_figures():
+    assert fr.CHIPS["tm4c123"]["flash_budget"] == 0.50 and fr.CHIPS["tm4c123"]["ram_budget"] == 0.50
+    assert fr.CHIPS["rm48"]["flash_budget"] == 0.25 and fr.CHIPS["rm48"]["ram_budget"] == 0.50
+    assert fr.CHIPS["tm4c123"]["flash"][1] == 256 * 1024 and fr.CHIPS["tm4c123"]["ram"][1] == 32 * 1024
+    assert fr.CHIPS["rm48"]["flash"][1] == 3 * 1024 * 1024 and fr.CHIPS["rm48"]["ram"][1] == 256 * 1024
