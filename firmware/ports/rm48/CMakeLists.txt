@@ -1,6 +1,6 @@
 # RM48L952 port (docs/firmware.md). Drivers build for the chip and, against the simulated
 # register file, on the host for their unit tests.
-set(_drivers src/sci_uart.cpp src/rti_clock.cpp src/system.cpp)
+set(_drivers src/sci_uart.cpp src/rti_clock.cpp src/system.cpp src/spi_bus.cpp)
 
 if(BLUEFOOT_TARGET STREQUAL "host")
   add_library(bluefoot_rm48_drivers_sim STATIC ${_drivers})
@@ -9,7 +9,7 @@ if(BLUEFOOT_TARGET STREQUAL "host")
                                                          bluefoot_mmio_sim)
   bluefoot_project_flags(bluefoot_rm48_drivers_sim)
   bluefoot_firmware_flags(bluefoot_rm48_drivers_sim)
-  bluefoot_add_gtest(rm48_drivers_test SOURCES src/sci_uart_test.cpp src/rti_clock_test.cpp
+  bluefoot_add_gtest(rm48_drivers_test SOURCES src/sci_uart_test.cpp src/rti_clock_test.cpp src/spi_bus_test.cpp
                      LIBS bluefoot_rm48_drivers_sim LABELS driver)
   return()
 endif()

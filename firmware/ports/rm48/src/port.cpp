@@ -14,6 +14,7 @@ namespace {
 Rm48Sci g_lin(board::kSciLowerBrain, reg::kVclk_Hz);
 Rm48Sci g_sci(board::kSciUpperBrain, reg::kVclk_Hz);
 RtiClock g_clock;
+Rm48SpiBus g_imu_bus(board::kImuBus, reg::kVclk_Hz);
 
 /// The motion brain's safe state: stop commanding the lower brain (which then times out and
 /// powers the servos down on its own, thesis 3.1.1 safety routine).
@@ -48,6 +49,7 @@ const hal::Hal& port_init(bool clock_ok) {
   g_health.clock_220mhz = clock_ok;
   g_lin.init();
   g_sci.init();
+  g_imu_bus.init();
   g_health.tick = g_clock.init(reg::kVclk_Hz, board::kTick_us);
   g_next_period_tick = g_clock.ticks() + kTicksPerPeriod;
   asm volatile("cpsie i");
