@@ -123,6 +123,9 @@ def main(argv):
     r = sub.add_parser("run", help="run an on-target test under QEMU")
     r.add_argument("--machine", required=True, choices=["m4", "r5"])
     r.add_argument("elf")
+    f = sub.add_parser("fault", help="expect the program to end in a reported CPU fault")
+    f.add_argument("--machine", required=True, choices=["m4", "r5"])
+    f.add_argument("elf")
     c = sub.add_parser("compare", help="run under QEMU and natively, compare the numbers")
     c.add_argument("--machine", required=True, choices=["m4", "r5"])
     c.add_argument("--native", required=True)
@@ -134,6 +137,11 @@ def main(argv):
         rc, lines = run_program([args.exe])
         return check_run("native", rc, lines)
     rc, lines = run_qemu(args.machine, args.elf)
+    if args.cmd == "fault":
+        print("\n".join(lines))
+        faulted = 100 <= rc <= 109 and any(ln.startswith("FAULT") for ln in lines)
+        print(f"fault: exit code {rc}: " + ("reported as a CPU fault" if faulted else "NOT reported"))
+        return 0 if faulted else 1
     if args.cmd == "run":
         return check_run(f"qemu {args.machine}", rc, lines)
     if not os.path.exists(args.native):

@@ -11,6 +11,8 @@ if(BLUEFOOT_TARGET STREQUAL "host")
   bluefoot_firmware_flags(bluefoot_rm48_drivers_sim)
   bluefoot_add_gtest(rm48_drivers_test SOURCES src/sci_uart_test.cpp src/rti_clock_test.cpp src/spi_bus_test.cpp
                      LIBS bluefoot_rm48_drivers_sim LABELS driver)
+  # The drivers are built without RTTI (firmware rules): UBSan's vptr check would need it.
+  target_compile_options(rm48_drivers_test PRIVATE -fno-sanitize=vptr)
   return()
 endif()
 

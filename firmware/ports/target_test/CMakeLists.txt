@@ -35,3 +35,18 @@ bluefoot_add_target_test(NAME exi_decode SOURCES tests/exi_decode_test.cpp
 bluefoot_add_target_test(NAME firmware_bench SOURCES tests/firmware_bench_test.cpp
                          LIBS bluefoot_ring_buffer bluefoot_bringup_common bluefoot_exi
                               bluefoot_exi_stream bluefoot_kinematics)
+
+# The runtime's fault path: an undefined instruction must end the run with a FAULT exit code.
+if(NOT BLUEFOOT_TARGET STREQUAL "host")
+  add_executable(target_test_fault tests/fault_test.cpp)
+  target_link_libraries(target_test_fault PRIVATE bluefoot_target_test_rt)
+  bluefoot_project_flags(target_test_fault)
+  bluefoot_firmware_flags(target_test_fault)
+  set_target_properties(target_test_fault PROPERTIES OUTPUT_NAME fault SUFFIX .elf
+                        RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/target_tests)
+  target_link_options(target_test_fault PRIVATE -T${BLUEFOOT_TARGET_TEST_LD})
+  add_test(NAME qemu.fault_is_reported
+           COMMAND ${Python3_EXECUTABLE} ${BLUEFOOT_QEMU_RUNNER} fault --machine ${BLUEFOOT_QEMU_MACHINE}
+                   $<TARGET_FILE:target_test_fault>)
+  set_tests_properties(qemu.fault_is_reported PROPERTIES LABELS "target_test;qemu" TIMEOUT 60)
+endif()

@@ -14,6 +14,8 @@ if(BLUEFOOT_TARGET STREQUAL "host")
                      SOURCES src/uart_driver_test.cpp src/gpio_driver_test.cpp
                              src/sysctl_test.cpp src/adc_driver_test.cpp
                      LIBS bluefoot_tm4c123_drivers_sim LABELS driver)
+  # The drivers are built without RTTI (firmware rules): UBSan's vptr check would need it.
+  target_compile_options(tm4c123_drivers_test PRIVATE -fno-sanitize=vptr)
   return()
 endif()
 
