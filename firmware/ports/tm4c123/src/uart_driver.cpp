@@ -131,14 +131,15 @@ size_t Tm4cUart::write(const uint8_t* data, size_t len) {
   if (len == 0U) {
     return 0U;
   }
+  // The ISR pops the ring and may turn the bus around: mask it for the whole hand-over, so the
+  // direction pin cannot be switched to receive between the check below and the first byte.
+  const uint32_t irq = cfg_.irq_vector;
+  nvic_disable(irq);
   if (cfg_.half_duplex && !transmitting_) {
     transmitting_ = true;
     set_direction_tx(true);  // drive the bus before the first start bit
   }
   const size_t n = tx_.write(data, len);
-  // The ISR also pops the ring: mask it while this context fills the FIFO.
-  const uint32_t irq = cfg_.irq_vector;
-  nvic_disable(irq);
   refill_tx();
   nvic_enable(irq);
   return n;
