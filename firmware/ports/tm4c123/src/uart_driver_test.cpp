@@ -214,7 +214,18 @@ TEST_F(UartTest, HalfDuplexPinTurnsToReceiveOnlyAfterBusyClears) {
   const uint32_t dir_data = GPIO_PORTD_BASE + GPIODATA_MASKED(1U << 2);
   EXPECT_EQ(RegisterFile::peek(dir_data), 0U);  // listening after init
   const uint8_t ping[6] = {0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB};
+  const size_t before = RegisterFile::write_count();
   ASSERT_EQ(uart.write(ping, 6), 6U);
+  // The UART interrupt is masked from before the direction switch until the FIFO is filled.
+  const uint32_t irq_bit = 1U << ((INT_UART2 - 16U) % 32U);
+  const uint32_t dis = NVIC_DIS0 + 4U * ((INT_UART2 - 16U) / 32U);
+  const uint32_t en = NVIC_EN0 + 4U * ((INT_UART2 - 16U) / 32U);
+  const size_t masked = RegisterFile::find_write(dis, before);
+  const size_t unmasked = RegisterFile::find_write(en, before);
+  ASSERT_LT(masked, RegisterFile::write_count());
+  EXPECT_EQ(RegisterFile::write_at(masked).value, irq_bit);
+  EXPECT_LT(masked, RegisterFile::find_write(dir_data, before));
+  EXPECT_GT(unmasked, RegisterFile::last_write(UART2_BASE + UARTDR));
   EXPECT_EQ(RegisterFile::peek(dir_data), 1U << 2);  // driving before the first byte
   EXPECT_LT(RegisterFile::find_write(dir_data, 1), RegisterFile::find_write(UART2_BASE + UARTDR));
   // FIFO drained but the last frame is still in the shift register: BUSY set, pin stays.
