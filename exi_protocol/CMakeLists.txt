@@ -21,19 +21,22 @@ set(EXI_SOURCES src/crc16.cpp src/frame.cpp src/stream_decoder.cpp ${EXI_GEN_SOU
 bluefoot_firmware_library(bluefoot_exi SOURCES ${EXI_SOURCES})
 target_include_directories(bluefoot_exi PUBLIC ${EXI_GEN_DIR})
 
+# The golden frames as byte arrays (include/bluefoot/exi/golden_vectors.h) for programs without a
+# file system: this on-target test, the firmware bench and the bring-up tests.
+set(EXI_GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden/vectors.json)
+set(EXI_GOLDEN_CPP ${EXI_GEN_DIR}/golden_vectors.cpp)
+add_custom_command(
+  OUTPUT ${EXI_GOLDEN_CPP}
+  COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/codegen/generate_golden_cpp.py
+          --golden ${EXI_GOLDEN} --out ${EXI_GOLDEN_CPP}
+  DEPENDS ${EXI_GOLDEN} ${CMAKE_CURRENT_SOURCE_DIR}/codegen/generate_golden_cpp.py
+  COMMENT "Generating the EXI golden vectors source"
+  VERBATIM)
+bluefoot_firmware_library(bluefoot_exi_golden SOURCES ${EXI_GOLDEN_CPP})
+
 # On-target test: golden vectors and a damaged stream through the codec natively, on QEMU's
 # Cortex-M4F and Cortex-R5F, each chip run compared with the host run (qemu.exi.vs_host).
-set(EXI_GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden/vectors.json)
-set(EXI_GOLDEN_INC ${EXI_GEN_DIR}/golden_vectors.inc)
-add_custom_command(
-  OUTPUT ${EXI_GOLDEN_INC}
-  COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/codegen/generate_golden_inc.py
-          --golden ${EXI_GOLDEN} --out ${EXI_GOLDEN_INC}
-  DEPENDS ${EXI_GOLDEN} ${CMAKE_CURRENT_SOURCE_DIR}/codegen/generate_golden_inc.py
-  COMMENT "Generating the EXI golden vectors include"
-  VERBATIM)
-bluefoot_add_target_test(NAME exi SOURCES src/exi_target_test.cpp ${EXI_GOLDEN_INC} LIBS bluefoot_exi)
-target_include_directories(target_test_exi PRIVATE ${EXI_GEN_DIR})
+bluefoot_add_target_test(NAME exi SOURCES src/exi_target_test.cpp LIBS bluefoot_exi bluefoot_exi_golden)
 if(NOT BLUEFOOT_TARGET STREQUAL "host")
   # The chip ELF with the codec and decoder links no heap (the kinematics check, reused).
   add_test(NAME exi.heap_free

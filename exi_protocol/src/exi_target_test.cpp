@@ -1,12 +1,14 @@
 // On-target test of the EXI codec and stream decoder: the same source runs natively on the host and
 // under QEMU on the Cortex-M4F (tm4c123) and Cortex-R4F (rm48) builds, and every reported integer
-// must match the host run exactly (qemu.exi.vs_host). The golden vectors come in as byte arrays
-// generated from golden/vectors.json at build time.
+// must match the host run exactly, every reported float within float32 tolerance
+// (qemu.exi.vs_host). The golden vectors come in as byte arrays generated from golden/vectors.json
+// at build time (bluefoot_exi_golden).
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 
 #include "bluefoot/exi/crc16.h"
+#include "bluefoot/exi/golden_vectors.h"
 #include "bluefoot/exi/packets.h"
 #include "bluefoot/exi/stream_decoder.h"
 #include "bluefoot/target_test/target_test.h"
@@ -16,14 +18,24 @@ namespace {
 using namespace bluefoot::exi;
 namespace tt = bluefoot::target_test;
 
-struct GoldenVector {
-  const char* name;
-  const uint8_t* bytes;
-  size_t size;
-};
-#include "golden_vectors.inc"
-
-constexpr size_t kGoldenCount = sizeof kGolden / sizeof kGolden[0];
+// Sum of every float32 field of a decoded packet: compared host vs target (qemu.exi.vs_host), so
+// the chips' float decoding is checked value by value, not only by re-encoded bytes.
+template <size_t N>
+float sum_of_floats(const float (&values)[N]) {
+  float sum = 0.0f;
+  for (float v : values) {
+    sum += v;
+  }
+  return sum;
+}
+float sum_of_floats(const Rm48ToOdroid& p) {
+  return sum_of_floats(p.orientation_rad) + sum_of_floats(p.angular_rate_radps) +
+         sum_of_floats(p.trunk_position_m) + sum_of_floats(p.foot_position_m);
+}
+float sum_of_floats(const OdroidToRm48& p) {
+  return p.forward_velocity_mps + p.turning_rate_radps + sum_of_floats(p.trunk_pose_rad) +
+         sum_of_floats(p.foothold_m) + sum_of_floats(p.trunk_position_m);
+}
 
 // Decodes a delivered frame into its struct, encodes it again and compares with the frame bytes.
 struct RoundTrip {
@@ -58,6 +70,21 @@ struct RoundTrip {
   }
 };
 
+// The golden vector of that name, or nullptr.
+const GoldenVector* golden(const char* name) {
+  for (size_t i = 0; i < kGoldenVectorCount; ++i) {
+    if (std::strcmp(kGoldenVectors[i].name, name) == 0) {
+      return &kGoldenVectors[i];
+    }
+  }
+  return nullptr;
+}
+
+// The frame of a golden vector as the StreamDecoder would deliver it.
+Frame golden_frame(const GoldenVector& v) {
+  return Frame{v.bytes[3], v.bytes[4], v.bytes + kHeaderSize, v.size - kHeaderSize - kCrcSize};
+}
+
 void crc_check_value() {
   const uint8_t text[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
   BF_EXPECT(crc16_ccitt_false(text, sizeof text) == kCrcCheckValue);
@@ -66,10 +93,10 @@ void crc_check_value() {
 void golden_vectors_round_trip() {
   RoundTrip rt;
   StreamDecoder dec(&RoundTrip::on_frame, &rt);
-  for (const GoldenVector& v : kGolden) {
-    BF_EXPECT(dec.push(v.bytes, v.size) == 1);
+  for (size_t i = 0; i < kGoldenVectorCount; ++i) {
+    BF_EXPECT(dec.push(kGoldenVectors[i].bytes, kGoldenVectors[i].size) == 1);
   }
-  BF_EXPECT(rt.frames == kGoldenCount);
+  BF_EXPECT(rt.frames == kGoldenVectorCount);
   BF_EXPECT(rt.mismatches == 0);
   tt::report_int("golden_frames", static_cast<int32_t>(rt.frames));
   tt::report_int("golden_reencoded_crc", rt.crc_of_all);
@@ -77,27 +104,50 @@ void golden_vectors_round_trip() {
 
 // Spot values of two golden vectors, decoded on this chip.
 void golden_fields() {
-  for (const GoldenVector& v : kGolden) {
-    const Frame f{v.bytes[3], v.bytes[4], v.bytes + kHeaderSize, v.size - kHeaderSize - kCrcSize};
-    if (std::strcmp(v.name, "tm4c_rm48_standing") == 0) {
-      Tm4cToRm48 p{};
-      BF_EXPECT(decode(f, &p));
-      BF_EXPECT(p.joint_position_100urad[2] == -15708);
-      BF_EXPECT(p.status.battery_voltage_dV == 118);
-      BF_EXPECT(p.status.network_info == 0x0702);
-    }
-    if (std::strcmp(v.name, "rm48_odroid_level") == 0) {
+  const GoldenVector* standing = golden("tm4c_rm48_standing");
+  const GoldenVector* level = golden("rm48_odroid_level");
+  BF_EXPECT(standing != nullptr && level != nullptr);
+  if (standing == nullptr || level == nullptr) {
+    return;
+  }
+  Tm4cToRm48 joints{};
+  BF_EXPECT(decode(golden_frame(*standing), &joints));
+  BF_EXPECT(joints.joint_position_100urad[2] == -15708);
+  BF_EXPECT(joints.status.battery_voltage_dV == 118);
+  BF_EXPECT(joints.status.network_info == 0x0702);
+  Rm48ToOdroid state{};
+  BF_EXPECT(decode(golden_frame(*level), &state));
+  BF_EXPECT_NEAR(state.orientation_rad[2], 1.5707964f, 0.0f);
+  tt::report_value("odroid_yaw_rad", state.orientation_rad[2]);
+  tt::report_value("odroid_foot1_z_m", state.foot_position_m[2]);
+}
+
+// The float32 fields of every float-carrying golden vector, decoded on this chip and summed per
+// vector (named as in vectors.json), so one huge value cannot hide the others of other vectors.
+void golden_float_sums() {
+  int state_vectors = 0;    // Rm48ToOdroid
+  int command_vectors = 0;  // OdroidToRm48
+  for (size_t i = 0; i < kGoldenVectorCount; ++i) {
+    const GoldenVector& v = kGoldenVectors[i];
+    const Frame f = golden_frame(v);
+    if (static_cast<PacketType>(f.type_id) == Rm48ToOdroid::kType) {
       Rm48ToOdroid p{};
       BF_EXPECT(decode(f, &p));
-      BF_EXPECT_NEAR(p.orientation_rad[2], 1.5707964f, 0.0f);
-      tt::report_value("odroid_yaw_rad", p.orientation_rad[2]);
-      tt::report_value("odroid_foot1_z_m", p.foot_position_m[2]);
+      tt::report_value(v.name, sum_of_floats(p));
+      ++state_vectors;
+    } else if (static_cast<PacketType>(f.type_id) == OdroidToRm48::kType) {
+      OdroidToRm48 p{};
+      BF_EXPECT(decode(f, &p));
+      tt::report_value(v.name, sum_of_floats(p));
+      ++command_vectors;
     }
   }
+  BF_EXPECT(state_vectors > 0 && command_vectors > 0);
 }
 
 // A deterministic stream of golden frames, garbage (LCG) and one-bit-damaged copies: every intact
-// frame is delivered, no damaged one, and the counters must equal the host's.
+// frame is delivered, every damaged one behind the sync bytes is a counted rejection, and the
+// counters must equal the host's.
 void damaged_stream() {
   RoundTrip rt;
   StreamDecoder dec(&RoundTrip::on_frame, &rt);
@@ -107,9 +157,11 @@ void damaged_stream() {
     return static_cast<uint8_t>(lcg >> 24);
   };
   uint32_t intact = 0;
+  uint32_t damaged_header = 0;  // bit flipped in header bytes 2..9: the header CRC rejects it
+  uint32_t damaged_body = 0;    // bit flipped in the payload or frame CRC: the frame CRC rejects it
   for (int round = 0; round < 40; ++round) {
-    for (size_t i = 0; i < kGoldenCount; ++i) {
-      const GoldenVector& v = kGolden[i];
+    for (size_t i = 0; i < kGoldenVectorCount; ++i) {
+      const GoldenVector& v = kGoldenVectors[i];
       const size_t garbage = next() % 24;
       for (size_t k = 0; k < garbage; ++k) {
         dec.push(next());
@@ -124,20 +176,27 @@ void damaged_stream() {
         dec.push(b);
       }
       intact += damage ? 0 : 1;
+      damaged_header += damage && bit / 8 >= 2 && bit / 8 < kHeaderSize ? 1 : 0;
+      damaged_body += damage && bit / 8 >= kHeaderSize ? 1 : 0;
     }
   }
   const DecoderCounters& c = dec.counters();
   BF_EXPECT(rt.frames == intact);
+  BF_EXPECT(c.delivered == intact);
   BF_EXPECT(rt.mismatches == 0);
+  BF_EXPECT(damaged_header > 0 && c.bad_header_crc >= damaged_header);
+  BF_EXPECT(damaged_body > 0 && c.bad_crc >= damaged_body);
   tt::report_int("stream_delivered", static_cast<int32_t>(c.delivered));
   tt::report_int("stream_bad_header_crc", static_cast<int32_t>(c.bad_header_crc));
   tt::report_int("stream_bad_crc", static_cast<int32_t>(c.bad_crc));
   tt::report_int("stream_bad_length", static_cast<int32_t>(c.bad_length));
+  tt::report_int("stream_bad_value", static_cast<int32_t>(c.bad_value));
   tt::report_int("stream_unknown_type", static_cast<int32_t>(c.unknown_type));
   tt::report_int("stream_schema_mismatch", static_cast<int32_t>(c.schema_mismatch));
   tt::report_int("stream_version_mismatch", static_cast<int32_t>(c.version_mismatch));
   tt::report_int("stream_oversize", static_cast<int32_t>(c.oversize));
   tt::report_int("stream_seq_gaps", static_cast<int32_t>(c.seq_gaps));
+  tt::report_int("stream_seq_resets", static_cast<int32_t>(c.seq_resets));
   tt::report_int("stream_discarded_bytes", static_cast<int32_t>(c.discarded_bytes));
   tt::report_int("stream_reencoded_crc", rt.crc_of_all);
 }
@@ -145,18 +204,12 @@ void damaged_stream() {
 // Instruction counts on the chip (BENCH lines; read by `tools/bluefoot bench exi --chips` under
 // QEMU -icount; not compared with the host): encode and the receive path per frame.
 void bench() {
-  const GoldenVector* fb = nullptr;
-  for (const GoldenVector& v : kGolden) {
-    if (std::strcmp(v.name, "tm4c_rm48_standing") == 0) {
-      fb = &v;
-    }
-  }
+  const GoldenVector* fb = golden("tm4c_rm48_standing");
   BF_EXPECT(fb != nullptr);
   if (fb == nullptr) {
     return;
   }
-  const Frame f{fb->bytes[3], fb->bytes[4], fb->bytes + kHeaderSize,
-                fb->size - kHeaderSize - kCrcSize};
+  const Frame f = golden_frame(*fb);
   Tm4cToRm48 p{};
   BF_EXPECT(decode(f, &p));
   constexpr int kFrames = 100;
@@ -196,6 +249,7 @@ void bluefoot_target_test_run() {
   crc_check_value();
   golden_vectors_round_trip();
   golden_fields();
+  golden_float_sums();
   damaged_stream();
   bench();
 }

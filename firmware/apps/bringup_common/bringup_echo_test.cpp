@@ -3,9 +3,9 @@
 #include <cstring>
 
 #include "bluefoot/bringup/bringup.h"
+#include "bluefoot/exi/golden_vectors.h"
 #include "bluefoot/ring_buffer/byte_ring.h"
 #include "bluefoot/target_test/target_test.h"
-#include "exi_golden.h"
 #include "exi_stream.h"
 
 namespace tt = bluefoot::target_test;
@@ -61,13 +61,13 @@ void bluefoot_target_test_run() {
   size_t pos = 0;
   bool same = true;
   for (int r = 0; r < 2; ++r) {
-    for (size_t v = 0; v < tt::golden::kVectorCount; ++v) {
+    for (size_t v = 0; v < bluefoot::exi::kGoldenVectorCount; ++v) {
       if (v == static_cast<size_t>(r)) {
         continue;
       }
-      const auto& g = tt::golden::kVectors[v];
-      same = same && pos + g.len <= echoed && std::memcmp(g_echo + pos, g.bytes, g.len) == 0;
-      pos += g.len;
+      const auto& g = bluefoot::exi::kGoldenVectors[v];
+      same = same && pos + g.size <= echoed && std::memcmp(g_echo + pos, g.bytes, g.size) == 0;
+      pos += g.size;
     }
   }
   BF_EXPECT(same);

@@ -16,22 +16,14 @@ bluefoot_firmware_flags(bluefoot_target_test_rt)
 
 bluefoot_add_target_test(NAME float_math SOURCES tests/float_math_test.cpp)
 
-# EXI: the golden vectors as a header, a deterministic stream built from them.
-set(_golden ${CMAKE_SOURCE_DIR}/exi_protocol/golden/vectors.json)
-set(_golden_h ${CMAKE_CURRENT_BINARY_DIR}/generated/exi_golden.h)
-add_custom_command(OUTPUT ${_golden_h}
-                   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/exi_golden_header.py
-                           ${_golden} ${_golden_h}
-                   DEPENDS ${_golden} ${CMAKE_CURRENT_SOURCE_DIR}/tests/exi_golden_header.py
-                   COMMENT "EXI golden vectors -> exi_golden.h" VERBATIM)
-add_library(bluefoot_exi_stream STATIC tests/exi_stream.cpp ${_golden_h})
-target_include_directories(bluefoot_exi_stream PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated
-                                                      ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+# A deterministic EXI stream (golden frames of bluefoot_exi_golden, garbage, damaged copies) for
+# the firmware bench and the bring-up echo test.
+add_library(bluefoot_exi_stream STATIC tests/exi_stream.cpp)
+target_include_directories(bluefoot_exi_stream PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+target_link_libraries(bluefoot_exi_stream PUBLIC bluefoot_exi_golden)
 bluefoot_project_flags(bluefoot_exi_stream)
 bluefoot_firmware_flags(bluefoot_exi_stream)
 
-bluefoot_add_target_test(NAME exi_decode SOURCES tests/exi_decode_test.cpp
-                         LIBS bluefoot_exi bluefoot_exi_stream)
 bluefoot_add_target_test(NAME firmware_bench SOURCES tests/firmware_bench_test.cpp
                          LIBS bluefoot_ring_buffer bluefoot_bringup_common bluefoot_exi
                               bluefoot_exi_stream bluefoot_kinematics)

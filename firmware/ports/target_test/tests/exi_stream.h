@@ -1,6 +1,6 @@
 // A deterministic EXI byte stream for the on-target tests and the cost bench: every golden frame
-// (exi_protocol/golden/vectors.json), `rounds` times, with pseudo-random garbage between frames
-// and one frame damaged per round.
+// (exi_protocol/golden/vectors.json, bluefoot_exi_golden), `rounds` times, with pseudo-random
+// garbage between frames and one frame damaged per round.
 #pragma once
 
 #include <cstddef>
