@@ -10,10 +10,23 @@
 #   compares every reported number (float32 within TOLERANCE, relative, default 1e-5; integers
 #   exactly). It needs the host preset built first (tools/bluefoot test builds host first).
 #
-# bluefoot_add_firmware_image(<target> LINKER_SCRIPT ld [STACKS name=bytes ...])
+# bluefoot_add_firmware_image(<target> LINKER_SCRIPT ld)
 #   Turns an executable into a chip image: linker script, map file, .bin beside the ELF, the
 #   -fstack-usage/-fcallgraph-info files the stack check reads, and the budget test
-#   `image.<target>.budgets` (size vs flash/RAM budget, no heap symbols, worst stack path per stack).
+#   `image.<target>.budgets` (size vs flash/RAM budget, no heap symbols, worst stack path per stack;
+#   the stacks of each chip are listed in tools/bluefoot_cli/commands/firmware_report.py).
+#
+# bluefoot_chip_port(<chip> DRIVERS ... TESTS ... PORT ... LINKER_SCRIPT ld)
+#   One chip port (firmware/ports/<chip>, headers in its include/). Host preset: the DRIVERS
+#   against the simulated register file (bluefoot_<chip>_drivers_sim) and their GoogleTest
+#   program <chip>_drivers_test from TESTS. The chip's own preset: the same DRIVERS against real
+#   registers (bluefoot_<chip>_drivers), the composition root and start-up PORT as the OBJECT
+#   library bluefoot_port_<chip> (so the vector table is always linked), and the image's linker
+#   script as BLUEFOOT_<CHIP>_LD. Other presets: nothing.
+#
+# bluefoot_chip_app(<name> CHIP <chip> SOURCES ... [LIBS ...])
+#   A chip application, built only in that chip's preset: linked into bluefoot_port_<chip> and
+#   made a firmware image (bluefoot_add_firmware_image) with the port's linker script.
 
 set(BLUEFOOT_HOST_BUILD_DIR ${CMAKE_SOURCE_DIR}/build/host
     CACHE PATH "host preset build tree whose native test programs the QEMU results are compared with")
@@ -89,4 +102,48 @@ function(bluefoot_add_firmware_image target)
   add_test(NAME image.${target}.budgets
            COMMAND ${Python3_EXECUTABLE} ${BLUEFOOT_FIRMWARE_REPORT} check ${dir}/${target}.json)
   set_tests_properties(image.${target}.budgets PROPERTIES LABELS "image" TIMEOUT 60)
+endfunction()
+
+function(bluefoot_chip_port chip)
+  cmake_parse_arguments(ARG "" "LINKER_SCRIPT" "DRIVERS;TESTS;PORT" ${ARGN})
+  if(BLUEFOOT_TARGET STREQUAL "host")
+    set(drivers bluefoot_${chip}_drivers_sim)
+    set(mmio bluefoot_mmio_sim)
+  elseif(BLUEFOOT_TARGET STREQUAL "${chip}")
+    set(drivers bluefoot_${chip}_drivers)
+    set(mmio bluefoot_mmio)
+  else()
+    return()
+  endif()
+  add_library(${drivers} STATIC ${ARG_DRIVERS})
+  target_include_directories(${drivers} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(${drivers} PUBLIC bluefoot_hal bluefoot_port_common ${mmio})
+  bluefoot_project_flags(${drivers})
+  bluefoot_firmware_flags(${drivers})
+  if(BLUEFOOT_TARGET STREQUAL "host")
+    bluefoot_add_gtest(${chip}_drivers_test SOURCES ${ARG_TESTS} LIBS ${drivers} LABELS driver)
+    # The drivers are built without RTTI (firmware rules): UBSan's vptr check would need it.
+    target_compile_options(${chip}_drivers_test PRIVATE -fno-sanitize=vptr)
+    return()
+  endif()
+  add_library(bluefoot_port_${chip} OBJECT ${ARG_PORT})
+  target_include_directories(bluefoot_port_${chip} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(bluefoot_port_${chip} PUBLIC ${drivers})
+  bluefoot_project_flags(bluefoot_port_${chip})
+  bluefoot_firmware_flags(bluefoot_port_${chip})
+  string(TOUPPER ${chip} CHIP)
+  set(BLUEFOOT_${CHIP}_LD ${ARG_LINKER_SCRIPT} CACHE INTERNAL "linker script of the ${chip} images")
+endfunction()
+
+function(bluefoot_chip_app name)
+  cmake_parse_arguments(ARG "" "CHIP" "SOURCES;LIBS" ${ARGN})
+  if(NOT BLUEFOOT_TARGET STREQUAL "${ARG_CHIP}")
+    return()
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE bluefoot_port_${ARG_CHIP} ${ARG_LIBS})
+  bluefoot_project_flags(${name})
+  bluefoot_firmware_flags(${name})
+  string(TOUPPER ${ARG_CHIP} CHIP)
+  bluefoot_add_firmware_image(${name} LINKER_SCRIPT ${BLUEFOOT_${CHIP}_LD})
 endfunction()

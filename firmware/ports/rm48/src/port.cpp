@@ -4,6 +4,7 @@
 #include "../board/autopilot_board.h"
 #include "bluefoot/hal/safe_state.h"
 #include "bluefoot/mmio/mmio.h"
+#include "bluefoot/ports/period_schedule.h"
 #include "bluefoot/rm48/regs/vim.h"
 #include "bluefoot/rm48/rti_clock.h"
 #include "bluefoot/rm48/sci_uart.h"
@@ -36,8 +37,9 @@ class Rm48SafeState final : public hal::SafeState {
 
 Rm48SafeState g_safe;
 PortHealth g_health{};
-uint32_t g_next_period_tick = 0;
-constexpr uint32_t kTicksPerPeriod = board::kControlPeriod_us / board::kTick_us;
+ports::PeriodSchedule g_period(board::kControlPeriod_us / board::kTick_us);
+// WFI also wakes on SCI interrupts. More wake-ups than this without the period arriving means
+// the tick has stopped.
 constexpr uint32_t kMaxWakeupsPerPeriod = 1000000U;
 
 hal::Hal g_hal{
@@ -51,7 +53,7 @@ const hal::Hal& port_init(bool clock_ok) {
   g_sci.init();
   g_imu_bus.init();
   g_health.tick = g_clock.init(reg::kVclk_Hz, board::kTick_us);
-  g_next_period_tick = g_clock.ticks() + kTicksPerPeriod;
+  g_period.start(g_clock.ticks());
   asm volatile("cpsie i");
   if (!clock_ok || !g_health.tick) {
     g_safe.enter(hal::PanicReason::kFault);
@@ -63,22 +65,14 @@ const PortHealth& port_health() {
   return g_health;
 }
 
+Rm48SpiBus& port_imu_bus() {
+  return g_imu_bus;
+}
+
 uint32_t port_wait_period() {
-  uint32_t missed = 0;
-  const uint32_t late = g_clock.ticks() - g_next_period_tick;
-  if (static_cast<int32_t>(late) >= 0) {
-    missed = late / kTicksPerPeriod;
-    g_next_period_tick += missed * kTicksPerPeriod;
-  }
-  for (uint32_t i = 0; i < kMaxWakeupsPerPeriod; ++i) {
-    if (static_cast<int32_t>(g_clock.ticks() - g_next_period_tick) >= 0) {
-      g_next_period_tick += kTicksPerPeriod;
-      return missed;
-    }
-    asm volatile("wfi");
-  }
-  g_safe.enter(hal::PanicReason::kWatchdog);
-  return missed;
+  return ports::wait_period(
+      g_period, kMaxWakeupsPerPeriod, [] { return g_clock.ticks(); },
+      [](uint32_t) { asm volatile("wfi"); }, [] { g_safe.enter(hal::PanicReason::kWatchdog); });
 }
 
 }  // namespace bluefoot::rm48

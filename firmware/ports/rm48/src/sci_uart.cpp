@@ -39,17 +39,14 @@ void Rm48Sci::isr() {
   const uint32_t flr = BF_MMIO32(b + SCIFLR);
   if ((flr & SCIINT_ERRORS) != 0U) {
     if ((flr & SCIFLR_OE) != 0U) {
-      ++overruns_;
+      count_overrun();
     } else {
-      ++rx_errors_;
+      count_rx_error();
     }
     BF_MMIO32(b + SCIFLR) = flr & SCIINT_ERRORS;  // write 1 to clear
   }
   if ((flr & SCIFLR_RXRDY) != 0U) {
-    const uint8_t byte = static_cast<uint8_t>(BF_MMIO32(b + SCIRD) & 0xFFU);  // clears RXRDY
-    if (!rx_.push(byte)) {
-      ++overruns_;
-    }
+    receive(static_cast<uint8_t>(BF_MMIO32(b + SCIRD) & 0xFFU));  // reading RD clears RXRDY
   }
   if ((flr & SCIFLR_TXRDY) != 0U) {
     send_next();
@@ -70,14 +67,6 @@ size_t Rm48Sci::write(const uint8_t* data, size_t len) {
   }
   vim_enable(cfg_.vim_channel);
   return n;
-}
-
-size_t Rm48Sci::read(uint8_t* out, size_t max_len) {
-  return rx_.read(out, max_len);
-}
-
-size_t Rm48Sci::available() const {
-  return rx_.size();
 }
 
 bool Rm48Sci::tx_complete() const {

@@ -3,6 +3,7 @@
 #include "bluefoot/tm4c123/port.h"
 
 #include "../board/autopilot_board.h"
+#include "bluefoot/ports/period_schedule.h"
 #include "bluefoot/tm4c123/adc_driver.h"
 #include "bluefoot/tm4c123/gpio_driver.h"
 #include "bluefoot/tm4c123/sysctl.h"
@@ -24,12 +25,11 @@ Tm4cAdc g_adc(board::kAdc);
 SysTickClock g_clock;
 Tm4cSafeState g_safe(board::kGpio);
 PortHealth g_health{};
-uint32_t g_next_period_tick = 0;
+ports::PeriodSchedule g_period(board::kControlPeriod_us / (1000000U / board::kTick_Hz));
 
 hal::Hal g_hal{
     {&g_uart0, &g_uart1, &g_uart2, nullptr, nullptr}, &g_gpio, &g_adc, nullptr, &g_clock, &g_safe};
 
-constexpr uint32_t kTicksPerPeriod = board::kControlPeriod_us / (1000000U / board::kTick_Hz);
 // A period is 20 ticks; WFI also wakes on UART interrupts. More wake-ups than this without the
 // period arriving means the tick has stopped.
 constexpr uint32_t kMaxWakeupsPerPeriod = 1000000U;
@@ -48,7 +48,7 @@ const hal::Hal& port_init() {
   g_health.uart[2] = g_uart2.init();
   g_health.adc = g_adc.init();
   g_health.tick = g_clock.init(g_clock_hz, board::kTick_Hz);
-  g_next_period_tick = g_clock.ticks() + kTicksPerPeriod;
+  g_period.start(g_clock.ticks());
   const bool ok = g_health.clock_80mhz && g_health.gpio && g_health.uart[0] && g_health.uart[1] &&
                   g_health.uart[2] && g_health.adc && g_health.tick;
   if (!ok) {
@@ -62,27 +62,17 @@ const PortHealth& port_health() {
 }
 
 uint32_t port_wait_period() {
-  uint32_t missed = 0;
-  const uint32_t late = g_clock.ticks() - g_next_period_tick;
-  if (static_cast<int32_t>(late) >= 0) {
-    missed = late / kTicksPerPeriod;
-    g_next_period_tick += missed * kTicksPerPeriod;
-  }
   uint32_t last_tick = g_clock.ticks();
-  for (uint32_t i = 0; i < kMaxWakeupsPerPeriod; ++i) {
-    const uint32_t now = g_clock.ticks();
-    if (static_cast<int32_t>(now - g_next_period_tick) >= 0) {
-      g_next_period_tick += kTicksPerPeriod;
-      return missed;
-    }
-    if (now != last_tick) {
-      last_tick = now;
-      g_adc.service();
-    }
-    asm volatile("wfi");
-  }
-  g_safe.enter(hal::PanicReason::kWatchdog);
-  return missed;
+  return ports::wait_period(
+      g_period, kMaxWakeupsPerPeriod, [] { return g_clock.ticks(); },
+      [&last_tick](uint32_t now) {
+        if (now != last_tick) {  // once per tick: collect the ADC conversion, start the next
+          last_tick = now;
+          g_adc.service();
+        }
+        asm volatile("wfi");
+      },
+      [] { g_safe.enter(hal::PanicReason::kWatchdog); });
 }
 
 uint32_t port_uart_rx_errors(int uart_index) {

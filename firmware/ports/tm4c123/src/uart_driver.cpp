@@ -68,15 +68,13 @@ void Tm4cUart::drain_rx() {
   for (int i = 0; i < 32 && (BF_MMIO32(u + UARTFR) & UARTFR_RXFE) == 0U; ++i) {
     const uint32_t dr = BF_MMIO32(u + UARTDR);
     if ((dr & UARTDR_OE) != 0U) {
-      ++overruns_;  // the hardware FIFO overflowed before this byte: at least one byte lost
+      count_overrun();  // the hardware FIFO overflowed before this byte: at least one byte lost
     }
     if ((dr & (UARTDR_FE | UARTDR_PE | UARTDR_BE)) != 0U) {
-      ++rx_errors_;
+      count_rx_error();
       continue;
     }
-    if (!rx_.push(static_cast<uint8_t>(dr & UARTDR_DATA_M))) {
-      ++overruns_;  // the ring is full: the byte is dropped and counted
-    }
+    receive(static_cast<uint8_t>(dr & UARTDR_DATA_M));  // a full ring drops and counts it
   }
 }
 
@@ -120,7 +118,7 @@ void Tm4cUart::isr() {
   const uint32_t mis = BF_MMIO32(u + UARTMIS);
   BF_MMIO32(u + UARTICR) = mis;
   if ((mis & UART_INT_OE) != 0U) {
-    ++overruns_;
+    count_overrun();
   }
   drain_rx();
   refill_tx();
@@ -143,14 +141,6 @@ size_t Tm4cUart::write(const uint8_t* data, size_t len) {
   refill_tx();
   nvic_enable(irq);
   return n;
-}
-
-size_t Tm4cUart::read(uint8_t* out, size_t max_len) {
-  return rx_.read(out, max_len);
-}
-
-size_t Tm4cUart::available() const {
-  return rx_.size();
 }
 
 bool Tm4cUart::tx_complete() const {

@@ -5,8 +5,7 @@
 
 #include <cstdint>
 
-#include "bluefoot/hal/uart.h"
-#include "bluefoot/ring_buffer/byte_ring.h"
+#include "bluefoot/ports/ring_uart.h"
 
 namespace bluefoot::tm4c123 {
 
@@ -36,10 +35,9 @@ struct UartConfig {
   uint8_t dir_pin;         ///< pin number of the direction pin
 };
 
-class Tm4cUart final : public hal::Uart {
+/// The receive/transmit rings and loss counters are RingUart's (512 B each).
+class Tm4cUart final : public ports::RingUart<512> {
  public:
-  static constexpr uint32_t kRingBytes = 512;
-
   Tm4cUart(const UartConfig& config, uint32_t clock_hz) : cfg_(config), clock_hz_(clock_hz) {}
 
   /// Clock gating, pin muxing, divisors, frame format, interrupts; UARTEN, RXE, TXE last.
@@ -49,13 +47,8 @@ class Tm4cUart final : public hal::Uart {
   void isr();
 
   size_t write(const uint8_t* data, size_t len) override;
-  size_t read(uint8_t* out, size_t max_len) override;
-  size_t available() const override;
   bool tx_complete() const override;
-  uint32_t rx_overruns() const override { return overruns_; }
   uint32_t baud() const override { return cfg_.baud; }
-  /// Frames received with a framing, parity or break error (dropped, counted).
-  uint32_t rx_errors() const { return rx_errors_; }
 
  private:
   void drain_rx();
@@ -65,10 +58,6 @@ class Tm4cUart final : public hal::Uart {
 
   UartConfig cfg_;
   uint32_t clock_hz_;
-  ring_buffer::ByteRing<kRingBytes> rx_;
-  ring_buffer::ByteRing<kRingBytes> tx_;
-  volatile uint32_t overruns_ = 0;
-  volatile uint32_t rx_errors_ = 0;
   volatile bool transmitting_ = false;
 };
 
