@@ -13,65 +13,71 @@ void platform_write_line(const char* text) {
   semihosting::write0("\n");
 }
 
+namespace {
+
 #if defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M'
 // SysTick (ARMv7-M ARM B3.3): SYST_CSR 0xE000E010, SYST_RVR 0xE000E014, SYST_CVR 0xE000E018.
 // mps2-an386 clocks it at 25 MHz (QEMU hw/arm/mps2.c); with -icount shift=0 one instruction is
-// one virtual nanosecond, so one count is 40 instructions. The 24-bit down-counter is extended in
-// software by counting wraps, which is exact as long as reads come less than 2^24 counts apart.
-namespace {
+// one virtual nanosecond, so one count is 40 instructions. A 24-bit down-counter.
+constexpr uint32_t kInstructionsPerCount = 40;
 volatile uint32_t& syst(uint32_t addr) {
   return *reinterpret_cast<volatile uint32_t*>(addr);
 }
-bool g_started = false;
-uint32_t g_last = 0;
-uint64_t g_total = 0;
-}  // namespace
-
-uint64_t cycle_counter() {
-  if (!g_started) {
-    syst(0xE000E014U) = 0x00FFFFFFU;
-    syst(0xE000E018U) = 0U;
-    syst(0xE000E010U) = 0x5U;  // ENABLE | CLKSOURCE (processor clock), no interrupt
-    g_started = true;
-    g_last = syst(0xE000E018U);
-  }
-  const uint32_t now = syst(0xE000E018U);
-  g_total += (g_last - now) & 0x00FFFFFFU;  // down-counter
-  g_last = now;
-  return g_total;
+void counter_start() {
+  syst(0xE000E014U) = 0x00FFFFFFU;
+  syst(0xE000E018U) = 0U;
+  syst(0xE000E010U) = 0x5U;  // ENABLE | CLKSOURCE (processor clock), no interrupt
 }
-uint32_t instructions_per_count() {
-  return 40;
+uint32_t counter_read() {
+  return syst(0xE000E018U);
+}
+uint32_t counts_between(uint32_t earlier, uint32_t later) {
+  return (earlier - later) & 0x00FFFFFFU;  // down-counter
 }
 #else
 // ARMv7-R PMU cycle counter PMCCNTR (c9, c13, 0); QEMU counts it at 1 GHz of virtual time, which
-// under -icount shift=0 is one count per instruction. Wrap extended in software as above.
-namespace {
+// under -icount shift=0 is one count per instruction. A 32-bit up-counter.
+constexpr uint32_t kInstructionsPerCount = 1;
+void counter_start() {
+  uint32_t pmcr = 0;
+  asm volatile("mrc p15, 0, %0, c9, c12, 0" : "=r"(pmcr));
+  pmcr |= 0x5U;  // E (enable) | C (reset cycle counter)
+  asm volatile("mcr p15, 0, %0, c9, c12, 0" ::"r"(pmcr));
+  asm volatile("mcr p15, 0, %0, c9, c12, 1" ::"r"(0x80000000U));  // PMCNTENSET.C
+}
+uint32_t counter_read() {
+  uint32_t now = 0;
+  asm volatile("mrc p15, 0, %0, c9, c13, 0" : "=r"(now));
+  return now;
+}
+uint32_t counts_between(uint32_t earlier, uint32_t later) {
+  return later - earlier;
+}
+#endif
+
+// The hardware counter extended to 64 bits in software by adding the counts since the previous
+// read, which is exact as long as reads come less than one counter wrap apart.
 bool g_started = false;
 uint32_t g_last = 0;
 uint64_t g_total = 0;
+
 }  // namespace
 
 uint64_t cycle_counter() {
   if (!g_started) {
-    uint32_t pmcr = 0;
-    asm volatile("mrc p15, 0, %0, c9, c12, 0" : "=r"(pmcr));
-    pmcr |= 0x5U;  // E (enable) | C (reset cycle counter)
-    asm volatile("mcr p15, 0, %0, c9, c12, 0" ::"r"(pmcr));
-    asm volatile("mcr p15, 0, %0, c9, c12, 1" ::"r"(0x80000000U));  // PMCNTENSET.C
+    counter_start();
     g_started = true;
-    asm volatile("mrc p15, 0, %0, c9, c13, 0" : "=r"(g_last));
+    g_last = counter_read();
   }
-  uint32_t now = 0;
-  asm volatile("mrc p15, 0, %0, c9, c13, 0" : "=r"(now));
-  g_total += now - g_last;
+  const uint32_t now = counter_read();
+  g_total += counts_between(g_last, now);
   g_last = now;
   return g_total;
 }
+
 uint32_t instructions_per_count() {
-  return 1;
+  return kInstructionsPerCount;
 }
-#endif
 
 }  // namespace bluefoot::target_test
 

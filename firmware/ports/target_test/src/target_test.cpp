@@ -23,23 +23,11 @@ class Line {
     return *this;
   }
   Line& dec(int64_t v) {
-    char tmp[24];
-    int n = 0;
-    const bool neg = v < 0;
-    uint64_t u = neg ? static_cast<uint64_t>(-(v + 1)) + 1U : static_cast<uint64_t>(v);
-    do {
-      tmp[n++] = static_cast<char>('0' + static_cast<int>(u % 10U));
-      u /= 10U;
-    } while (u != 0U && n < 22);
-    if (neg) {
-      tmp[n++] = '-';
+    if (v < 0) {
+      text("-");
+      return udec(static_cast<uint64_t>(-(v + 1)) + 1U);  // -(v + 1) cannot overflow at INT64_MIN
     }
-    char out[24];
-    for (int i = 0; i < n; ++i) {
-      out[i] = tmp[n - 1 - i];
-    }
-    out[n] = '\0';
-    return text(out);
+    return udec(static_cast<uint64_t>(v));
   }
   Line& udec(uint64_t u) {
     char tmp[24];
