@@ -75,7 +75,7 @@ TEST(LegIk, RoundTripFloat32) {
   const double err = round_trip_max_error<float>(100000, 42, &not_ok);
   EXPECT_EQ(not_ok, 0);
   EXPECT_LT(err, 1e-5) << "largest FK(IK(p)) - p in float32";
-  RecordProperty("max_error_m", std::to_string(err));
+  std::printf("largest round-trip error %.3g m\n", err);
 }
 
 TEST(LegIk, RoundTripDouble) {
@@ -83,7 +83,7 @@ TEST(LegIk, RoundTripDouble) {
   const double err = round_trip_max_error<double>(100000, 43, &not_ok);
   EXPECT_EQ(not_ok, 0);
   EXPECT_LT(err, 1e-9) << "largest FK(IK(p)) - p in double";
-  RecordProperty("max_error_m", std::to_string(err));
+  std::printf("largest round-trip error %.3g m\n", err);
 }
 
 TEST(LegIk, RecoversTheBranchAnglesAndGamma) {
