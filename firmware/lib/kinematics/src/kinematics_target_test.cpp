@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "bluefoot/kinematics/kinematics.h"
+#include "bluefoot/robot_model/servo_units.h"
 #include "bluefoot/target_test/target_test.h"
 
 namespace {
@@ -98,6 +99,10 @@ void nan_targets_are_rejected() {
       bluefoot::leg_ik_hip<float>(m, bluefoot::Vec3f(nan, 0.1F, -0.1F), -1.5F);
   BF_EXPECT(ik.status == bluefoot::kIkInvalidInput);
   BF_EXPECT(std::isfinite(ik.q_rad[0]) && std::isfinite(ik.q_rad[2]));
+  // And the servo never sees it: a NaN angle becomes the centre position.
+  BF_EXPECT(bluefoot::servo_position_from_rad(m.servo, nan) == 512);
+  bluefoot::target_test::report_int("servo_pos_q3",
+                                    bluefoot::servo_position_from_rad(m.servo, ik.q_rad[2]));
 }
 
 }  // namespace
