@@ -21,13 +21,26 @@ set(EXI_SOURCES src/crc16.cpp src/frame.cpp src/stream_decoder.cpp ${EXI_GEN_SOU
 bluefoot_firmware_library(bluefoot_exi SOURCES ${EXI_SOURCES})
 target_include_directories(bluefoot_exi PUBLIC ${EXI_GEN_DIR})
 
+# On-target test: golden vectors and a damaged stream through the codec natively, on QEMU's
+# Cortex-M4F and Cortex-R5F, each chip run compared with the host run (qemu.exi.vs_host).
+set(EXI_GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden/vectors.json)
+set(EXI_GOLDEN_INC ${EXI_GEN_DIR}/golden_vectors.inc)
+add_custom_command(
+  OUTPUT ${EXI_GOLDEN_INC}
+  COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/codegen/generate_golden_inc.py
+          --golden ${EXI_GOLDEN} --out ${EXI_GOLDEN_INC}
+  DEPENDS ${EXI_GOLDEN} ${CMAKE_CURRENT_SOURCE_DIR}/codegen/generate_golden_inc.py
+  COMMENT "Generating the EXI golden vectors include"
+  VERBATIM)
+bluefoot_add_target_test(NAME exi SOURCES src/exi_target_test.cpp ${EXI_GOLDEN_INC} LIBS bluefoot_exi)
+target_include_directories(target_test_exi PRIVATE ${EXI_GEN_DIR})
+
 if(NOT BLUEFOOT_TARGET STREQUAL "host")
   return()
 endif()
 
 # ---- Host only: tests, fuzz loop, benchmark ----
 find_package(nlohmann_json 3 REQUIRED)
-set(EXI_GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden/vectors.json)
 
 bluefoot_add_gtest(exi_test
   SOURCES src/crc16_test.cpp src/codec_test.cpp src/stream_decoder_test.cpp src/golden_test.cpp
@@ -35,3 +48,35 @@ bluefoot_add_gtest(exi_test
 target_compile_definitions(exi_test PRIVATE BLUEFOOT_EXI_GOLDEN="${EXI_GOLDEN}")
 
 bluefoot_add_pytest(exi.python ${CMAKE_CURRENT_SOURCE_DIR}/python/tests)
+
+# Deterministic mutation fuzz loop, 10^6 inputs, with ASan + UBSan on this target only: the codec
+# sources are compiled into it again, instrumented, instead of linking the plain library.
+add_executable(exi_mutation_fuzz fuzz/mutation_fuzz_test.cpp src/crc16.cpp src/frame.cpp
+                                 src/stream_decoder.cpp ${EXI_GEN_DIR}/packets.cpp)
+target_include_directories(exi_mutation_fuzz PRIVATE include ${EXI_GEN_DIR})
+set(EXI_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+target_compile_options(exi_mutation_fuzz PRIVATE ${EXI_SANITIZE} -O1 -g)
+target_link_options(exi_mutation_fuzz PRIVATE ${EXI_SANITIZE})
+bluefoot_project_flags(exi_mutation_fuzz)
+add_test(NAME exi.mutation_fuzz COMMAND exi_mutation_fuzz 1000000 1)
+set_tests_properties(exi.mutation_fuzz PROPERTIES TIMEOUT 120 LABELS "fuzz")
+
+option(BLUEFOOT_EXI_LIBFUZZER "Build the libFuzzer target exi_libfuzzer (clang only)" OFF)
+if(BLUEFOOT_EXI_LIBFUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BLUEFOOT_EXI_LIBFUZZER needs clang++ (CMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_executable(exi_libfuzzer fuzz/stream_decoder_libfuzzer.cpp src/crc16.cpp src/frame.cpp
+                               src/stream_decoder.cpp ${EXI_GEN_DIR}/packets.cpp)
+  target_include_directories(exi_libfuzzer PRIVATE include ${EXI_GEN_DIR})
+  target_compile_options(exi_libfuzzer PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
+  target_link_options(exi_libfuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()
+
+# Encode/decode throughput (a host program, not a test): tools/bluefoot bench exi --run.
+add_executable(exi_bench bench/exi_bench.cpp)
+target_link_libraries(exi_bench PRIVATE bluefoot_exi benchmark::benchmark)
+bluefoot_project_flags(exi_bench)
+
+# `tools/bluefoot exi ...` and `tools/bluefoot bench exi` through the real entry point.
+bluefoot_add_pytest(exi.cli ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/tests/test_exi_cli.py)
