@@ -28,6 +28,8 @@ template Vec3f foot_angular_velocity_hip<float>(const RobotModel&, int, const Tr
                                                 const TrunkTwist&, const Vec3f&);
 template std::uint8_t joint_velocities_dls<float>(const LegJacobian&, const Vec6T<float>&,
                                                   const Vec6T<float>&, float, Vec4T<float>&);
+template std::uint8_t joint_velocities_foot_gamma<float>(const RobotModel&, const float*,
+                                                         const Vec3f&, float, float, Vec4T<float>&);
 template Vec3f trunk_mass_point_world<float>(const RobotModel&, const TrunkPose&);
 template void leg_mass_points_world<float>(const RobotModel&, int, const TrunkPose&, const float*,
                                            LegMassPoints&);

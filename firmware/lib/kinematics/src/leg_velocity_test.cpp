@@ -2,6 +2,7 @@
 // FK, the hip-frame foot velocity against differences of a moving trunk and leg, and the damped
 // least-squares joint velocities.
 #include "bluefoot/kinematics/leg_velocity.h"
+#include "bluefoot/kinematics/leg_ik.h"
 
 #include <gtest/gtest.h>
 
@@ -183,6 +184,41 @@ TEST(LegVelocity, DampedLeastSquaresRejectsBadInput) {
   x(2) = nan;
   EXPECT_EQ(joint_velocities_dls<float>(jac, x, ones, 0.01f, qdot), kIkInvalidInput);
   EXPECT_TRUE(qdot.isZero());
+}
+
+TEST(LegVelocity, FootGammaVelocitiesAreTheDerivativeOfTheIk) {
+  // q_dot from the velocity kinematics equals the central difference of the IK along the task.
+  const RobotModel& m = bluefoot_default_model();
+  std::mt19937_64 rng(61);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double h = 1e-6;
+  int used = 0;
+  for (int n = 0; n < 300; ++n) {
+    const double q[4] = {0.8 * u(rng), 0.9 * u(rng), -1.4 + 0.9 * u(rng), 0.9 * u(rng)};
+    const Vec3d p = leg_foot_hip<double>(m, q);
+    const double gamma = q[1] + q[2] + q[3];
+    const Vec3d p_dot(u(rng), u(rng), u(rng));
+    const double gamma_dot = u(rng);
+    const IkResultT<double> plus = leg_ik_hip<double>(m, p + h * p_dot, gamma + h * gamma_dot);
+    const IkResultT<double> minus = leg_ik_hip<double>(m, p - h * p_dot, gamma - h * gamma_dot);
+    if ((plus.status | minus.status) != kIkOk) {
+      continue;  // off the IK branch (foot behind the yaw axis)
+    }
+    ++used;
+    Vec4T<double> q_dot;
+    EXPECT_EQ(joint_velocities_foot_gamma<double>(m, q, p_dot, gamma_dot, 1e-9, q_dot), kIkOk);
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const double fd = (plus.q_rad[j] - minus.q_rad[j]) / (2 * h);
+      EXPECT_NEAR(q_dot(j), fd, 1e-5 * (1 + std::fabs(fd))) << j;  // fast near the yaw axis
+    }
+  }
+  EXPECT_GT(used, 200);
+  Vec4T<double> q_dot;
+  const double q0[4] = {0, 0, 0, 0};
+  EXPECT_EQ(joint_velocities_foot_gamma<double>(m, q0, Vec3d(1, 0, 0), 0.0, 0.01, q_dot), kIkOk);
+  EXPECT_TRUE(q_dot.allFinite());
+  EXPECT_EQ(joint_velocities_foot_gamma<double>(m, q0, Vec3d(1, 0, 0), 0.0, 0.0, q_dot),
+            kIkInvalidInput);
 }
 
 }  // namespace

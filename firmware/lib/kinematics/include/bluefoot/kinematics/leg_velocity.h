@@ -86,4 +86,31 @@ std::uint8_t joint_velocities_dls(const LegJacobianT<T>& jac, const Vec6T<T>& x_
   return kIkOk;
 }
 
+/// Joint velocities for the IK's own task (eq. 4.10): foot velocity p_dot_hip [m/s] in O_{i,0} and
+/// the rate of the link-4 angle gamma (gamma = q2 + q3 + q4) [rad/s]. The 4x4 task Jacobian
+/// [J_p; 0 1 1 1] is square, so with damping -> 0 this is the derivative of leg_ik_hip; damping
+/// keeps it bounded at the stretched-leg singularity. Returns kIkOk or kIkInvalidInput (q_dot = 0).
+template <typename T>
+std::uint8_t joint_velocities_foot_gamma(const RobotModel& model, const T q[kJointsPerLeg],
+                                         const Vec3T<T>& p_dot_hip, T gamma_dot, T damping,
+                                         Vec4T<T>& q_dot) {
+  q_dot.setZero();
+  if (!p_dot_hip.allFinite() || !std::isfinite(gamma_dot) || !(damping > T(0)) ||
+      !std::isfinite(damping)) {
+    return kIkInvalidInput;
+  }
+  Eigen::Matrix<T, 4, 4> task;
+  task.template topRows<3>() = leg_jacobian_hip<T>(model, q).template topRows<3>();
+  task.row(3) << T(0), T(1), T(1), T(1);
+  Eigen::Matrix<T, 4, 4> a = task.transpose() * task;
+  a.diagonal().array() += damping * damping;
+  const Vec4T<T> x(p_dot_hip(0), p_dot_hip(1), p_dot_hip(2), gamma_dot);
+  const Vec4T<T> sol = a.llt().solve(task.transpose() * x);
+  if (!sol.allFinite()) {
+    return kIkInvalidInput;
+  }
+  q_dot = sol;
+  return kIkOk;
+}
+
 }  // namespace bluefoot
