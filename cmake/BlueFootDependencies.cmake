@@ -13,7 +13,8 @@ if(NOT TARGET bluefoot::eigen)
                                                    INTERFACE_INCLUDE_DIRECTORIES ${EIGEN3_INCLUDE_DIR})
 endif()
 
-find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
+# 3.11: the EXI generator reads its TOML schema with the standard library (tomllib).
+find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter)
 
 if(BLUEFOOT_TARGET STREQUAL "host")
   find_package(GTest REQUIRED)
