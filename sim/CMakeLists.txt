@@ -9,9 +9,11 @@ bluefoot_project_flags(bluefoot_sim_check)
 add_library(bluefoot_sim_link STATIC
   support/rng.cpp support/event_log.cpp
   link/uart_line.cpp link/lcm_uart.cpp
-  harness/sil_harness.cpp)
+  harness/sil_harness.cpp harness/lockstep.cpp harness/hal_demo_setup.cpp)
 target_include_directories(bluefoot_sim_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bluefoot_sim_link PUBLIC bluefoot_port_host bluefoot_lcmtypes bluefoot::lcm)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(bluefoot_sim_link PUBLIC bluefoot_port_host bluefoot_lcmtypes bluefoot::lcm
+                                               bluefoot_hal_demo nlohmann_json::nlohmann_json)
 bluefoot_project_flags(bluefoot_sim_link)
 
 bluefoot_add_gtest(bluefoot_sim_link_test
@@ -33,7 +35,6 @@ bluefoot_add_gtest(bluefoot_sim_world_test
 
 # Scenarios, the test controller, one run, the command-line program.
 find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 add_library(bluefoot_sim_run STATIC
   scenario/scenario.cpp control/stand_controller.cpp run/metrics.cpp run/simulation.cpp)
 target_include_directories(bluefoot_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -44,3 +45,15 @@ bluefoot_project_flags(bluefoot_sim_run)
 add_executable(bluefoot_sim app/bluefoot_sim_main.cpp)
 target_link_libraries(bluefoot_sim PRIVATE bluefoot_sim_run bluefoot_sim_check nlohmann_json::nlohmann_json)
 bluefoot_project_flags(bluefoot_sim)
+
+add_executable(bluefoot_sil_demo app/sil_demo_main.cpp)
+target_link_libraries(bluefoot_sil_demo PRIVATE bluefoot_sim_link bluefoot_sim_check)
+bluefoot_project_flags(bluefoot_sil_demo)
+
+bluefoot_add_gtest(bluefoot_sim_run_test
+  SOURCES scenario/scenario_test.cpp run/simulation_test.cpp harness/hal_demo_test.cpp
+  LIBS bluefoot_sim_run bluefoot_sim_check)
+if(TARGET bluefoot_sim_run_test)
+  target_compile_definitions(bluefoot_sim_run_test PRIVATE
+    BLUEFOOT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+endif()
