@@ -57,3 +57,5 @@ if(TARGET bluefoot_sim_run_test)
   target_compile_definitions(bluefoot_sim_run_test PRIVATE
     BLUEFOOT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 endif()
+
+add_subdirectory(tests)

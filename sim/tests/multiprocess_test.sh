@@ -1,0 +1,50 @@
+#!/bin/sh
+# Multi-process SIL inside a private network namespace: the clock master and the two processor
+# nodes of the HAL demo as three processes over LCM UDP multicast (ttl=0, only on this
+# namespace's lo), with link faults; their counters must equal the in-process run's.
+#   multiprocess_test.sh <bluefoot_sil_demo>   (run under `unshare -n` by ctest; exit 77 = skip)
+set -eu
+DEMO=$1
+if [ "${BLUEFOOT_IN_NETNS:-}" != 1 ]; then
+  if ! unshare -n true 2>/dev/null; then
+    echo "multiprocess_test: cannot create a network namespace (unshare -n): skipped"
+    exit 77
+  fi
+  BLUEFOOT_IN_NETNS=1 exec unshare -n "$0" "$@"
+fi
+# Only inside the new namespace: lo up with a multicast route, nothing else exists here.
+ip link set lo up
+ip link set lo multicast on
+ip route add 239.255.76.67/32 dev lo
+if [ "$(ip -o link show | grep -vc ': lo:')" != 0 ]; then
+  echo "multiprocess_test: unexpected interfaces in the namespace"; exit 1
+fi
+OUT=$(mktemp -d)
+trap 'rm -rf "$OUT"' EXIT
+URL="udpm://239.255.76.67:7667?ttl=0"
+ARGS="--duration-ms 3000 --seed 7 --ber 1e-4 --drop 5e-4 --cut-start-ms 1000 --cut-end-ms 1100 --latency-us 150"
+"$DEMO" --mode node --node tm4c --url "$URL" $ARGS > "$OUT/tm4c.json" &
+P1=$!
+"$DEMO" --mode node --node rm48 --url "$URL" $ARGS > "$OUT/rm48.json" &
+P2=$!
+"$DEMO" --mode clock --url "$URL" $ARGS > "$OUT/clock.json"
+wait $P1
+wait $P2
+"$DEMO" --mode inproc $ARGS > "$OUT/inproc.json"
+python3 - "$OUT" <<'PY'
+import json, sys
+d = sys.argv[1]
+tm4c, rm48, inproc = (json.load(open(f"{d}/{n}.json")) for n in ("tm4c", "rm48", "inproc"))
+assert tm4c["ok"] and rm48["ok"], (tm4c["ok"], rm48["ok"])
+for side, node in (("tm4c", tm4c), ("rm48", rm48)):
+    assert node[side] == inproc[side], (side, node[side], inproc[side])
+links = {**tm4c["links"], **rm48["links"]}
+assert links == inproc["links"], (links, inproc["links"])
+for node in (tm4c, rm48):
+    for ch, r in node["receivers"].items():
+        assert r["gaps"] == 0, (ch, r)
+        assert r == inproc["receivers"][ch], (ch, r, inproc["receivers"][ch])
+rx = inproc["rm48"]["exi"]
+assert rx["bad_crc"] + rx["bad_header_crc"] > 0 and rx["seq_gaps"] > 0, rx
+print("multi-process counters equal the in-process run:", json.dumps(inproc["rm48"]["exi"]))
+PY

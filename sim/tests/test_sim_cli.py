@@ -1,0 +1,69 @@
+"""`tools/bluefoot sim` end to end: summary keys, --out (log, plots), determinism, bad input."""
+import json
+import os
+import subprocess
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BLUEFOOT = os.path.join(REPO, "tools", "bluefoot")
+KEYS = ["sim_time_s", "wall_time_s", "real_time_factor", "distance_m", "mean_speed_mps",
+        "lateral_drift_m", "rms_roll_rad", "rms_pitch_rad", "peak_roll_rad", "peak_pitch_rad",
+        "falls", "min_trunk_height_m", "seed", "log_sha256"]
+
+
+def _sim(*args):
+    return subprocess.run([BLUEFOOT, "sim", *args], capture_output=True, text=True, cwd=REPO)
+
+
+def test_json_summary_has_the_issue_keys_and_stands():
+    r = _sim("--duration", "3", "--json")
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    for k in KEYS:
+        assert k in s, k
+    assert s["sim_time_s"] == 3.0
+    assert s["falls"] == 0
+    assert s["min_trunk_height_m"] > 0.13
+    assert s["seed"] == 1
+    assert len(s["log_sha256"]) == 64
+
+
+def test_same_seed_same_log_hash_other_seed_other_hash():
+    a = json.loads(_sim("--duration", "2", "--json").stdout)
+    b = json.loads(_sim("--duration", "2", "--json").stdout)
+    c = json.loads(_sim("--duration", "2", "--json", "--seed", "5").stdout)
+    assert a["log_sha256"] == b["log_sha256"]
+    assert a["log_sha256"] != c["log_sha256"]
+    assert c["seed"] == 5
+
+
+def test_out_writes_log_summary_and_plots(tmp_path):
+    out = tmp_path / "run"
+    r = _sim("--duration", "2", "--out", str(out), "--friction", "0.5")
+    assert r.returncode == 0, r.stderr
+    assert "sim_time_s" in r.stdout and "log_sha256" in r.stdout  # the table
+    for f in ("run.lcmlog", "summary.json", "trunk.png", "joints.png", "contacts.png"):
+        assert (out / f).stat().st_size > 500, f
+    with open(out / "run.lcmlog", "rb") as f:
+        assert f.read(4) == bytes([0xED, 0xA1, 0xDA, 0x01])  # LCM log event sync word
+    s = json.load(open(out / "summary.json"))
+    assert s["friction"] == 0.5
+
+
+def test_bad_scenario_names_file_key_and_expectation(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: bad\nterrain:\n  type: slope\n  slope_deg: very\n")
+    r = _sim("--scenario", str(bad))
+    assert r.returncode != 0
+    assert str(bad) in r.stderr and "'terrain.slope_deg'" in r.stderr, r.stderr
+    assert "expected a number" in r.stderr, r.stderr
+
+
+def test_unknown_scenario_name_lists_the_known_ones():
+    r = _sim("--scenario", "no_such_scenario")
+    assert r.returncode == 2
+    assert "stand_flat" in r.stderr and "stand_slope10" in r.stderr
+
+
+def test_bad_numbers_are_refused():
+    assert _sim("--duration", "-1").returncode == 2
+    assert _sim("--friction", "-0.1").returncode == 2
