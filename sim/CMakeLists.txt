@@ -59,3 +59,9 @@ if(TARGET bluefoot_sim_run_test)
 endif()
 
 add_subdirectory(tests)
+
+add_executable(bluefoot_sim_benchmark bench/sim_benchmark.cpp)
+target_link_libraries(bluefoot_sim_benchmark PRIVATE bluefoot_sim_run bluefoot_sim_check benchmark::benchmark)
+target_compile_definitions(bluefoot_sim_benchmark PRIVATE
+  BLUEFOOT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+bluefoot_project_flags(bluefoot_sim_benchmark)

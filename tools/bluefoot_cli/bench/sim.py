@@ -1,0 +1,69 @@
+"""`tools/bluefoot bench sim`: microseconds per 1 ms simulator step on the standing scenario.
+
+Physics alone (World::step, per ODE stepper) and everything (physics, sensors, harness, LCM
+publishing and the event log), from the Google Benchmark program bluefoot_sim_benchmark; then a
+whole 60 s default run of bluefoot_sim with where its time goes.
+"""
+import json
+import os
+import subprocess
+import sys
+
+from .. import paths
+from ..simtools import runner
+
+NAME = "sim"
+HELP = "us per 1 ms step of the simulator (physics alone, everything) and the real-time factor"
+
+GOAL_US = 25.0  # issue 4: 40x real time, everything included
+
+
+def add_arguments(parser):
+    parser.add_argument("--min-time", type=float, default=1.0, help="seconds per benchmark")
+    parser.add_argument("--duration", type=float, default=60.0,
+                        help="simulated seconds of the whole default run (default 60)")
+
+
+def _stepper(iters):
+    return "exact (dWorldStep)" if iters == 0 else f"QuickStep, {iters} iterations"
+
+
+def run(args):
+    exe = os.path.join(paths.build_dir("host"), "sim", "bluefoot_sim_benchmark")
+    err = runner.ensure_built()
+    r = subprocess.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
+                        "bluefoot_sim_benchmark"], cwd=paths.REPO, stdout=subprocess.DEVNULL)
+    if err or r.returncode != 0 or not os.path.exists(exe):
+        sys.stderr.write("bench sim: building the simulator failed\n")
+        return 1
+    out = subprocess.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.stderr.write(out.stderr)
+        return out.returncode
+    rows = {}
+    for b in json.loads(out.stdout)["benchmarks"]:
+        name, arg = b["name"].split("/")[:2]
+        iters = int(arg.split(":")[1])
+        scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3}[b.get("time_unit", "us")]
+        rows.setdefault(iters, {})[name] = b["real_time"] * scale
+    print("Standing scenario (sim/scenarios/stand_flat.yaml), one 1 ms step, one core:")
+    print(f"  {'stepper':28s} {'physics us':>11s} {'everything us':>14s} {'real-time x':>12s}")
+    for iters in sorted(rows, key=lambda i: (i != 0, -i)):
+        p = rows[iters].get("BM_PhysicsStep", float("nan"))
+        f = rows[iters].get("BM_FullStep", float("nan"))
+        print(f"  {_stepper(iters):28s} {p:11.1f} {f:14.1f} {1000.0 / f:12.1f}")
+    print(f"  goal: at most {GOAL_US:.0f} us per step, everything included (40x real time)")
+    scenario = runner.resolve_scenario(None)
+    rc, s, err_text = runner.run_sim(scenario, "/dev/null", ["--duration", str(args.duration)])
+    if rc != 0 or s is None:
+        sys.stderr.write(err_text)
+        return rc or 1
+    print(f"\nWhole default run, {s['sim_time_s']:.0f} s simulated ({s['stepper']}): "
+          f"{s['wall_time_s']:.2f} s wall, {s['real_time_factor']:.1f}x real time, "
+          f"{s['us_per_step']:.1f} us per step:")
+    for key, label in (("physics_us_per_step", "physics (World::step)"),
+                       ("sensors_us_per_step", "sensors (IMU, LIDAR, battery, feedback)"),
+                       ("harness_log_us_per_step", "harness, LCM and the log")):
+        print(f"  {label:42s} {s[key]:8.2f} us")
+    return 0
