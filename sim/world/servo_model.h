@@ -33,7 +33,7 @@ double servo_line_damping_Nms_per_rad(const ServoModel& s);
 /// What the hinge motor is told in one step.
 struct ServoMotorCommand {
   double target_velocity_radps;  ///< dParamVel
-  double max_torque_Nm;          ///< dParamFMax
+  double max_torque_Nm;          ///< dParamFMax (infinite where the limit cannot bind this step)
   double cfm;                    ///< dParamCFM = 1 / b
   double friction_torque_Nm;     ///< explicit gearbox friction torque to add (opposes qdot)
 };
