@@ -12,6 +12,7 @@
 
 #include "bluefoot/apps/hal_demo/hal_demo_app.h"
 #include "harness/sil_harness.h"
+#include "link/table2_links.h"
 
 namespace bluefoot::sim {
 
@@ -23,8 +24,9 @@ struct HalDemoOptions {
   float divider = 0.25f;  ///< battery divider of the board (pin volts per battery volt)
 };
 
-inline constexpr const char* kDemoChannelTm4cToRm48 = "UART_TM4C_TO_RM48";
-inline constexpr const char* kDemoChannelRm48ToTm4c = "UART_RM48_TO_TM4C";
+// The TM4C <-> RM48 pair of thesis Table 2.
+inline constexpr const char* kDemoChannelTm4cToRm48 = kTable2Links[2].a_to_b;
+inline constexpr const char* kDemoChannelRm48ToTm4c = kTable2Links[2].b_to_a;
 
 /// The processors and applications of the demo inside one harness. A processor that is not
 /// local here (multi-process) has no application in this process.

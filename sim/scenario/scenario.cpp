@@ -347,20 +347,6 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     s.commands.push_back(seg);
   }
   read_sensors(top.map("sensors"), s);
-  for (MapReader l : top.list_of_maps("links")) {
-    LinkScenario ls;
-    ls.name = l.text("name", "");
-    ls.line.baud_bps = static_cast<uint32_t>(l.integer("baud", 223400, 300, 10000000));
-    ls.line.latency_ns = static_cast<int64_t>(l.number("latency_us", 0.0, 0.0, 1e6, "us") * 1000.0);
-    ls.line.faults.bit_error_rate = l.number("bit_error_rate", 0.0, 0.0, 0.5, "probability");
-    ls.line.faults.drop_probability = l.number("drop_probability", 0.0, 0.0, 1.0, "probability");
-    ls.line.faults.cut_start_ns =
-        static_cast<int64_t>(l.number("cut_start_s", 0.0, 0.0, 86400.0, "s") * 1e9);
-    ls.line.faults.cut_end_ns =
-        static_cast<int64_t>(l.number("cut_end_s", 0.0, 0.0, 86400.0, "s") * 1e9);
-    l.finish();
-    s.links.push_back(ls);
-  }
   {
     MapReader g = top.map("log");
     s.truth_rate_hz = g.number("truth_rate_hz", s.truth_rate_hz, 1.0, 1000.0, "Hz");

@@ -1,5 +1,5 @@
 // A simulation scenario (sim/scenarios/*.yaml): terrain, friction, disturbances, sensor noise,
-// links, the command sequence, duration and seed. Loaded with yaml-cpp; every key is checked,
+// the command sequence, duration and seed. Loaded with yaml-cpp; every key is checked,
 // and a bad file gets a ScenarioError naming the file, the key and what was expected.
 #pragma once
 
@@ -38,11 +38,6 @@ struct ControllerConfig {
   double foot_radius_m = 0.13;  ///< foot distance from the hip axis, horizontal (hip frame)
 };
 
-struct LinkScenario {
-  std::string name;  ///< channel suffix, e.g. "TM4C_TO_RM48"
-  LineConfig line;
-};
-
 struct Scenario {
   std::string name;
   std::string source;  ///< the file it came from
@@ -57,9 +52,8 @@ struct Scenario {
   bool imu_enabled = true;
   std::vector<LidarConfig> lidars;
   BatteryConfig battery;
-  double truth_rate_hz = 100.0;     ///< lcmt_sim_truth in the log
-  double feedback_rate_hz = 0.0;    ///< lcmt_joint_feedback; 0: the servo bus rate of the model
-  std::vector<LinkScenario> links;  ///< fault injection per named link
+  double truth_rate_hz = 100.0;   ///< lcmt_sim_truth in the log
+  double feedback_rate_hz = 0.0;  ///< lcmt_joint_feedback; 0: the servo bus rate of the model
 };
 
 /// Loads `path`; throws ScenarioError("<path>: key '<a.b>': expected <what>, got <value>").
