@@ -115,13 +115,14 @@ void Simulation::run_sensors(int64_t t_us) {
   for (int k = 0; k < kJointCount; ++k) {
     tau[static_cast<size_t>(k)] = world_->tau(k);
   }
-  std::array<bool, kLegCount> power{};
-  power.fill(true);
-  battery_->step(scenario_.world.physics.step_s, tau, power);
+  battery_->step(scenario_.world.physics.step_s, tau, leg_power_);
   if (scenario_.imu_enabled) {
     imu_->after_step(*world_);
     if (t_us % imu_period_us_ == 0) {
       const hal::ImuSample s = imu_->sample(*world_, static_cast<uint64_t>(t_us));
+      for (ports::host::HostBoard* b : imu_boards_) {
+        b->imu.set_sample(s);
+      }
       if (options_.publish) {
         bluefoot::lcmt_imu m;
         m.utime = t_us;
@@ -243,6 +244,35 @@ void Simulation::step() {
     harness_->handle_pending_messages();
   }
   ++k_;
+}
+
+void Simulation::wire_lower_brain(SimProcessor& p) {
+  ports::host::HostBoard* board = &p.board;
+  harness_->add_pre_step([this, board](int64_t) {
+    for (int leg = 0; leg < kLegCount; ++leg) {
+      const auto in =
+          static_cast<hal::DigitalIn>(static_cast<int>(hal::DigitalIn::kFootContact1) + leg);
+      board->gpio.set_input(in, world_->foot_contact(leg));
+    }
+    const BatteryState& b = battery_->state();
+    const double k = scenario_.battery.adc_divider;
+    board->adc.set_pin_volts(hal::AnalogIn::kBatteryComputeNet,
+                             static_cast<float>(b.net1_volts * k));
+    board->adc.set_pin_volts(hal::AnalogIn::kBatteryMotorNet, static_cast<float>(b.net2_volts * k));
+  });
+  // The power switches take effect from the next physics step.
+  harness_->add_post_step([this, board](int64_t) {
+    for (int leg = 0; leg < kLegCount; ++leg) {
+      const auto out =
+          static_cast<hal::DigitalOut>(static_cast<int>(hal::DigitalOut::kLegPower1) + leg);
+      leg_power_[static_cast<size_t>(leg)] = board->gpio.output_state(out);
+      world_->set_leg_power(leg, leg_power_[static_cast<size_t>(leg)]);
+    }
+  });
+}
+
+void Simulation::wire_motion_brain(SimProcessor& p) {
+  imu_boards_.push_back(&p.board);
 }
 
 RunSummary Simulation::run() {

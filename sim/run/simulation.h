@@ -58,6 +58,13 @@ class Simulation {
   RunMetrics& metrics() { return *metrics_; }
   int64_t now_us() const { return stamp_us_; }
 
+  /// Wires a simulated lower brain (TM4C) board to the robot: every tick its foot-contact inputs
+  /// follow the feet, its ADC pins read the two battery nets through the board divider, and its
+  /// leg power outputs (kLegPower1..4) switch the servo power of the legs.
+  void wire_lower_brain(SimProcessor& p);
+  /// Wires a simulated motion brain (RM48) board: its IMU gets a new sample at the IMU rate.
+  void wire_motion_brain(SimProcessor& p);
+
  private:
   void place_robot();
   void run_sensors(int64_t t_us);
@@ -83,6 +90,9 @@ class Simulation {
   int64_t truth_period_us_ = 10000;
   int64_t k_ = 0;
   uint8_t ik_status_ = 0;
+  std::array<bool, kLegCount> leg_power_{{true, true, true, true}};
+  hal::ImuSample last_imu_{};
+  std::vector<ports::host::HostBoard*> imu_boards_;
   RunSummary summary_;
 };
 

@@ -94,3 +94,62 @@ TEST(Disturbance, APushMovesTheTrunkAndItRecovers) {
 
 }  // namespace
 }  // namespace bluefoot::sim
+
+namespace bluefoot::sim {
+namespace {
+
+TEST(SilWiring, BoardsSeeTheRobotAndSwitchItsPower) {
+  Scenario s = scenario("stand_flat");
+  s.duration_s = 4.0;
+  RunOptions o;
+  Simulation sim(s, o);
+  SimProcessor& tm4c = sim.harness().add_processor("tm4c", 20000);
+  SimProcessor& rm48 = sim.harness().add_processor("rm48", 10000);
+  sim.wire_lower_brain(tm4c);
+  sim.wire_motion_brain(rm48);
+  hal::Hal lb = tm4c.board.hal();
+  hal::Hal mb = rm48.board.hal();
+  int contacts_at_2s = -1;
+  float adc_motor = 0.0f;
+  tm4c.step = [&] {
+    const uint64_t t = lb.clock->now_us();
+    for (int leg = 0; leg < kLegCount; ++leg) {
+      const auto out =
+          static_cast<hal::DigitalOut>(static_cast<int>(hal::DigitalOut::kLegPower1) + leg);
+      lb.gpio->write(out, !(leg == 0 && t >= 3000000));  // leg 1 off from 3 s
+    }
+    if (t == 2000000) {
+      contacts_at_2s = 0;
+      for (int leg = 0; leg < kLegCount; ++leg) {
+        const auto in =
+            static_cast<hal::DigitalIn>(static_cast<int>(hal::DigitalIn::kFootContact1) + leg);
+        contacts_at_2s += lb.gpio->read(in) ? 1 : 0;
+      }
+      adc_motor = lb.adc->read_pin_volts(hal::AnalogIn::kBatteryMotorNet);
+    }
+  };
+  int imu_samples = 0;
+  float accel_z = 0.0f;
+  rm48.step = [&] {
+    hal::ImuSample smp{};
+    while (mb.imu->read_sample(smp)) {
+      ++imu_samples;
+      accel_z = smp.accel1_mps2[2];
+    }
+  };
+  for (int i = 0; i < 3500; ++i) {
+    sim.step();
+  }
+  EXPECT_EQ(contacts_at_2s, 4);
+  EXPECT_NEAR(adc_motor, 12.6f * 0.25f, 0.05f);  // full pack, small sag, board divider 0.25
+  EXPECT_NEAR(imu_samples, 350, 2);              // 100 Hz into a 100 Hz loop
+  EXPECT_NEAR(accel_z, 9.81f, 0.3f);
+  // Leg 1 limp since 3 s: its servos give no torque beyond gearbox friction.
+  for (int j = 0; j < kJointsPerLeg; ++j) {
+    EXPECT_LT(std::fabs(sim.world().tau(j)), 0.05) << j;
+  }
+  EXPECT_GT(std::fabs(sim.world().tau(kJointsPerLeg + 1)), 0.05);  // leg 2 still holding
+}
+
+}  // namespace
+}  // namespace bluefoot::sim
