@@ -46,8 +46,9 @@ def run(args):
         name, arg = b["name"].split("/")[:2]
         iters = int(arg.split(":")[1])
         scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3}[b.get("time_unit", "us")]
-        rows.setdefault(iters, {})[name] = b["real_time"] * scale
-    print("Standing scenario (sim/scenarios/stand_flat.yaml), one 1 ms step, one core:")
+        # CPU time of the benchmark thread: on a shared machine wall time also counts the others.
+        rows.setdefault(iters, {})[name] = b["cpu_time"] * scale
+    print("Standing scenario (sim/scenarios/stand_flat.yaml), one 1 ms step, one core, CPU time:")
     print(f"  {'stepper':28s} {'physics us':>11s} {'everything us':>14s} {'real-time x':>12s}")
     for iters in sorted(rows, key=lambda i: (i != 0, -i)):
         p = rows[iters].get("BM_PhysicsStep", float("nan"))
