@@ -1,4 +1,7 @@
 # The ODE simulator and the software-in-the-loop harness: see docs/simulator.md.
+# Firmware classes (HAL, host port) are built without RTTI; UBSan's vptr check (host-asan) would
+# need their typeinfo here.
+add_compile_options(-fno-sanitize=vptr)
 add_subdirectory(lcmtypes)
 
 # bluefoot_check_failed() for host programs and tests (prints and aborts).
@@ -22,7 +25,7 @@ bluefoot_add_gtest(bluefoot_sim_link_test
 
 # The ODE world: robot from the robot model, servo model, terrain, contacts, disturbances.
 add_library(bluefoot_sim_world STATIC
-  world/link_frames.cpp world/servo_model.cpp world/terrain.cpp world/world.cpp
+  world/link_frames.cpp world/servo_model.cpp world/terrain.cpp world/world.cpp world/ax12_bus.cpp
   sensors/imu_sensor.cpp sensors/lidar_sensor.cpp sensors/battery_model.cpp)
 target_include_directories(bluefoot_sim_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_sim_world PUBLIC bluefoot_robot_model bluefoot_hal bluefoot::eigen
@@ -31,12 +34,14 @@ bluefoot_project_flags(bluefoot_sim_world)
 
 bluefoot_add_gtest(bluefoot_sim_world_test
   SOURCES world/servo_model_test.cpp world/world_test.cpp sensors/sensors_test.cpp
+          world/ax12_bus_test.cpp
   LIBS bluefoot_sim_world bluefoot_sim_link bluefoot_sim_check)
 
 # Scenarios, the test controller, one run, the command-line program.
 find_package(yaml-cpp REQUIRED)
 add_library(bluefoot_sim_run STATIC
-  scenario/scenario.cpp control/stand_controller.cpp run/metrics.cpp run/simulation.cpp)
+  scenario/scenario.cpp control/stand_controller.cpp run/metrics.cpp run/simulation.cpp
+  run/servo_bus_endpoint.cpp)
 target_include_directories(bluefoot_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_sim_world bluefoot_sim_link bluefoot_kinematics
                                               yaml-cpp)

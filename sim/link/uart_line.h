@@ -48,6 +48,10 @@ class UartLine {
   void pump(ports::host::HostUart& tx, int64_t now_ns, int64_t until_ns,
             std::vector<LineByte>& out);
 
+  /// Sends `n` bytes that a simulated device (not a HostUart) puts on the line at `start_ns`
+  /// (or as soon as the line is free), with the same pacing and faults.
+  void send_at(const uint8_t* data, size_t n, int64_t start_ns, std::vector<LineByte>& out);
+
   /// Time one byte occupies the line, ns (10 bits / baud).
   double byte_time_ns() const { return byte_time_ns_; }
   const LineConfig& config() const { return config_; }
@@ -55,6 +59,7 @@ class UartLine {
 
  private:
   bool in_cut(double start_ns, double end_ns) const;
+  void transmit(uint8_t b, std::vector<LineByte>& out);
 
   LineConfig config_;
   double byte_time_ns_;

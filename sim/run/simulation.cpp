@@ -8,6 +8,7 @@
 #include "bluefoot/lcmt_joint_feedback.hpp"
 #include "bluefoot/lcmt_lidar_scan.hpp"
 #include "bluefoot/lcmt_sim_truth.hpp"
+#include "link/table2_links.h"
 #include "support/rng.h"
 #include "world/servo_model.h"
 
@@ -224,7 +225,7 @@ void Simulation::publish_truth(int64_t t_us) {
 
 void Simulation::step() {
   const int64_t t_us = harness_->now_us();
-  if (t_us % goal_period_us_ == 0) {
+  if (!servo_bus_ && t_us % goal_period_us_ == 0) {
     // Goal positions arrive at the servo bus rate (thesis 4.3: 50 Hz).
     uint8_t status = 0;
     const std::array<double, kJointCount> q = controller_->goals(world_->time_s(), &status);
@@ -273,6 +274,35 @@ void Simulation::wire_lower_brain(SimProcessor& p) {
 
 void Simulation::wire_motion_brain(SimProcessor& p) {
   imu_boards_.push_back(&p.board);
+}
+
+ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& config) {
+  const auto& link = kTable2Links[1];  // TM4C UART2 <-> AX-12 network
+  LineConfig line = config;
+  line.seed = derive_seed(scenario_.seed, link.a_to_b);
+  harness_->connect_device(link.a_to_b, link.b_to_a, p, hal::UartId::kServoBus, line);
+  line.seed = derive_seed(scenario_.seed, link.b_to_a);
+  servo_bus_ =
+      std::make_unique<ServoBusEndpoint>(*lcm_, link.a_to_b, link.b_to_a, line, model_.servo);
+  for (int k = 0; k < kJointCount; ++k) {
+    world_->set_joint_enabled(k, false);  // AX-12A power-up default: Torque Enable 0
+  }
+  // After the physics of each tick: goals that arrived take effect from the next step, present
+  // values follow the joints, status packets released before the next tick go on the line.
+  harness_->add_post_step([this](int64_t t_us) {
+    Ax12Bus& bus = servo_bus_->bus();
+    const double volts = battery_->state().net2_volts;
+    for (int k = 0; k < kJointCount; ++k) {
+      double q = 0.0;
+      if (bus.take_goal(k, q)) {
+        world_->set_goal(k, q);
+      }
+      world_->set_joint_enabled(k, bus.torque_enabled(k));
+      bus.set_present(k, world_->q(k), world_->qd(k), world_->tau(k), volts);
+    }
+    servo_bus_->pump((t_us + step_us_) * 1000);
+  });
+  return *servo_bus_;
 }
 
 RunSummary Simulation::run() {

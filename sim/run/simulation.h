@@ -14,6 +14,7 @@
 #include "control/stand_controller.h"
 #include "harness/sil_harness.h"
 #include "run/metrics.h"
+#include "run/servo_bus_endpoint.h"
 #include "scenario/scenario.h"
 #include "sensors/battery_model.h"
 #include "sensors/imu_sensor.h"
@@ -64,6 +65,10 @@ class Simulation {
   void wire_lower_brain(SimProcessor& p);
   /// Wires a simulated motion brain (RM48) board: its IMU gets a new sample at the IMU rate.
   void wire_motion_brain(SimProcessor& p);
+  /// Puts the 16 simulated AX-12A servos (ids 1..16 = joints 0..15) on `p`'s servo-bus UART at
+  /// 1 Mbps (Table 2): from then on only goal positions sent over the bus move the joints (the
+  /// test controller stops), and each servo holds torque only after its Torque Enable is written.
+  ServoBusEndpoint& wire_servo_bus(SimProcessor& p, const LineConfig& config);
 
  private:
   void place_robot();
@@ -93,6 +98,7 @@ class Simulation {
   std::array<bool, kLegCount> leg_power_{{true, true, true, true}};
   hal::ImuSample last_imu_{};
   std::vector<ports::host::HostBoard*> imu_boards_;
+  std::unique_ptr<ServoBusEndpoint> servo_bus_;
   RunSummary summary_;
 };
 

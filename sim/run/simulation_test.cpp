@@ -1,4 +1,5 @@
 #include "run/simulation.h"
+#include "world/servo_model.h"
 
 #include <gtest/gtest.h>
 
@@ -149,6 +150,87 @@ TEST(SilWiring, BoardsSeeTheRobotAndSwitchItsPower) {
     EXPECT_LT(std::fabs(sim.world().tau(j)), 0.05) << j;
   }
   EXPECT_GT(std::fabs(sim.world().tau(kJointsPerLeg + 1)), 0.05);  // leg 2 still holding
+}
+
+}  // namespace
+}  // namespace bluefoot::sim
+
+namespace bluefoot::sim {
+namespace {
+
+std::vector<uint8_t> ax12_packet(uint8_t id, uint8_t instr, const std::vector<uint8_t>& params) {
+  std::vector<uint8_t> p;
+  p.reserve(params.size() + 6);
+  for (uint8_t b :
+       {uint8_t{0xFF}, uint8_t{0xFF}, id, static_cast<uint8_t>(params.size() + 2), instr}) {
+    p.push_back(b);
+  }
+  for (uint8_t b : params) {
+    p.push_back(b);
+  }
+  p.push_back(Ax12Bus::checksum(p.data() + 2, p.size() - 2));
+  return p;
+}
+
+// A bus master on a simulated TM4C: torque on, then every 20 ms a SYNC_WRITE of the stand-up
+// controller's goals and a READ of servo 3's present position; the robot must stand up on the bus
+// alone.
+TEST(ServoBus, ARobotStandsOnGoalsSentOverTheSimulatedAx12Bus) {
+  Scenario s = scenario("stand_flat");
+  RunOptions o;
+  o.sensors = false;
+  Simulation sim(s, o);
+  SimProcessor& tm4c = sim.harness().add_processor("tm4c", 20000);
+  LineConfig line;
+  line.baud_bps = 1000000;
+  ServoBusEndpoint& ep = sim.wire_servo_bus(tm4c, line);
+  hal::Uart* bus = tm4c.board.hal().uart_for(hal::UartId::kServoBus);
+  ASSERT_NE(bus, nullptr);
+  const RobotModel& m = bluefoot_default_model();
+  const StandController stand(m, StandControllerConfig{});
+  int reads_ok = 0;
+  int last_pos = -1;
+  std::vector<uint8_t> rx;
+  tm4c.step = [&] {
+    uint8_t buf[64];
+    for (size_t n; (n = bus->read(buf, sizeof(buf))) > 0;) {
+      rx.insert(rx.end(), buf, buf + n);
+    }
+    // Status packets of servo 3: FF FF 03 04 00 lo hi chk.
+    while (rx.size() >= 8) {
+      if (rx[0] == 0xFF && rx[1] == 0xFF && rx[2] == 3 && rx[3] == 4 &&
+          Ax12Bus::checksum(rx.data() + 2, 5) == rx[7]) {
+        last_pos = rx[5] | (rx[6] << 8);
+        ++reads_ok;
+        rx.erase(rx.begin(), rx.begin() + 8);
+      } else {
+        rx.erase(rx.begin());
+      }
+    }
+    if (tm4c.steps == 0) {
+      const auto on = ax12_packet(Ax12Bus::kBroadcastId, 0x03, {24, 1});
+      bus->write(on.data(), on.size());
+    }
+    std::vector<uint8_t> sync = {30, 2};
+    const auto q = stand.goals(static_cast<double>(tm4c.board.clock.now_us()) * 1e-6);
+    for (int k = 0; k < kJointCount; ++k) {
+      const int steps = servo_steps_from_rad(m.servo, q[static_cast<size_t>(k)]);
+      sync.insert(sync.end(), {static_cast<uint8_t>(k + 1), static_cast<uint8_t>(steps & 0xFF),
+                               static_cast<uint8_t>(steps >> 8)});
+    }
+    const auto goals = ax12_packet(Ax12Bus::kBroadcastId, 0x83, sync);
+    bus->write(goals.data(), goals.size());
+    const auto read = ax12_packet(3, 0x02, {36, 2});
+    bus->write(read.data(), read.size());
+  };
+  for (int i = 0; i < 3000; ++i) {
+    sim.step();
+  }
+  EXPECT_NEAR(sim.world().trunk_pose().translation().z(), m.standing_height_m, 0.005);
+  EXPECT_GT(reads_ok, 140);  // one answer per 20 ms period
+  EXPECT_EQ(last_pos, servo_steps_from_rad(m.servo, sim.world().q(2)));
+  EXPECT_EQ(ep.bus().counters().bad_checksum, 0);
+  EXPECT_GE(ep.bus().counters().goals, 16 * 149);
 }
 
 }  // namespace

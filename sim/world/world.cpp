@@ -90,6 +90,7 @@ World::World(const RobotModel& model, const WorldConfig& config) : model_(model)
   contact_fb_.resize(kMaxContactJoints);
   contacts_.reserve(kMaxContactJoints);
   leg_power_.fill(true);
+  joint_enabled_.fill(true);
   build_robot();
 }
 
@@ -208,6 +209,12 @@ void World::set_goal(int joint, double q_rad) {
   q_ref_[static_cast<size_t>(joint)] = servo_quantise_rad(model_.servo, q_rad);
 }
 
+void World::set_joint_enabled(int joint, bool on) {
+  if (joint >= 0 && joint < kJointCount) {
+    joint_enabled_[static_cast<size_t>(joint)] = on;
+  }
+}
+
 void World::set_leg_power(int leg, bool on) {
   if (leg >= 0 && leg < kLegCount) {
     leg_power_[static_cast<size_t>(leg)] = on;
@@ -244,7 +251,8 @@ void World::apply_servos() {
   const ServoModel& s = model_.servo;
   for (int k = 0; k < kJointCount; ++k) {
     dJointID h = hinges_[static_cast<size_t>(k)];
-    const bool on = leg_power_[static_cast<size_t>(k / kJointsPerLeg)];
+    const bool on = leg_power_[static_cast<size_t>(k / kJointsPerLeg)] &&
+                    joint_enabled_[static_cast<size_t>(k)];
     const ServoMotorCommand c = servo_motor_command(
         s, q_ref_[static_cast<size_t>(k)], dJointGetHingeAngle(h), dJointGetHingeAngleRate(h), on);
     dJointSetHingeParam(h, dParamVel, c.target_velocity_radps);

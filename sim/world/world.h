@@ -70,6 +70,8 @@ class World {
   void set_goal(int joint, double q_rad);
   /// Servo power of `leg` (GPIO power switch): off leaves its joints limp.
   void set_leg_power(int leg, bool on);
+  /// Torque Enable of servo `joint` (AX-12A register 24): off leaves the joint limp.
+  void set_joint_enabled(int joint, bool on);
 
   /// One physics step of config().physics.step_s.
   void step();
@@ -128,6 +130,7 @@ class World {
   std::array<double, kJointCount> q_ref_{};
   std::array<double, kJointCount> tau_{};
   std::array<bool, kLegCount> leg_power_{};
+  std::array<bool, kJointCount> joint_enabled_{};
 
   // Contacts of the current step (feedback read after the step).
   struct ContactRecord {
