@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "world/servo_model.h"
 
@@ -97,6 +98,34 @@ TEST(Ax12Bus, PresentValuesAndTorqueEnable) {
   ASSERT_EQ(b.size(), 8u);
   EXPECT_EQ(b[5] | (b[6] << 8), pos);
   EXPECT_EQ(b[7], Ax12Bus::checksum(b.data() + 2, 5));
+}
+
+}  // namespace
+}  // namespace bluefoot::sim
+
+namespace bluefoot::sim {
+namespace {
+
+TEST(Ax12Bus, RandomBytesNeverBreakIt) {
+  Ax12Bus bus(servo());
+  std::mt19937 gen(11);
+  int64_t t = 0;
+  for (int i = 0; i < 200000; ++i) {
+    // Mostly noise, with 0xFF often enough to start many false packets.
+    const uint8_t b = (gen() % 4 == 0) ? 0xFF : static_cast<uint8_t>(gen());
+    t += 10000;
+    bus.receive(b, t);
+    bus.responses().clear();
+  }
+  const Ax12Counters& c = bus.counters();
+  EXPECT_GT(c.discarded_bytes, 0);
+  EXPECT_GT(c.bad_checksum, 0);
+  // Noise may leave the parser inside a long false packet; as on the servo, a pause of more than
+  // 100 ms resynchronises it, and the next packet is understood.
+  const int64_t before = c.packets;
+  feed(bus, {0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB}, t + 150000000);
+  EXPECT_EQ(bus.counters().packets, before + 1);
+  EXPECT_EQ(bus.responses().size(), 1u);
 }
 
 }  // namespace
