@@ -28,7 +28,8 @@ add_library(bluefoot_sim_world STATIC
   world/link_frames.cpp world/servo_model.cpp world/terrain.cpp world/world.cpp world/ax12_bus.cpp
   sensors/imu_sensor.cpp sensors/lidar_sensor.cpp sensors/battery_model.cpp)
 target_include_directories(bluefoot_sim_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bluefoot_sim_world PUBLIC bluefoot_robot_model bluefoot_hal bluefoot::eigen
+target_link_libraries(bluefoot_sim_world PUBLIC bluefoot_robot_model bluefoot_kinematics bluefoot_hal
+                                                bluefoot::eigen
                                                 PkgConfig::ODE)
 bluefoot_project_flags(bluefoot_sim_world)
 

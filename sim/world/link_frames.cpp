@@ -1,32 +1,33 @@
 #include "world/link_frames.h"
 
+#include "bluefoot/kinematics/leg_fk.h"
+
 namespace bluefoot::sim {
 
-Pose hip_frame_in_body(const RobotModel& model, int leg) {
-  const double sigma = model.leg_angle_rad[leg];
+namespace {
+Pose to_pose(const PoseT<double>& p) {
   Pose T = Pose::Identity();
-  T.rotate(Eigen::AngleAxisd(sigma, Eigen::Vector3d::UnitZ()));
-  T.translate(Eigen::Vector3d(model.hip_offset_m, 0.0, 0.0));  // nu = R_z(sigma) beta, eq. 4.1
+  T.linear() = p.rotation;
+  T.translation() = p.position_m;
   return T;
+}
+}  // namespace
+
+Pose hip_frame_in_body(const RobotModel& model, int leg) {
+  return to_pose(hip_transform<double>(model, leg, TrunkPoseT<double>{}));  // eq. 4.1
 }
 
 LinkFrames link_frames(const RobotModel& model, const Pose& T_WB,
                        const std::array<double, kJointCount>& q_rad) {
+  // The kinematics library's link frames in the body frame (trunk at the identity), carried into
+  // the world by T_WB: any trunk orientation, no roll-pitch-yaw round trip.
   LinkFrames out;
+  const TrunkPoseT<double> body{};
   for (int leg = 0; leg < kLegCount; ++leg) {
-    // H_{i,0}: the hip frame; then for each joint L_j = H_{j-1} Rz(theta_j) and
-    // H_j = L_j Tz(d_j) Tx(a_j) Rx(alpha_j) (standard DH, Table 9).
-    Pose H = T_WB * hip_frame_in_body(model, leg);
+    PoseT<double> frames[kJointsPerLeg];
+    leg_link_frames_world<double>(model, leg, body, q_rad.data() + kJointsPerLeg * leg, frames);
     for (int j = 0; j < kJointsPerLeg; ++j) {
-      const DhRow& dh = model.dh[j];
-      const double theta = static_cast<double>(dh.theta_offset_rad) +
-                           q_rad[static_cast<size_t>(leg * kJointsPerLeg + j)];
-      Pose L = H;
-      L.rotate(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()));
-      out.T_WL[static_cast<size_t>(leg)][static_cast<size_t>(j)] = L;
-      H = L;
-      H.translate(Eigen::Vector3d(dh.a_m, 0.0, dh.d_m));
-      H.rotate(Eigen::AngleAxisd(dh.alpha_rad, Eigen::Vector3d::UnitX()));
+      out.T_WL[static_cast<size_t>(leg)][static_cast<size_t>(j)] = T_WB * to_pose(frames[j]);
     }
   }
   return out;

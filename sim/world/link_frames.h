@@ -1,6 +1,6 @@
-// Where each rigid body of the robot sits for a given trunk pose and joint vector, from the robot
-// model's DH table (Table 9) and leg placement (eq. 4.1). Double precision, for the simulator's
-// body placement only; control code uses bluefoot_kinematics.
+// Where each rigid body of the robot sits for a given trunk pose and joint vector: the kinematics
+// library's link frames (leg_link_frames_world, from the robot model's DH table and eq. 4.1)
+// carried into the world by an arbitrary trunk pose. For the simulator's body placement.
 #pragma once
 
 #include <array>
