@@ -59,7 +59,7 @@ Ax12Bus::Ax12Bus(const ServoModel& servo, int count, uint8_t first_id)
     put16(t, kPresentPosition, servo_.center_step);
     t[kPresentVoltage] = 120;
     t[kPresentTemperature] = 32;  // room temperature
-    put16(t, 48, 32);  // punch
+    put16(t, 48, 32);             // punch
   }
 }
 
