@@ -1,4 +1,7 @@
 # The ODE simulator and the software-in-the-loop harness: see docs/simulator.md.
+# Firmware classes (HAL, host port) are built without RTTI; UBSan's vptr check (host-asan) would
+# need their typeinfo here.
+add_compile_options(-fno-sanitize=vptr)
 add_subdirectory(lcmtypes)
 
 # bluefoot_check_failed() for host programs and tests (prints and aborts).
@@ -9,9 +12,11 @@ bluefoot_project_flags(bluefoot_sim_check)
 add_library(bluefoot_sim_link STATIC
   support/rng.cpp support/event_log.cpp
   link/uart_line.cpp link/lcm_uart.cpp
-  harness/sil_harness.cpp)
+  harness/sil_harness.cpp harness/lockstep.cpp harness/hal_demo_setup.cpp)
 target_include_directories(bluefoot_sim_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bluefoot_sim_link PUBLIC bluefoot_port_host bluefoot_lcmtypes bluefoot::lcm)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(bluefoot_sim_link PUBLIC bluefoot_port_host bluefoot_lcmtypes bluefoot::lcm
+                                               bluefoot_hal_demo nlohmann_json::nlohmann_json)
 bluefoot_project_flags(bluefoot_sim_link)
 
 bluefoot_add_gtest(bluefoot_sim_link_test
@@ -20,22 +25,24 @@ bluefoot_add_gtest(bluefoot_sim_link_test
 
 # The ODE world: robot from the robot model, servo model, terrain, contacts, disturbances.
 add_library(bluefoot_sim_world STATIC
-  world/link_frames.cpp world/servo_model.cpp world/terrain.cpp world/world.cpp
+  world/link_frames.cpp world/servo_model.cpp world/terrain.cpp world/world.cpp world/ax12_bus.cpp
   sensors/imu_sensor.cpp sensors/lidar_sensor.cpp sensors/battery_model.cpp)
 target_include_directories(bluefoot_sim_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bluefoot_sim_world PUBLIC bluefoot_robot_model bluefoot_hal bluefoot::eigen
+target_link_libraries(bluefoot_sim_world PUBLIC bluefoot_robot_model bluefoot_kinematics bluefoot_hal
+                                                bluefoot::eigen
                                                 PkgConfig::ODE)
 bluefoot_project_flags(bluefoot_sim_world)
 
 bluefoot_add_gtest(bluefoot_sim_world_test
   SOURCES world/servo_model_test.cpp world/world_test.cpp sensors/sensors_test.cpp
+          world/ax12_bus_test.cpp
   LIBS bluefoot_sim_world bluefoot_sim_link bluefoot_sim_check)
 
 # Scenarios, the test controller, one run, the command-line program.
 find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 add_library(bluefoot_sim_run STATIC
-  scenario/scenario.cpp control/stand_controller.cpp run/metrics.cpp run/simulation.cpp)
+  scenario/scenario.cpp control/stand_controller.cpp run/metrics.cpp run/simulation.cpp
+  run/servo_bus_endpoint.cpp)
 target_include_directories(bluefoot_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_sim_world bluefoot_sim_link bluefoot_kinematics
                                               yaml-cpp)
@@ -44,3 +51,23 @@ bluefoot_project_flags(bluefoot_sim_run)
 add_executable(bluefoot_sim app/bluefoot_sim_main.cpp)
 target_link_libraries(bluefoot_sim PRIVATE bluefoot_sim_run bluefoot_sim_check nlohmann_json::nlohmann_json)
 bluefoot_project_flags(bluefoot_sim)
+
+add_executable(bluefoot_sil_demo app/sil_demo_main.cpp)
+target_link_libraries(bluefoot_sil_demo PRIVATE bluefoot_sim_link bluefoot_sim_check)
+bluefoot_project_flags(bluefoot_sil_demo)
+
+bluefoot_add_gtest(bluefoot_sim_run_test
+  SOURCES scenario/scenario_test.cpp run/simulation_test.cpp harness/hal_demo_test.cpp
+  LIBS bluefoot_sim_run bluefoot_sim_check)
+if(TARGET bluefoot_sim_run_test)
+  target_compile_definitions(bluefoot_sim_run_test PRIVATE
+    BLUEFOOT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+endif()
+
+add_subdirectory(tests)
+
+add_executable(bluefoot_sim_benchmark bench/sim_benchmark.cpp)
+target_link_libraries(bluefoot_sim_benchmark PRIVATE bluefoot_sim_run bluefoot_sim_check benchmark::benchmark)
+target_compile_definitions(bluefoot_sim_benchmark PRIVATE
+  BLUEFOOT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+bluefoot_project_flags(bluefoot_sim_benchmark)

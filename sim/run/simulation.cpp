@@ -8,6 +8,7 @@
 #include "bluefoot/lcmt_joint_feedback.hpp"
 #include "bluefoot/lcmt_lidar_scan.hpp"
 #include "bluefoot/lcmt_sim_truth.hpp"
+#include "link/table2_links.h"
 #include "support/rng.h"
 #include "world/servo_model.h"
 
@@ -115,13 +116,14 @@ void Simulation::run_sensors(int64_t t_us) {
   for (int k = 0; k < kJointCount; ++k) {
     tau[static_cast<size_t>(k)] = world_->tau(k);
   }
-  std::array<bool, kLegCount> power{};
-  power.fill(true);
-  battery_->step(scenario_.world.physics.step_s, tau, power);
+  battery_->step(scenario_.world.physics.step_s, tau, leg_power_);
   if (scenario_.imu_enabled) {
     imu_->after_step(*world_);
     if (t_us % imu_period_us_ == 0) {
       const hal::ImuSample s = imu_->sample(*world_, static_cast<uint64_t>(t_us));
+      for (ports::host::HostBoard* b : imu_boards_) {
+        b->imu.set_sample(s);
+      }
       if (options_.publish) {
         bluefoot::lcmt_imu m;
         m.utime = t_us;
@@ -223,7 +225,7 @@ void Simulation::publish_truth(int64_t t_us) {
 
 void Simulation::step() {
   const int64_t t_us = harness_->now_us();
-  if (t_us % goal_period_us_ == 0) {
+  if (!servo_bus_ && t_us % goal_period_us_ == 0) {
     // Goal positions arrive at the servo bus rate (thesis 4.3: 50 Hz).
     uint8_t status = 0;
     const std::array<double, kJointCount> q = controller_->goals(world_->time_s(), &status);
@@ -243,6 +245,64 @@ void Simulation::step() {
     harness_->handle_pending_messages();
   }
   ++k_;
+}
+
+void Simulation::wire_lower_brain(SimProcessor& p) {
+  ports::host::HostBoard* board = &p.board;
+  harness_->add_pre_step([this, board](int64_t) {
+    for (int leg = 0; leg < kLegCount; ++leg) {
+      const auto in =
+          static_cast<hal::DigitalIn>(static_cast<int>(hal::DigitalIn::kFootContact1) + leg);
+      board->gpio.set_input(in, world_->foot_contact(leg));
+    }
+    const BatteryState& b = battery_->state();
+    const double k = scenario_.battery.adc_divider;
+    board->adc.set_pin_volts(hal::AnalogIn::kBatteryComputeNet,
+                             static_cast<float>(b.net1_volts * k));
+    board->adc.set_pin_volts(hal::AnalogIn::kBatteryMotorNet, static_cast<float>(b.net2_volts * k));
+  });
+  // The power switches take effect from the next physics step.
+  harness_->add_post_step([this, board](int64_t) {
+    for (int leg = 0; leg < kLegCount; ++leg) {
+      const auto out =
+          static_cast<hal::DigitalOut>(static_cast<int>(hal::DigitalOut::kLegPower1) + leg);
+      leg_power_[static_cast<size_t>(leg)] = board->gpio.output_state(out);
+      world_->set_leg_power(leg, leg_power_[static_cast<size_t>(leg)]);
+    }
+  });
+}
+
+void Simulation::wire_motion_brain(SimProcessor& p) {
+  imu_boards_.push_back(&p.board);
+}
+
+ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& config) {
+  const auto& link = kTable2Links[1];  // TM4C UART2 <-> AX-12 network
+  LineConfig line = config;
+  line.seed = derive_seed(scenario_.seed, link.a_to_b);
+  harness_->connect_device(link.a_to_b, link.b_to_a, p, hal::UartId::kServoBus, line);
+  line.seed = derive_seed(scenario_.seed, link.b_to_a);
+  servo_bus_ =
+      std::make_unique<ServoBusEndpoint>(*lcm_, link.a_to_b, link.b_to_a, line, model_.servo);
+  for (int k = 0; k < kJointCount; ++k) {
+    world_->set_joint_enabled(k, false);  // AX-12A power-up default: Torque Enable 0
+  }
+  // After the physics of each tick: goals that arrived take effect from the next step, present
+  // values follow the joints, status packets released before the next tick go on the line.
+  harness_->add_post_step([this](int64_t t_us) {
+    Ax12Bus& bus = servo_bus_->bus();
+    const double volts = battery_->state().net2_volts;
+    for (int k = 0; k < kJointCount; ++k) {
+      double q = 0.0;
+      if (bus.take_goal(k, q)) {
+        world_->set_goal(k, q);
+      }
+      world_->set_joint_enabled(k, bus.torque_enabled(k));
+      bus.set_present(k, world_->q(k), world_->qd(k), world_->tau(k), volts);
+    }
+    servo_bus_->pump((t_us + step_us_) * 1000);
+  });
+  return *servo_bus_;
 }
 
 RunSummary Simulation::run() {

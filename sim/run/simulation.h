@@ -14,6 +14,7 @@
 #include "control/stand_controller.h"
 #include "harness/sil_harness.h"
 #include "run/metrics.h"
+#include "run/servo_bus_endpoint.h"
 #include "scenario/scenario.h"
 #include "sensors/battery_model.h"
 #include "sensors/imu_sensor.h"
@@ -58,6 +59,17 @@ class Simulation {
   RunMetrics& metrics() { return *metrics_; }
   int64_t now_us() const { return stamp_us_; }
 
+  /// Wires a simulated lower brain (TM4C) board to the robot: every tick its foot-contact inputs
+  /// follow the feet, its ADC pins read the two battery nets through the board divider, and its
+  /// leg power outputs (kLegPower1..4) switch the servo power of the legs.
+  void wire_lower_brain(SimProcessor& p);
+  /// Wires a simulated motion brain (RM48) board: its IMU gets a new sample at the IMU rate.
+  void wire_motion_brain(SimProcessor& p);
+  /// Puts the 16 simulated AX-12A servos (ids 1..16 = joints 0..15) on `p`'s servo-bus UART at
+  /// 1 Mbps (Table 2): from then on only goal positions sent over the bus move the joints (the
+  /// test controller stops), and each servo holds torque only after its Torque Enable is written.
+  ServoBusEndpoint& wire_servo_bus(SimProcessor& p, const LineConfig& config);
+
  private:
   void place_robot();
   void run_sensors(int64_t t_us);
@@ -83,6 +95,10 @@ class Simulation {
   int64_t truth_period_us_ = 10000;
   int64_t k_ = 0;
   uint8_t ik_status_ = 0;
+  std::array<bool, kLegCount> leg_power_{{true, true, true, true}};
+  hal::ImuSample last_imu_{};
+  std::vector<ports::host::HostBoard*> imu_boards_;
+  std::unique_ptr<ServoBusEndpoint> servo_bus_;
   RunSummary summary_;
 };
 
