@@ -25,7 +25,8 @@ bluefoot_add_gtest(bluefoot_sim_link_test
 
 # The ODE world: robot from the robot model, servo model, terrain, contacts, disturbances.
 add_library(bluefoot_sim_world STATIC
-  world/link_frames.cpp world/servo_model.cpp world/terrain.cpp world/world.cpp world/ax12_bus.cpp
+  world/link_frames.cpp world/servo_model.cpp world/sticking_contact.cpp world/terrain.cpp
+  world/world.cpp world/ax12_bus.cpp
   sensors/imu_sensor.cpp sensors/lidar_sensor.cpp sensors/battery_model.cpp)
 target_include_directories(bluefoot_sim_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_sim_world PUBLIC bluefoot_robot_model bluefoot_kinematics bluefoot_hal
@@ -58,6 +59,7 @@ bluefoot_project_flags(bluefoot_sil_demo)
 
 bluefoot_add_gtest(bluefoot_sim_run_test
   SOURCES scenario/scenario_test.cpp run/simulation_test.cpp harness/hal_demo_test.cpp
+          world/sticking_contact_test.cpp
   LIBS bluefoot_sim_run bluefoot_sim_check)
 if(TARGET bluefoot_sim_run_test)
   target_compile_definitions(bluefoot_sim_run_test PRIVATE

@@ -142,9 +142,13 @@ int main(int argc, char** argv) {
     };
   }
   RunSummary r;
+  int64_t sticking_steps = 0;
+  int64_t redone_steps = 0;
   {
     Simulation sim(sc, opt);
     r = sim.run();
+    sticking_steps = sim.world().sticking_steps();
+    redone_steps = sim.world().redone_steps();
   }  // the log is closed here
   const auto& m = r.metrics;
   nlohmann::ordered_json j;
@@ -177,6 +181,8 @@ int main(int argc, char** argv) {
   j["terrain"] = terrain_type_name(sc.world.terrain.type);
   j["stepper"] = sc.world.physics.quickstep ? "quickstep" : "exact";
   j["iterations"] = sc.world.physics.iterations;
+  j["sticking_steps"] = sticking_steps;  // exact stepper: steps solved with sticking feet
+  j["redone_steps"] = redone_steps;      // and steps redone with LCP contacts (a foot slipped)
   if (!sc.commands.empty()) {
     j["command"] = {{"gait", sc.commands.front().gait},
                     {"speed_mps", sc.commands.front().speed_mps},

@@ -314,6 +314,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     c.contact_erp = p.number("contact_erp", c.contact_erp, 0.0, 1.0, "ERP");
     c.contact_cfm = p.number("contact_cfm", c.contact_cfm, 0.0, 1.0, "CFM");
     c.armature_kgm2 = p.number("armature_kgm2", c.armature_kgm2, 0.0, 1.0, "kg m^2");
+    c.sticking_feet = p.boolean("sticking_feet", c.sticking_feet);
     p.finish();
   }
   for (MapReader d : top.list_of_maps("disturbances")) {

@@ -12,6 +12,9 @@ namespace {
 constexpr unsigned long kRobotCategory = 1;
 constexpr unsigned long kEnvCategory = 2;
 constexpr size_t kMaxContactJoints = 256;  // per step; more is counted, not simulated
+// After a step had to be redone (a foot slipped or lifted off), plain LCP contacts for this many
+// steps before sticking is tried again, so that a sliding foot does not pay for two solves a step.
+constexpr int kStickBackoffSteps = 20;
 
 void ensure_ode_initialised() {
   static const bool once = [] {
@@ -113,6 +116,7 @@ void World::build_robot() {
   trunk_com_B_ = vec3(model_.trunk.com_m);
   set_mass(trunk_, model_.trunk.mass_kg, vec3(model_.trunk.inertia_kgm2).asDiagonal());
   set_body_pose(trunk_, Eigen::Matrix3d::Identity(), trunk_com_B_);
+  bodies_.push_back(trunk_);
   tags_[0] = GeomTag{-1, -1};
   dGeomID tg =
       dCreateBox(space_, model_.trunk.size_m[0], model_.trunk.size_m[1], model_.trunk.size_m[2]);
@@ -141,6 +145,7 @@ void World::build_robot() {
       const Pose& L = frames.T_WL[static_cast<size_t>(leg)][static_cast<size_t>(j)];
       dBodyID b = dBodyCreate(world_);
       links_[static_cast<size_t>(leg)][static_cast<size_t>(j)] = b;
+      bodies_.push_back(b);
       const BoxBody& box = model_.link[j];
       Eigen::Matrix3d I = (j == last) ? I4 : Eigen::Matrix3d(vec3(box.inertia_kgm2).asDiagonal());
       I(2, 2) += config_.physics.armature_kgm2;
@@ -316,12 +321,42 @@ void World::collide_pair(dGeomID a, dGeomID b) {
     c.surface.mu = config_.physics.friction;
     c.surface.soft_erp = config_.physics.contact_erp;
     c.surface.soft_cfm = config_.physics.contact_cfm;
-    dJointID j = dJointCreateContact(world_, contact_group_, &c);
-    dJointAttach(j, dGeomGetBody(a), dGeomGetBody(b));
-    dJointSetFeedback(j, &contact_fb_[contacts_.size()]);
     const bool foot = tag != nullptr && tag->link == kJointsPerLeg;
-    contacts_.push_back(ContactRecord{tag != nullptr ? tag->leg : -1, foot, j});
+    // Robot geoms collide only with the environment (category bits), whose geoms have no body.
+    contacts_.push_back(
+        ContactRecord{tag != nullptr ? tag->leg : -1, foot, nullptr, c, dGeomGetBody(a), false});
   }
+}
+
+void World::create_contact_joints(bool sticking) {
+  for (size_t i = 0; i < contacts_.size(); ++i) {
+    ContactRecord& r = contacts_[i];
+    // Only a foot that was already in contact: its last force cancels the tangential CFM (at
+    // touchdown the LCP takes the first step).
+    r.sticking = sticking && r.foot && r.leg >= 0 && foot_contact_[static_cast<size_t>(r.leg)];
+    if (r.sticking) {
+      const Eigen::Vector3d& f = foot_force_[static_cast<size_t>(r.leg)];  // last step's
+      const dReal f_prev[3] = {f.x(), f.y(), f.z()};
+      r.joint = create_sticking_joint(world_, contact_group_, r.body, r.contact.geom,
+                                      config_.physics.contact_erp, config_.physics.contact_cfm,
+                                      config_.physics.cfm, config_.physics.step_s, f_prev);
+    } else {
+      r.joint = dJointCreateContact(world_, contact_group_, &r.contact);
+      dJointAttach(r.joint, r.body, nullptr);
+    }
+    dJointSetFeedback(r.joint, &contact_fb_[i]);
+  }
+}
+
+bool World::feet_stuck() const {
+  for (size_t i = 0; i < contacts_.size(); ++i) {
+    if (contacts_[i].sticking &&
+        !inside_friction_pyramid(contacts_[i].contact.geom.normal, contact_fb_[i].f1,
+                                 config_.physics.friction)) {
+      return false;
+    }
+  }
+  return true;
 }
 
 void World::gather_contacts() {
@@ -352,9 +387,35 @@ void World::step() {
   dSpaceCollide2(reinterpret_cast<dGeomID>(space_), reinterpret_cast<dGeomID>(env_space_), this,
                  &World::near_callback);
   if (config_.physics.quickstep) {
+    create_contact_joints(false);
     dWorldQuickStep(world_, config_.physics.step_s);
   } else {
+    bool feet = false;
+    for (const ContactRecord& r : contacts_) {
+      feet = feet || (r.foot && r.leg >= 0 && foot_contact_[static_cast<size_t>(r.leg)]);
+    }
+    // (With a contact ERP of 0 the ball's anchor offset could not carry the CFM correction.)
+    const bool try_sticking = config_.physics.sticking_feet && config_.physics.contact_erp > 0.0 &&
+                              feet && stick_backoff_ == 0;
+    stick_backoff_ = std::max(0, stick_backoff_ - 1);
+    if (try_sticking) {
+      save_bodies(bodies_, saved_);
+    }
+    create_contact_joints(try_sticking);
     dWorldStep(world_, config_.physics.step_s);
+    if (try_sticking) {
+      if (feet_stuck()) {
+        ++sticking_steps_;
+      } else {
+        // A foot slipped or lifted off: the LCP decides, from the same state and forces.
+        restore_bodies(saved_);
+        dJointGroupEmpty(contact_group_);
+        create_contact_joints(false);
+        dWorldStep(world_, config_.physics.step_s);
+        ++redone_steps_;
+        stick_backoff_ = kStickBackoffSteps;
+      }
+    }
   }
   gather_contacts();
   const ServoModel& s = model_.servo;

@@ -12,6 +12,7 @@
 
 #include "bluefoot/robot_model/robot_model.h"
 #include "world/link_frames.h"
+#include "world/sticking_contact.h"
 #include "world/terrain.h"
 
 namespace bluefoot::sim {
@@ -26,6 +27,9 @@ struct PhysicsConfig {
   double contact_erp = 0.2;  ///< contact softness
   double contact_cfm = 1e-5;
   int max_contacts = 4;  ///< per geom pair
+  /// Exact stepper: solve sticking foot contacts as bilateral point constraints and redo the step
+  /// with LCP contacts when one did not stick (same solution, faster: sticking_contact.h).
+  bool sticking_feet = true;
   /// Rotor inertia reflected through the servo gearbox, added to each link about its joint axis,
   /// kg m^2 (ODE has no joint-space armature).
   double armature_kgm2 = 0.0;
@@ -91,6 +95,10 @@ class World {
   Eigen::Vector3d foot_force_W(int leg) const { return foot_force_[static_cast<size_t>(leg)]; }
   Eigen::Vector3d total_contact_force_W() const { return total_force_; }
   int contact_count() const { return contact_count_; }
+  /// Steps solved with sticking feet, and steps redone with LCP contacts because a foot slipped
+  /// or lifted off (sticking_contact.h).
+  int64_t sticking_steps() const { return sticking_steps_; }
+  int64_t redone_steps() const { return redone_steps_; }
 
   const Terrain& terrain() const { return *terrain_; }
   const RobotModel& model() const { return model_; }
@@ -109,6 +117,8 @@ class World {
   void apply_servos();
   void apply_disturbances();
   void gather_contacts();
+  void create_contact_joints(bool sticking);
+  bool feet_stuck() const;
 
   const RobotModel& model_;
   WorldConfig config_;
@@ -123,6 +133,7 @@ class World {
   std::array<dJointID, kJointCount> hinges_{};
   std::array<dJointFeedback, kJointCount> hinge_fb_{};
   std::vector<dGeomID> robot_geoms_;
+  std::vector<dBodyID> bodies_;  // trunk and links, for saving the state before a step
   std::array<GeomTag, 1 + kJointCount + kLegCount> tags_{};
   Eigen::Vector3d trunk_com_B_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d link_com_L_[kJointsPerLeg];  // link 4's includes the foot
@@ -137,8 +148,15 @@ class World {
     int leg;  // -1: trunk or link of no foot
     bool foot;
     dJointID joint;
+    dContact contact;  // as dCollide gave it, surface set
+    dBodyID body;      // the robot's body (body 1)
+    bool sticking;     // the joint is a sticking ball (sticking_contact.h)
   };
   std::vector<ContactRecord> contacts_;
+  std::vector<BodyState> saved_;
+  int64_t sticking_steps_ = 0;
+  int64_t redone_steps_ = 0;
+  int stick_backoff_ = 0;  // steps left before sticking is tried again after a redo
   std::vector<dJointFeedback> contact_fb_;
   std::array<bool, kLegCount> foot_contact_{};
   std::array<Eigen::Vector3d, kLegCount> foot_force_{};

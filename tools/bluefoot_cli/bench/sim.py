@@ -42,12 +42,18 @@ def run(args):
         sys.stderr.write(out.stderr)
         return out.returncode
     rows = {}
+    air = {}
     for b in json.loads(out.stdout)["benchmarks"]:
         name, arg = b["name"].split("/")[:2]
-        iters = int(arg.split(":")[1])
+        value = int(arg.split(":")[1])
         scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3}[b.get("time_unit", "us")]
         # CPU time of the benchmark thread: on a shared machine wall time also counts the others.
-        rows.setdefault(iters, {})[name] = b["cpu_time"] * scale
+        if name == "BM_ExactStepInTheAir":
+            air[value] = b["cpu_time"] * scale
+        elif name == "BM_PhysicsStepLcpContacts":
+            air["lcp"] = b["cpu_time"] * scale
+        else:
+            rows.setdefault(value, {})[name] = b["cpu_time"] * scale
     print("Standing scenario (sim/scenarios/stand_flat.yaml), one 1 ms step, one core, CPU time:")
     print(f"  {'stepper':28s} {'physics us':>11s} {'everything us':>14s} {'real-time x':>12s}")
     for iters in sorted(rows, key=lambda i: (i != 0, -i)):
@@ -55,6 +61,14 @@ def run(args):
         f = rows[iters].get("BM_FullStep", float("nan"))
         print(f"  {_stepper(iters):28s} {p:11.1f} {f:14.1f} {1000.0 / f:12.1f}")
     print(f"  goal: at most {GOAL_US:.0f} us per step, everything included (40x real time)")
+    if air:
+        print("Exact step (dWorldStep) by constraint rows, CPU time:")
+        print(f"  {'in the air, 16 hinges x 5 rows (servos limp)':52s} {air.get(0, float('nan')):8.1f} us")
+        print(f"  {'in the air, + 16 servo rows (96 rows)':52s} {air.get(1, float('nan')):8.1f} us")
+        standing_exact = rows.get(0, {}).get("BM_PhysicsStep", float("nan"))
+        lcp = air.get("lcp", float("nan"))
+        print(f"  {'standing, + 4 foot contacts as 12 bounded LCP rows':52s} {lcp:8.1f} us")
+        print(f"  {'standing, sticking feet as 12 unbounded rows (default)':52s} {standing_exact:8.1f} us")
     scenario = runner.resolve_scenario(None)
     rc, s, err_text = runner.run_sim(scenario, "/dev/null", ["--duration", str(args.duration)])
     if rc != 0 or s is None:
