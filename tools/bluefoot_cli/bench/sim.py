@@ -63,12 +63,12 @@ def run(args):
     print(f"  goal: at most {GOAL_US:.0f} us per step, everything included (40x real time)")
     if air:
         print("Exact step (dWorldStep) by constraint rows, CPU time:")
-        print(f"  {'in the air, 16 hinges x 5 rows (servos limp)':52s} {air.get(0, float('nan')):8.1f} us")
-        print(f"  {'in the air, + 16 servo rows (96 rows)':52s} {air.get(1, float('nan')):8.1f} us")
+        print(f"  {'in the air, 16 hinges x 5 rows (servos limp)':56s} {air.get(0, float('nan')):8.1f} us")
+        print(f"  {'in the air, + 16 servo rows (96 rows)':56s} {air.get(1, float('nan')):8.1f} us")
         standing_exact = rows.get(0, {}).get("BM_PhysicsStep", float("nan"))
         lcp = air.get("lcp", float("nan"))
-        print(f"  {'standing, + 4 foot contacts as 12 bounded LCP rows':52s} {lcp:8.1f} us")
-        print(f"  {'standing, sticking feet as 12 unbounded rows (default)':52s} {standing_exact:8.1f} us")
+        print(f"  {'standing, + 4 foot contacts as 12 bounded LCP rows':56s} {lcp:8.1f} us")
+        print(f"  {'standing, sticking feet as 12 unbounded rows (default)':56s} {standing_exact:8.1f} us")
     scenario = runner.resolve_scenario(None)
     rc, s, err_text = runner.run_sim(scenario, "/dev/null", ["--duration", str(args.duration)])
     if rc != 0 or s is None:
