@@ -69,19 +69,33 @@ Scenario slope() {
   return load_scenario(std::string(BLUEFOOT_SCENARIO_DIR) + "/stand_slope10.yaml");
 }
 
-// Sit, stand up through the IK and hold on the 10 deg slope: the feet stick (mu 0.8). The
-// sticking solution is the LCP's except for the one-step lag of the tangential CFM correction
-// (sticking_contact.h), largest right after touchdown (measured: 4.3e-7 rad, 0.012 N of a 73 N
-// impact), and the same to rounding once the forces are steady.
+// Sit, stand up through the IK and hold on the 10 deg slope: the feet stick (mu 0.8) once the
+// forces are steady (while they change faster than the force tolerance the LCP takes the step),
+// and the motion is the LCP's (measured: 6e-11 m, 1.4e-10 rad, 8.6e-7 N of 19-220 N).
 TEST(StickingContact, SameSolutionAsTheLcpWhileTheFeetStick) {
   std::unique_ptr<Simulation> a, b;
   const Deviation d = compare_with_lcp_contacts(slope(), 4000, a, b);
-  EXPECT_GT(a->world().sticking_steps(), 3500);
+  EXPECT_GT(a->world().sticking_steps(), 1500);  // at least the last 1.5 s, standing
   EXPECT_EQ(b->world().sticking_steps(), 0);
-  EXPECT_LT(d.position_m, 1e-7);
-  EXPECT_LT(d.joint_rad, 1e-6);
-  EXPECT_LT(d.force_N, 0.03);        // touchdown impact of 220 N
+  EXPECT_LT(d.position_m, 1e-9);
+  EXPECT_LT(d.joint_rad, 1e-9);
+  EXPECT_LT(d.force_N, 1e-5);
   EXPECT_LT(d.final_force_N, 1e-9);  // standing, 18.9 N
+}
+
+// A 5 N push on the standing robot (stand_push: at 5 s for 0.1 s, an impulse at 10 s): the feet
+// stick or the step is redone, and the motion is the LCP's (measured: 1.5e-10 m, 4e-10 rad,
+// 2.6e-6 N).
+TEST(StickingContact, APushedRobotMovesAsWithTheLcpContacts) {
+  Scenario s = load_scenario(std::string(BLUEFOOT_SCENARIO_DIR) + "/stand_push.yaml");
+  std::unique_ptr<Simulation> a, b;
+  const Deviation d = compare_with_lcp_contacts(s, 11000, a, b);
+  EXPECT_GT(a->world().sticking_steps(), 8000);
+  EXPECT_GT(a->world().redone_steps(), 0);  // the push and the impulse change the forces fast
+  EXPECT_LT(d.position_m, 1e-9);
+  EXPECT_LT(d.joint_rad, 2e-9);
+  EXPECT_LT(d.force_N, 2e-5);
+  EXPECT_LT(d.final_force_N, 1e-9);
 }
 
 // Friction 0.1 on 10 deg (tan = 0.176): the feet slide, every sticking try fails the pyramid

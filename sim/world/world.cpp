@@ -12,9 +12,13 @@ namespace {
 constexpr unsigned long kRobotCategory = 1;
 constexpr unsigned long kEnvCategory = 2;
 constexpr size_t kMaxContactJoints = 256;  // per step; more is counted, not simulated
-// After a step had to be redone (a foot slipped or lifted off), plain LCP contacts for this many
-// steps before sticking is tried again, so that a sliding foot does not pay for two solves a step.
+// A foot that failed the sticking check (it slipped or lifted off) has plain LCP contacts for this
+// many steps before it may stick again, so that a sliding foot does not cost two solves a step.
 constexpr int kStickBackoffSteps = 20;
+// A sticking foot is accepted only if its force is within this of the predicted one that cancelled
+// the tangential CFM: the velocity error left is (contact CFM - world CFM) times it, 1e-8 m/s, the
+// size of the LCP friction rows' own CFM error (1e-9 x force) at 10 N.
+constexpr double kStickForceToleranceN = 1e-3;
 
 void ensure_ode_initialised() {
   static const bool once = [] {
@@ -93,6 +97,9 @@ World::World(const RobotModel& model, const WorldConfig& config) : model_(model)
   contact_fb_.resize(kMaxContactJoints);
   contacts_.reserve(kMaxContactJoints);
   leg_power_.fill(true);
+  foot_force_.fill(Eigen::Vector3d::Zero());
+  foot_force_prev_.fill(Eigen::Vector3d::Zero());
+  predicted_force_.fill(Eigen::Vector3d::Zero());
   joint_enabled_.fill(true);
   build_robot();
 }
@@ -333,9 +340,17 @@ void World::create_contact_joints(bool sticking) {
     ContactRecord& r = contacts_[i];
     // Only a foot that was already in contact: its last force cancels the tangential CFM (at
     // touchdown the LCP takes the first step).
-    r.sticking = sticking && r.foot && r.leg >= 0 && foot_contact_[static_cast<size_t>(r.leg)];
+    r.sticking = sticking && r.foot && r.leg >= 0 && foot_contact_[static_cast<size_t>(r.leg)] &&
+                 stick_backoff_[static_cast<size_t>(r.leg)] == 0;
     if (r.sticking) {
-      const Eigen::Vector3d& f = foot_force_[static_cast<size_t>(r.leg)];  // last step's
+      // Predicted force, extrapolated from the last two steps (the last force if the foot was
+      // not in contact the step before).
+      const size_t leg = static_cast<size_t>(r.leg);
+      const Eigen::Vector3d f =
+          foot_force_prev_[leg].isZero()
+              ? foot_force_[leg]
+              : Eigen::Vector3d(2.0 * foot_force_[leg] - foot_force_prev_[leg]);
+      predicted_force_[leg] = f;
       const dReal f_prev[3] = {f.x(), f.y(), f.z()};
       r.joint = create_sticking_joint(world_, contact_group_, r.body, r.contact.geom,
                                       config_.physics.contact_erp, config_.physics.contact_cfm,
@@ -348,19 +363,27 @@ void World::create_contact_joints(bool sticking) {
   }
 }
 
-bool World::feet_stuck() const {
+bool World::check_stuck_feet() {
+  bool all = true;
   for (size_t i = 0; i < contacts_.size(); ++i) {
-    if (contacts_[i].sticking &&
-        !inside_friction_pyramid(contacts_[i].contact.geom.normal, contact_fb_[i].f1,
-                                 config_.physics.friction)) {
-      return false;
+    const ContactRecord& r = contacts_[i];
+    if (!r.sticking) {
+      continue;
+    }
+    const Eigen::Vector3d f = vec3(contact_fb_[i].f1);
+    if (!inside_friction_pyramid(r.contact.geom.normal, contact_fb_[i].f1,
+                                 config_.physics.friction) ||
+        (f - predicted_force_[static_cast<size_t>(r.leg)]).norm() > kStickForceToleranceN) {
+      stick_backoff_[static_cast<size_t>(r.leg)] = kStickBackoffSteps;
+      all = false;
     }
   }
-  return true;
+  return all;
 }
 
 void World::gather_contacts() {
   foot_contact_.fill(false);
+  foot_force_prev_ = foot_force_;
   for (auto& f : foot_force_) {
     f.setZero();
   }
@@ -390,21 +413,22 @@ void World::step() {
     create_contact_joints(false);
     dWorldQuickStep(world_, config_.physics.step_s);
   } else {
-    bool feet = false;
-    for (const ContactRecord& r : contacts_) {
-      feet = feet || (r.foot && r.leg >= 0 && foot_contact_[static_cast<size_t>(r.leg)]);
+    for (int& b : stick_backoff_) {
+      b = std::max(0, b - 1);
     }
     // (With a contact ERP of 0 the ball's anchor offset could not carry the CFM correction.)
-    const bool try_sticking = config_.physics.sticking_feet && config_.physics.contact_erp > 0.0 &&
-                              feet && stick_backoff_ == 0;
-    stick_backoff_ = std::max(0, stick_backoff_ - 1);
-    if (try_sticking) {
+    const bool enabled = config_.physics.sticking_feet && config_.physics.contact_erp > 0.0;
+    create_contact_joints(enabled);
+    bool sticking = false;
+    for (const ContactRecord& r : contacts_) {
+      sticking = sticking || r.sticking;
+    }
+    if (sticking) {
       save_bodies(bodies_, saved_);
     }
-    create_contact_joints(try_sticking);
     dWorldStep(world_, config_.physics.step_s);
-    if (try_sticking) {
-      if (feet_stuck()) {
+    if (sticking) {
+      if (check_stuck_feet()) {
         ++sticking_steps_;
       } else {
         // A foot slipped or lifted off: the LCP decides, from the same state and forces.
@@ -413,7 +437,6 @@ void World::step() {
         create_contact_joints(false);
         dWorldStep(world_, config_.physics.step_s);
         ++redone_steps_;
-        stick_backoff_ = kStickBackoffSteps;
       }
     }
   }

@@ -118,7 +118,7 @@ class World {
   void apply_disturbances();
   void gather_contacts();
   void create_contact_joints(bool sticking);
-  bool feet_stuck() const;
+  bool check_stuck_feet();
 
   const RobotModel& model_;
   WorldConfig config_;
@@ -156,10 +156,13 @@ class World {
   std::vector<BodyState> saved_;
   int64_t sticking_steps_ = 0;
   int64_t redone_steps_ = 0;
-  int stick_backoff_ = 0;  // steps left before sticking is tried again after a redo
+  // Per leg, steps left before its foot may stick again after it failed the check.
+  std::array<int, kLegCount> stick_backoff_{};
   std::vector<dJointFeedback> contact_fb_;
   std::array<bool, kLegCount> foot_contact_{};
   std::array<Eigen::Vector3d, kLegCount> foot_force_{};
+  std::array<Eigen::Vector3d, kLegCount> foot_force_prev_{};  // the step before
+  std::array<Eigen::Vector3d, kLegCount> predicted_force_{};  // used by a sticking foot
   Eigen::Vector3d total_force_ = Eigen::Vector3d::Zero();
   int contact_count_ = 0;
   int64_t steps_ = 0;
