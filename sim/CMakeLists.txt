@@ -11,7 +11,7 @@ bluefoot_project_flags(bluefoot_sim_check)
 # Links, harness and logging (no physics): what a SIL node needs.
 add_library(bluefoot_sim_link STATIC
   support/rng.cpp support/event_log.cpp
-  link/uart_line.cpp link/lcm_uart.cpp
+  link/uart_line.cpp link/lcm_uart.cpp link/half_duplex.cpp
   harness/sil_harness.cpp harness/lockstep.cpp harness/hal_demo_setup.cpp)
 target_include_directories(bluefoot_sim_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
@@ -20,7 +20,7 @@ target_link_libraries(bluefoot_sim_link PUBLIC bluefoot_port_host bluefoot_lcmty
 bluefoot_project_flags(bluefoot_sim_link)
 
 bluefoot_add_gtest(bluefoot_sim_link_test
-  SOURCES link/uart_line_test.cpp link/lcm_uart_test.cpp
+  SOURCES link/uart_line_test.cpp link/lcm_uart_test.cpp link/half_duplex_test.cpp
   LIBS bluefoot_sim_link bluefoot_sim_check)
 
 # The ODE world: robot from the robot model, servo model, terrain, contacts, disturbances.
@@ -58,6 +58,7 @@ bluefoot_project_flags(bluefoot_sil_demo)
 
 bluefoot_add_gtest(bluefoot_sim_run_test
   SOURCES scenario/scenario_test.cpp run/simulation_test.cpp harness/hal_demo_test.cpp
+          run/servo_bus_endpoint_test.cpp
   LIBS bluefoot_sim_run bluefoot_sim_check)
 if(TARGET bluefoot_sim_run_test)
   target_compile_definitions(bluefoot_sim_run_test PRIVATE

@@ -42,13 +42,15 @@ void SilHarness::connect(const std::string& channel, const std::string& from, ha
   connections_.push_back(UartConnection{from, to, from_uart, to_uart, channel, config});
 }
 
-void SilHarness::connect_device(const std::string& to_device, const std::string& from_device,
-                                SimProcessor& p, hal::UartId uart, const LineConfig& config) {
+SilHarness::DeviceLink SilHarness::connect_device(const std::string& to_device,
+                                                  const std::string& from_device, SimProcessor& p,
+                                                  hal::UartId uart, const LineConfig& config) {
   p.board.enable_uart(uart, config.baud_bps);
   senders_.push_back(
       std::make_unique<LcmUartSender>(lcm_, to_device, config, &p.board.uart_at(uart)));
   receivers_.push_back(
       std::make_unique<LcmUartReceiver>(lcm_, from_device, &p.board.uart_at(uart)));
+  return DeviceLink{senders_.back().get(), receivers_.back().get()};
 }
 
 void SilHarness::deliver_and_step_processors() {

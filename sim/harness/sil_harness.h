@@ -50,10 +50,15 @@ class SilHarness {
   void connect(const std::string& channel, const std::string& from, hal::UartId from_uart,
                const std::string& to, hal::UartId to_uart, const LineConfig& config);
 
+  /// The two ends connect_device() made on the processor's side.
+  struct DeviceLink {
+    LcmUartSender* to_device;
+    LcmUartReceiver* from_device;
+  };
   /// Both directions between `p`'s `uart` and a simulated device (the servos, a LIDAR) that is
   /// not a HAL processor: a sender on `to_device` and a receiver on `from_device`.
-  void connect_device(const std::string& to_device, const std::string& from_device, SimProcessor& p,
-                      hal::UartId uart, const LineConfig& config);
+  DeviceLink connect_device(const std::string& to_device, const std::string& from_device,
+                            SimProcessor& p, hal::UartId uart, const LineConfig& config);
 
   void add_pre_step(std::function<void(int64_t t_us)> hook) { pre_.push_back(std::move(hook)); }
   void add_post_step(std::function<void(int64_t t_us)> hook) { post_.push_back(std::move(hook)); }

@@ -39,6 +39,14 @@ bluefoot::lcmt_link_stats LcmUartSender::stats(int64_t utime, int64_t rx_overrun
   s.bytes_corrupted = l.bytes_corrupted;
   s.bits_flipped = l.bits_flipped;
   s.rx_overruns = rx_overruns;
+  s.bytes_blocked = 0;
+  s.bytes_truncated = 0;
+  s.collisions = 0;
+  if (half_duplex_ != nullptr) {
+    s.bytes_blocked = half_duplex_->blocked;
+    s.bytes_truncated = half_duplex_->truncated;
+    s.collisions = half_duplex_->collisions;
+  }
   return s;
 }
 
@@ -67,7 +75,9 @@ void LcmUartReceiver::on_bytes(const lcm::ReceiveBuffer*, const std::string&,
 
 void LcmUartReceiver::deliver(int64_t now_ns) {
   while (!pending_.empty() && pending_.front().arrival_ns <= now_ns) {
-    rx_->push_rx(pending_.front().value);
+    if (!gate_ || gate_(pending_.front())) {
+      rx_->push_rx(pending_.front().value);
+    }
     pending_.pop_front();
   }
 }

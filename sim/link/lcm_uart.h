@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "bluefoot/ports/host/host_uart.h"
+#include "link/half_duplex.h"
 #include "link/uart_line.h"
 
 namespace bluefoot::sim {
@@ -31,12 +33,15 @@ class LcmUartSender {
   const UartLine& line() const { return line_; }
   /// Counters for lcmt_link_stats; `rx_overruns` comes from the receiving UART.
   bluefoot::lcmt_link_stats stats(int64_t utime, int64_t rx_overruns) const;
+  /// On a half-duplex bus: the direction pin's losses of this direction, added to stats().
+  void set_half_duplex_counters(const HalfDuplexCounters* c) { half_duplex_ = c; }
 
  private:
   lcm::LCM& lcm_;
   std::string channel_;
   UartLine line_;
   ports::host::HostUart* tx_;
+  const HalfDuplexCounters* half_duplex_ = nullptr;
   int64_t seq_ = 0;
   int64_t written_before_ = 0;
   std::vector<LineByte> batch_;
@@ -59,6 +64,8 @@ class LcmUartReceiver {
   int64_t sequence_gaps() const { return gaps_; }
   const std::string& channel() const { return channel_; }
   const ports::host::HostUart& uart() const { return *rx_; }
+  /// A gate every byte passes at its arrival (the half-duplex direction pin): false drops it.
+  void set_gate(std::function<bool(const LineByte&)> gate) { gate_ = std::move(gate); }
 
  private:
   void on_bytes(const lcm::ReceiveBuffer* rbuf, const std::string& chan,
@@ -69,6 +76,7 @@ class LcmUartReceiver {
   ports::host::HostUart* rx_;
   lcm::Subscription* sub_ = nullptr;
   std::deque<LineByte> pending_;
+  std::function<bool(const LineByte&)> gate_;
   int64_t received_ = 0;
   int64_t gaps_ = 0;
 };

@@ -1,12 +1,24 @@
 #include "run/servo_bus_endpoint.h"
 
+#include <cmath>
 #include <utility>
 
 namespace bluefoot::sim {
 
+namespace {
+// Bus history kept for late decisions: far longer than any byte waits (one tick).
+constexpr int64_t kHistoryNs = 100'000'000;
+}  // namespace
+
 ServoBusEndpoint::ServoBusEndpoint(lcm::LCM& lcm, std::string from_master, std::string to_master,
-                                   const LineConfig& config, const ServoModel& servo)
-    : lcm_(lcm), to_master_(std::move(to_master)), bus_(servo), line_(config) {
+                                   const LineConfig& config, const ServoModel& servo,
+                                   const hal::Gpio& master_gpio)
+    : lcm_(lcm),
+      to_master_(std::move(to_master)),
+      master_gpio_(master_gpio),
+      bus_(servo),
+      line_(config),
+      wire_(line_.byte_time_ns()) {
   sub_ = lcm_.subscribe(from_master, &ServoBusEndpoint::on_bytes, this);
 }
 
@@ -14,21 +26,50 @@ ServoBusEndpoint::~ServoBusEndpoint() {
   lcm_.unsubscribe(sub_);
 }
 
+int64_t ServoBusEndpoint::start_of(const LineByte& b) const {
+  // Both directions share the line's rate and latency (0 on the servo bus).
+  return b.arrival_ns - line_.config().latency_ns -
+         static_cast<int64_t>(std::llround(line_.byte_time_ns()));
+}
+
 void ServoBusEndpoint::on_bytes(const lcm::ReceiveBuffer*, const std::string&,
                                 const bluefoot::lcmt_uart_bytes* m) {
   for (size_t i = 0; i < m->data.size() && i < m->arrival_ns.size(); ++i) {
-    bus_.receive(m->data[i], m->arrival_ns[i]);
+    const LineByte b{m->data[i], m->arrival_ns[i]};
+    wire_.note_master_byte(start_of(b));
+    from_master_.push_back(b);
   }
 }
 
-void ServoBusEndpoint::pump(int64_t until_ns) {
-  batch_.clear();
+void ServoBusEndpoint::release_responses(int64_t before_ns) {
   auto& q = bus_.responses();
-  while (!q.empty() && q.front().release_ns < until_ns) {
+  while (!q.empty() && q.front().release_ns < before_ns) {
     const Ax12Bus::Response& r = q.front();
+    const size_t first = batch_.size();
     line_.send_at(r.bytes.data(), r.bytes.size(), r.release_ns, batch_);
+    for (size_t i = first; i < batch_.size(); ++i) {
+      wire_.note_device_byte(start_of(batch_[i]));
+    }
     q.pop_front();
   }
+}
+
+void ServoBusEndpoint::pump(int64_t now_ns, int64_t until_ns) {
+  // The master steps only at tick times, so the pin it left holds on [now, until).
+  wire_.set_direction(now_ns, master_gpio_.output_state(hal::DigitalOut::kServoBusTxEnable));
+  batch_.clear();
+  // In time order: a status packet that starts before a master byte ends can collide with it.
+  while (!from_master_.empty() && from_master_.front().arrival_ns <= until_ns) {
+    LineByte b = from_master_.front();
+    from_master_.pop_front();
+    release_responses(b.arrival_ns);
+    const WireFate fate = wire_.master_to_devices(start_of(b), b.value);
+    if (fate == WireFate::kDelivered || fate == WireFate::kTruncated) {
+      bus_.receive(b.value, b.arrival_ns);
+    }
+  }
+  release_responses(until_ns);
+  wire_.forget_before(now_ns - kHistoryNs);
   if (batch_.empty()) {
     return;
   }
@@ -41,6 +82,29 @@ void ServoBusEndpoint::pump(int64_t until_ns) {
     msg.arrival_ns.push_back(b.arrival_ns);
   }
   lcm_.publish(to_master_, &msg);
+}
+
+bool ServoBusEndpoint::reaches_master(const LineByte& b) {
+  return wire_.device_to_master(start_of(b)) == WireFate::kDelivered;
+}
+
+bluefoot::lcmt_link_stats ServoBusEndpoint::stats(int64_t utime, int64_t rx_overruns) const {
+  bluefoot::lcmt_link_stats s;
+  const LineStats& l = line_.stats();
+  s.utime = utime;
+  s.link = to_master_;
+  s.baud = static_cast<int32_t>(line_.config().baud_bps);
+  s.bytes_written = l.bytes_sent;
+  s.bytes_sent = l.bytes_sent;
+  s.bytes_dropped = l.bytes_dropped;
+  s.bytes_cut = l.bytes_cut;
+  s.bytes_corrupted = l.bytes_corrupted;
+  s.bits_flipped = l.bits_flipped;
+  s.rx_overruns = rx_overruns;
+  s.bytes_blocked = wire_.to_master().blocked;
+  s.bytes_truncated = wire_.to_master().truncated;
+  s.collisions = wire_.to_master().collisions;
+  return s;
 }
 
 }  // namespace bluefoot::sim

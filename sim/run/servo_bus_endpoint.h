@@ -1,14 +1,20 @@
 // The servos' end of the simulated AX-12 bus: takes the bus master's bytes from LCM (with their
 // arrival times) into the Ax12Bus model and sends its status packets back on the line, each
 // starting one return delay after its request (or when the line is free), with the line's faults.
+// The wire is half duplex (link/half_duplex.h): the TM4C's direction pin, sampled from its board
+// every tick, decides which of its bytes reach the servos and which replies reach its receiver.
 #pragma once
 
+#include <deque>
 #include <string>
 #include <vector>
 
+#include <bluefoot/lcmt_link_stats.hpp>
 #include <bluefoot/lcmt_uart_bytes.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include "bluefoot/hal/gpio.h"
+#include "link/half_duplex.h"
 #include "link/uart_line.h"
 #include "world/ax12_bus.h"
 
@@ -16,25 +22,42 @@ namespace bluefoot::sim {
 
 class ServoBusEndpoint {
  public:
+  /// `master_gpio` is the bus master's GPIO (its kServoBusTxEnable is the direction pin); it
+  /// must outlive the endpoint.
   ServoBusEndpoint(lcm::LCM& lcm, std::string from_master, std::string to_master,
-                   const LineConfig& config, const ServoModel& servo);
+                   const LineConfig& config, const ServoModel& servo, const hal::Gpio& master_gpio);
   ~ServoBusEndpoint();
   ServoBusEndpoint(const ServoBusEndpoint&) = delete;
   ServoBusEndpoint& operator=(const ServoBusEndpoint&) = delete;
 
-  /// Sends every status packet released before `until_ns` (one lcmt_uart_bytes message).
-  void pump(int64_t until_ns);
+  /// Call once per tick at `now_ns`, after the master has stepped: samples the direction pin
+  /// (valid until the master's next step, at `until_ns` or later), hands the master's bytes that
+  /// have ended by `until_ns` to the servos as the wire lets them through, and sends every status
+  /// packet released before `until_ns` (one lcmt_uart_bytes message).
+  void pump(int64_t now_ns, int64_t until_ns);
+  /// The gate of the master's receiver (LcmUartReceiver::set_gate): true if the servo byte
+  /// reaches its RX through the direction pin.
+  bool reaches_master(const LineByte& b);
+
   Ax12Bus& bus() { return bus_; }
   const UartLine& line() const { return line_; }
+  const HalfDuplexWire& wire() const { return wire_; }
+  /// lcmt_link_stats of the servos -> master direction (the harness publishes the other one).
+  bluefoot::lcmt_link_stats stats(int64_t utime, int64_t rx_overruns) const;
 
  private:
   void on_bytes(const lcm::ReceiveBuffer*, const std::string&, const bluefoot::lcmt_uart_bytes* m);
+  void release_responses(int64_t before_ns);
+  int64_t start_of(const LineByte& b) const;
 
   lcm::LCM& lcm_;
   std::string to_master_;
   lcm::Subscription* sub_ = nullptr;
+  const hal::Gpio& master_gpio_;
   Ax12Bus bus_;
   UartLine line_;
+  HalfDuplexWire wire_;
+  std::deque<LineByte> from_master_;  ///< on the wire, fate not decided yet
   std::vector<LineByte> batch_;
   int64_t seq_ = 0;
 };

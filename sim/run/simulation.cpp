@@ -242,6 +242,11 @@ void Simulation::step() {
         metrics_->message(stamp_us_, world_->time_s(), scenario_.seed);
     lcm_->publish("RUN_METRICS", &m);
     harness_->publish_link_stats();
+    if (servo_bus_) {
+      const bluefoot::lcmt_link_stats st = servo_bus_->stats(
+          harness_->now_us(), static_cast<int64_t>(servo_bus_master_rx_->uart().rx_overruns()));
+      lcm_->publish("LINK_STATS", &st);
+    }
     harness_->handle_pending_messages();
   }
   ++k_;
@@ -280,10 +285,16 @@ ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& 
   const auto& link = kTable2Links[1];  // TM4C UART2 <-> AX-12 network
   LineConfig line = config;
   line.seed = derive_seed(scenario_.seed, link.a_to_b);
-  harness_->connect_device(link.a_to_b, link.b_to_a, p, hal::UartId::kServoBus, line);
+  const SilHarness::DeviceLink ends =
+      harness_->connect_device(link.a_to_b, link.b_to_a, p, hal::UartId::kServoBus, line);
   line.seed = derive_seed(scenario_.seed, link.b_to_a);
-  servo_bus_ =
-      std::make_unique<ServoBusEndpoint>(*lcm_, link.a_to_b, link.b_to_a, line, model_.servo);
+  servo_bus_ = std::make_unique<ServoBusEndpoint>(*lcm_, link.a_to_b, link.b_to_a, line,
+                                                  model_.servo, p.board.gpio);
+  // The direction pin's losses show in both directions' lcmt_link_stats.
+  ends.to_device->set_half_duplex_counters(&servo_bus_->wire().to_devices());
+  ServoBusEndpoint* ep = servo_bus_.get();
+  ends.from_device->set_gate([ep](const LineByte& b) { return ep->reaches_master(b); });
+  servo_bus_master_rx_ = ends.from_device;
   for (int k = 0; k < kJointCount; ++k) {
     world_->set_joint_enabled(k, false);  // AX-12A power-up default: Torque Enable 0
   }
@@ -300,7 +311,7 @@ ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& 
       world_->set_joint_enabled(k, bus.torque_enabled(k));
       bus.set_present(k, world_->q(k), world_->qd(k), world_->tau(k), volts);
     }
-    servo_bus_->pump((t_us + step_us_) * 1000);
+    servo_bus_->pump(t_us * 1000, (t_us + step_us_) * 1000);
   });
   return *servo_bus_;
 }

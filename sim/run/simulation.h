@@ -68,6 +68,9 @@ class Simulation {
   /// Puts the 16 simulated AX-12A servos (ids 1..16 = joints 0..15) on `p`'s servo-bus UART at
   /// 1 Mbps (Table 2): from then on only goal positions sent over the bus move the joints (the
   /// test controller stops), and each servo holds torque only after its Torque Enable is written.
+  /// The bus is half duplex: `p` must drive its kServoBusTxEnable pin (transmit while it sends,
+  /// receive only after tx_complete()), or its bytes and the replies are lost (counted in
+  /// lcmt_link_stats, link/half_duplex.h).
   ServoBusEndpoint& wire_servo_bus(SimProcessor& p, const LineConfig& config);
 
  private:
@@ -99,6 +102,7 @@ class Simulation {
   hal::ImuSample last_imu_{};
   std::vector<ports::host::HostBoard*> imu_boards_;
   std::unique_ptr<ServoBusEndpoint> servo_bus_;
+  LcmUartReceiver* servo_bus_master_rx_ = nullptr;
   RunSummary summary_;
 };
 

@@ -172,25 +172,40 @@ std::vector<uint8_t> ax12_packet(uint8_t id, uint8_t instr, const std::vector<ui
   return p;
 }
 
-// A bus master on a simulated TM4C: torque on, then every 20 ms a SYNC_WRITE of the stand-up
-// controller's goals and a READ of servo 3's present position; the robot must stand up on the bus
-// alone.
+// Keeps every lcmt_link_stats published on LINK_STATS.
+struct StatsTap {
+  std::vector<bluefoot::lcmt_link_stats> all;
+  void on(const lcm::ReceiveBuffer*, const std::string&, const bluefoot::lcmt_link_stats* m) {
+    all.push_back(*m);
+  }
+};
+
+// A bus master on a simulated TM4C, as the lower brain drives the half-duplex bus through the HAL:
+// every 20 ms the direction pin to transmit, torque on (first time), a SYNC_WRITE of the stand-up
+// controller's goals and a READ of servo 3's present position; on its next 1 ms tick, once
+// tx_complete() says the last stop bit has left, the pin back to receive for the status packet
+// (due 500 us after the request, 1.14 ms after the start). The robot must stand up on the bus
+// alone and the wire must lose nothing.
 TEST(ServoBus, ARobotStandsOnGoalsSentOverTheSimulatedAx12Bus) {
   Scenario s = scenario("stand_flat");
   RunOptions o;
   o.sensors = false;
   Simulation sim(s, o);
-  SimProcessor& tm4c = sim.harness().add_processor("tm4c", 20000);
+  SimProcessor& tm4c = sim.harness().add_processor("tm4c", 1000);
   LineConfig line;
   line.baud_bps = 1000000;
   ServoBusEndpoint& ep = sim.wire_servo_bus(tm4c, line);
-  hal::Uart* bus = tm4c.board.hal().uart_for(hal::UartId::kServoBus);
+  const hal::Hal h = tm4c.board.hal();
+  hal::Uart* bus = h.uart_for(hal::UartId::kServoBus);
   ASSERT_NE(bus, nullptr);
   const RobotModel& m = bluefoot_default_model();
   const StandController stand(m, StandControllerConfig{});
   int reads_ok = 0;
   int last_pos = -1;
+  int turnarounds = 0;
   std::vector<uint8_t> rx;
+  StatsTap tap;
+  lcm::Subscription* sub = sim.lcm().subscribe("LINK_STATS", &StatsTap::on, &tap);
   tm4c.step = [&] {
     uint8_t buf[64];
     for (size_t n; (n = bus->read(buf, sizeof(buf))) > 0;) {
@@ -207,12 +222,24 @@ TEST(ServoBus, ARobotStandsOnGoalsSentOverTheSimulatedAx12Bus) {
         rx.erase(rx.begin());
       }
     }
-    if (tm4c.steps == 0) {
+    const uint64_t now_us = h.clock->now_us();
+    if (h.gpio->output_state(hal::DigitalOut::kServoBusTxEnable)) {
+      if (bus->tx_complete()) {
+        h.gpio->write(hal::DigitalOut::kServoBusTxEnable, false);
+        ++turnarounds;
+      }
+      return;
+    }
+    if (now_us % 20000 != 0) {
+      return;
+    }
+    h.gpio->write(hal::DigitalOut::kServoBusTxEnable, true);  // before the first start bit
+    if (now_us == 0) {
       const auto on = ax12_packet(Ax12Bus::kBroadcastId, 0x03, {24, 1});
       bus->write(on.data(), on.size());
     }
     std::vector<uint8_t> sync = {30, 2};
-    const auto q = stand.goals(static_cast<double>(tm4c.board.clock.now_us()) * 1e-6);
+    const auto q = stand.goals(static_cast<double>(now_us) * 1e-6);
     for (int k = 0; k < kJointCount; ++k) {
       const int steps = servo_steps_from_rad(m.servo, q[static_cast<size_t>(k)]);
       sync.insert(sync.end(), {static_cast<uint8_t>(k + 1), static_cast<uint8_t>(steps & 0xFF),
@@ -226,11 +253,66 @@ TEST(ServoBus, ARobotStandsOnGoalsSentOverTheSimulatedAx12Bus) {
   for (int i = 0; i < 3000; ++i) {
     sim.step();
   }
+  sim.lcm().unsubscribe(sub);
   EXPECT_NEAR(sim.world().trunk_pose().translation().z(), m.standing_height_m, 0.005);
+  EXPECT_EQ(turnarounds, 150);
   EXPECT_GT(reads_ok, 140);  // one answer per 20 ms period
   EXPECT_EQ(last_pos, servo_steps_from_rad(m.servo, sim.world().q(2)));
   EXPECT_EQ(ep.bus().counters().bad_checksum, 0);
   EXPECT_GE(ep.bus().counters().goals, 16 * 149);
+  // Both directions of the servo bus in LINK_STATS (once a second), with nothing lost.
+  int seen = 0;
+  for (const auto& st : tap.all) {
+    if (st.link == "UART_TM4C_TO_SERVOS" || st.link == "UART_SERVOS_TO_TM4C") {
+      ++seen;
+      EXPECT_GT(st.bytes_sent, 0) << st.link;
+      EXPECT_EQ(st.bytes_blocked, 0) << st.link;
+      EXPECT_EQ(st.bytes_truncated, 0) << st.link;
+      EXPECT_EQ(st.collisions, 0) << st.link;
+    }
+  }
+  EXPECT_EQ(seen, 6);  // 3 s, two directions
+}
+
+// The same master forgetting the turn-around: its requests reach the servos, every reply is lost
+// at its disabled receiver, and LINK_STATS counts each lost byte.
+TEST(ServoBus, APinLeftInTransmitLosesEveryReplyAndLinkStatsCountsThem) {
+  Scenario s = scenario("stand_flat");
+  RunOptions o;
+  o.sensors = false;
+  Simulation sim(s, o);
+  SimProcessor& tm4c = sim.harness().add_processor("tm4c", 1000);
+  LineConfig line;
+  line.baud_bps = 1000000;
+  ServoBusEndpoint& ep = sim.wire_servo_bus(tm4c, line);
+  const hal::Hal h = tm4c.board.hal();
+  hal::Uart* bus = h.uart_for(hal::UartId::kServoBus);
+  size_t received = 0;
+  StatsTap tap;
+  lcm::Subscription* sub = sim.lcm().subscribe("LINK_STATS", &StatsTap::on, &tap);
+  tm4c.step = [&] {
+    uint8_t buf[64];
+    received += bus->read(buf, sizeof(buf));
+    if (h.clock->now_us() % 20000 == 0) {
+      h.gpio->write(hal::DigitalOut::kServoBusTxEnable, true);
+      const auto read = ax12_packet(3, 0x02, {36, 2});
+      bus->write(read.data(), read.size());
+    }
+  };
+  for (int i = 0; i < 1000; ++i) {
+    sim.step();
+  }
+  sim.lcm().unsubscribe(sub);
+  bluefoot::lcmt_link_stats last{};
+  for (const auto& st : tap.all) {
+    if (st.link == "UART_SERVOS_TO_TM4C") {
+      last = st;
+    }
+  }
+  EXPECT_EQ(received, 0u);
+  EXPECT_EQ(ep.bus().counters().responses, 50);
+  EXPECT_EQ(last.bytes_sent, 50 * 8);
+  EXPECT_EQ(last.bytes_blocked, 50 * 8);
 }
 
 }  // namespace
