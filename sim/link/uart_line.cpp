@@ -68,7 +68,12 @@ void UartLine::pump(ports::host::HostUart& tx, int64_t now_ns, int64_t until_ns,
   while (line_free_ns_ < static_cast<double>(until_ns) && tx.pop_tx(b)) {
     transmit(b, out);
   }
-  tx.set_line_busy(line_free_ns_ > static_cast<double>(until_ns));
+  const bool busy = line_free_ns_ > static_cast<double>(until_ns);
+  tx.set_line_busy(busy);
+  if (!busy && tx.tx_pending() == 0) {
+    // The last stop bit has left at line_free: the chip's end-of-transmission interrupt.
+    tx.line_idle_at(static_cast<uint64_t>(std::llround(line_free_ns_)));
+  }
 }
 
 void UartLine::send_at(const uint8_t* data, size_t n, int64_t start_ns,

@@ -12,13 +12,14 @@ constexpr int64_t kHistoryNs = 100'000'000;
 
 ServoBusEndpoint::ServoBusEndpoint(lcm::LCM& lcm, std::string from_master, std::string to_master,
                                    const LineConfig& config, const ServoModel& servo,
-                                   const hal::Gpio& master_gpio)
+                                   ports::host::HostGpio& master_gpio)
     : lcm_(lcm),
       to_master_(std::move(to_master)),
       master_gpio_(master_gpio),
       bus_(servo),
       line_(config),
       wire_(line_.byte_time_ns()) {
+  master_gpio_.watch(hal::DigitalOut::kServoBusTxEnable);
   sub_ = lcm_.subscribe(from_master, &ServoBusEndpoint::on_bytes, this);
 }
 
@@ -55,8 +56,12 @@ void ServoBusEndpoint::release_responses(int64_t before_ns) {
 }
 
 void ServoBusEndpoint::pump(int64_t now_ns, int64_t until_ns) {
-  // The master steps only at tick times, so the pin it left holds on [now, until).
-  wire_.set_direction(now_ns, master_gpio_.output_state(hal::DigitalOut::kServoBusTxEnable));
+  // The master writes the pin only at its step times and its UART turns it around at the last
+  // stop bit (already pumped for this tick), so the pin is known on [.., until).
+  ports::host::OutputEdge e{};
+  while (master_gpio_.pop_edge(e)) {
+    wire_.set_direction(static_cast<int64_t>(e.t_ns), e.value);
+  }
   batch_.clear();
   // In time order: a status packet that starts before a master byte ends can collide with it.
   while (!from_master_.empty() && from_master_.front().arrival_ns <= until_ns) {

@@ -1,8 +1,9 @@
 // The servos' end of the simulated AX-12 bus: takes the bus master's bytes from LCM (with their
 // arrival times) into the Ax12Bus model and sends its status packets back on the line, each
 // starting one return delay after its request (or when the line is free), with the line's faults.
-// The wire is half duplex (link/half_duplex.h): the TM4C's direction pin, sampled from its board
-// every tick, decides which of its bytes reach the servos and which replies reach its receiver.
+// The wire is half duplex (link/half_duplex.h): the TM4C's direction pin, whose time-stamped
+// changes it takes from the board every tick, decides which of its bytes reach the servos and
+// which replies reach its receiver.
 #pragma once
 
 #include <deque>
@@ -13,7 +14,7 @@
 #include <bluefoot/lcmt_uart_bytes.hpp>
 #include <lcm/lcm-cpp.hpp>
 
-#include "bluefoot/hal/gpio.h"
+#include "bluefoot/ports/host/host_gpio.h"
 #include "link/half_duplex.h"
 #include "link/uart_line.h"
 #include "world/ax12_bus.h"
@@ -22,16 +23,18 @@ namespace bluefoot::sim {
 
 class ServoBusEndpoint {
  public:
-  /// `master_gpio` is the bus master's GPIO (its kServoBusTxEnable is the direction pin); it
-  /// must outlive the endpoint.
+  /// `master_gpio` is the bus master's GPIO: its kServoBusTxEnable is the direction pin, watched
+  /// from now on (HostGpio::watch). It must outlive the endpoint.
   ServoBusEndpoint(lcm::LCM& lcm, std::string from_master, std::string to_master,
-                   const LineConfig& config, const ServoModel& servo, const hal::Gpio& master_gpio);
+                   const LineConfig& config, const ServoModel& servo,
+                   ports::host::HostGpio& master_gpio);
   ~ServoBusEndpoint();
   ServoBusEndpoint(const ServoBusEndpoint&) = delete;
   ServoBusEndpoint& operator=(const ServoBusEndpoint&) = delete;
 
-  /// Call once per tick at `now_ns`, after the master has stepped: samples the direction pin
-  /// (valid until the master's next step, at `until_ns` or later), hands the master's bytes that
+  /// Call once per tick at `now_ns`, after the master has stepped and the lines were pumped: takes
+  /// the direction pin's changes (the pin then holds until the master's next step, at `until_ns`
+  /// or later, or until its UART's turn-around in a later tick), hands the master's bytes that
   /// have ended by `until_ns` to the servos as the wire lets them through, and sends every status
   /// packet released before `until_ns` (one lcmt_uart_bytes message).
   void pump(int64_t now_ns, int64_t until_ns);
@@ -53,7 +56,7 @@ class ServoBusEndpoint {
   lcm::LCM& lcm_;
   std::string to_master_;
   lcm::Subscription* sub_ = nullptr;
-  const hal::Gpio& master_gpio_;
+  ports::host::HostGpio& master_gpio_;
   Ax12Bus bus_;
   UartLine line_;
   HalfDuplexWire wire_;

@@ -281,7 +281,8 @@ void Simulation::wire_motion_brain(SimProcessor& p) {
   imu_boards_.push_back(&p.board);
 }
 
-ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& config) {
+ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& config,
+                                             ServoBusTurnaround turnaround) {
   const auto& link = kTable2Links[1];  // TM4C UART2 <-> AX-12 network
   LineConfig line = config;
   line.seed = derive_seed(scenario_.seed, link.a_to_b);
@@ -295,6 +296,10 @@ ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& 
   ServoBusEndpoint* ep = servo_bus_.get();
   ends.from_device->set_gate([ep](const LineByte& b) { return ep->reaches_master(b); });
   servo_bus_master_rx_ = ends.from_device;
+  if (turnaround == ServoBusTurnaround::kUartDriver) {
+    p.board.uart_at(hal::UartId::kServoBus)
+        .set_half_duplex(&p.board.gpio, hal::DigitalOut::kServoBusTxEnable);
+  }
   for (int k = 0; k < kJointCount; ++k) {
     world_->set_joint_enabled(k, false);  // AX-12A power-up default: Torque Enable 0
   }

@@ -32,6 +32,12 @@ struct RunOptions {
   std::function<void(double, double)> progress;
 };
 
+/// Who turns the half-duplex servo bus around (the direction pin kServoBusTxEnable).
+enum class ServoBusTurnaround : uint8_t {
+  kApplication,  ///< the application writes the pin through hal::Gpio
+  kUartDriver,   ///< the UART does, as the TM4C driver's `half_duplex` mode (HostUart)
+};
+
 struct RunSummary {
   bluefoot::lcmt_run_metrics metrics;
   int64_t steps = 0;
@@ -68,10 +74,12 @@ class Simulation {
   /// Puts the 16 simulated AX-12A servos (ids 1..16 = joints 0..15) on `p`'s servo-bus UART at
   /// 1 Mbps (Table 2): from then on only goal positions sent over the bus move the joints (the
   /// test controller stops), and each servo holds torque only after its Torque Enable is written.
-  /// The bus is half duplex: `p` must drive its kServoBusTxEnable pin (transmit while it sends,
-  /// receive only after tx_complete()), or its bytes and the replies are lost (counted in
-  /// lcmt_link_stats, link/half_duplex.h).
-  ServoBusEndpoint& wire_servo_bus(SimProcessor& p, const LineConfig& config);
+  /// The bus is half duplex: `p`'s kServoBusTxEnable pin must be in transmit while it sends and
+  /// in receive, only after tx_complete(), for the replies, or bytes are lost (counted in
+  /// lcmt_link_stats, link/half_duplex.h). `turnaround` says who drives the pin.
+  ServoBusEndpoint& wire_servo_bus(
+      SimProcessor& p, const LineConfig& config,
+      ServoBusTurnaround turnaround = ServoBusTurnaround::kApplication);
 
  private:
   void place_robot();

@@ -12,6 +12,10 @@
 namespace bluefoot::ports::host {
 
 struct HostBoard {
+  HostBoard() { gpio.attach_clock(&clock); }
+  HostBoard(const HostBoard&) = delete;  // the GPIO points at this board's clock
+  HostBoard& operator=(const HostBoard&) = delete;
+
   std::array<HostUart, static_cast<int>(hal::UartId::kCount)> uart;
   std::array<bool, static_cast<int>(hal::UartId::kCount)> has_uart{};  ///< which exist here
   HostGpio gpio;

@@ -7,6 +7,7 @@
 
 #include "bluefoot/hal/uart.h"
 #include "bluefoot/ports/host/byte_ring.h"
+#include "bluefoot/ports/host/host_gpio.h"
 
 namespace bluefoot::ports::host {
 
@@ -23,7 +24,7 @@ class HostUart final : public hal::Uart {
   size_t write(const uint8_t* data, size_t len) override;
   size_t read(uint8_t* out, size_t max_len) override;
   size_t available() const override { return rx_.size(); }
-  bool tx_complete() const override { return tx_.empty() && !line_busy_; }
+  bool tx_complete() const override { return tx_.empty() && !line_busy_ && !transmitting_; }
   uint32_t rx_overruns() const override { return rx_overruns_; }
   uint32_t baud() const override { return baud_bps_; }
 
@@ -39,12 +40,26 @@ class HostUart final : public hal::Uart {
   /// True while the last byte taken is still being shifted out (affects tx_complete()).
   void set_line_busy(bool busy) { line_busy_ = busy; }
 
+  /// Half duplex, as the TM4C driver's `half_duplex` (Tm4cUart): write() drives `dir` to transmit
+  /// before the first start bit, and the turn-around (line_idle_at) puts it back to receive
+  /// exactly when the last stop bit has left. Without this the application drives the pin.
+  void set_half_duplex(HostGpio* gpio, hal::DigitalOut dir) {
+    dir_gpio_ = gpio;
+    dir_ = dir;
+  }
+  /// The line has sent everything it took, the last stop bit at `t_ns` (the chip's EOT
+  /// interrupt): a half-duplex UART with an empty ring turns its pin back to receive then.
+  void line_idle_at(uint64_t t_ns);
+
  private:
   ByteRing<kTxRingBytes> tx_;
   ByteRing<kRxRingBytes> rx_;
   uint32_t baud_bps_ = 0;
   uint32_t rx_overruns_ = 0;
   bool line_busy_ = false;
+  HostGpio* dir_gpio_ = nullptr;
+  hal::DigitalOut dir_ = hal::DigitalOut::kServoBusTxEnable;
+  bool transmitting_ = false;  ///< half duplex: the pin is in transmit for queued bytes
 };
 
 }  // namespace bluefoot::ports::host
