@@ -20,7 +20,8 @@ const std::vector<uint8_t> kRead = {0xFF, 0xFF, 0x01, 0x04, 0x02, 0x2B, 0x01, 0x
 const std::vector<uint8_t> kStatus = {0xFF, 0xFF, 0x01, 0x03, 0x00, 0x20, 0xDB};
 
 struct Bench {
-  explicit Bench(int64_t tick_us) : harness(lcm, tick_us) {
+  /// `uart_turnaround`: the UART drives the pin (HostUart::set_half_duplex), not the application.
+  explicit Bench(int64_t tick_us, bool uart_turnaround = false) : harness(lcm, tick_us) {
     tm4c = &harness.add_processor("tm4c", tick_us);
     LineConfig line;
     line.baud_bps = 1000000;
@@ -29,6 +30,10 @@ struct Bench {
     ep = std::make_unique<ServoBusEndpoint>(lcm, "UART_TM4C_TO_SERVOS", "UART_SERVOS_TO_TM4C", line,
                                             bluefoot_default_model().servo, tm4c->board.gpio);
     ends.to_device->set_half_duplex_counters(&ep->wire().to_devices());
+    if (uart_turnaround) {
+      tm4c->board.uart_at(hal::UartId::kServoBus)
+          .set_half_duplex(&tm4c->board.gpio, hal::DigitalOut::kServoBusTxEnable);
+    }
     ends.from_device->set_gate([this](const LineByte& b) { return ep->reaches_master(b); });
     harness.add_post_step(
         [this](int64_t t_us) { ep->pump(t_us * 1000, (t_us + harness.step_us()) * 1000); });
@@ -172,6 +177,49 @@ TEST(HalfDuplexBus, SendingWhileTheServoAnswersCollides) {
   EXPECT_EQ(b.to_tm4c().collisions, 5);
   EXPECT_EQ(b.to_tm4c().bytes_blocked, 2);
   EXPECT_EQ(b.ep->bus().counters().packets, 1);  // the second READ lost its head
+}
+
+// A 1 ms application loop that polls tx_complete() turns the bus around up to 1 ms late: a lone
+// READ (80 us) is answered at 580 us, before the pin is back in receive at 1 ms.
+TEST(HalfDuplexBus, PollingOnAMillisecondTickTurnsAroundTooLateForALoneRead) {
+  Bench b(1000);
+  b.run(
+      [&](int64_t k) {
+        if (k == 0) {
+          b.h.gpio->write(kDir, true);
+          b.uart->write(kRead.data(), kRead.size());
+        } else if (b.uart->tx_complete()) {
+          b.h.gpio->write(kDir, false);
+        }
+      },
+      5);
+  EXPECT_EQ(b.ep->bus().counters().responses, 1);
+  EXPECT_TRUE(b.rx.empty());
+  EXPECT_EQ(b.to_tm4c().bytes_blocked, 7);
+}
+
+// The UART's own turn-around (as the TM4C driver in its end-of-transmission interrupt) releases the
+// pin at the last stop bit whatever the application's tick: the same READ on a 1 ms tick works,
+// and the application never touches the pin.
+TEST(HalfDuplexBus, TheUartTurningTheBusAroundAnswersALoneReadOnAMillisecondTick) {
+  Bench b(1000, true);
+  b.run(
+      [&](int64_t k) {
+        if (k == 0 || k == 3) {
+          ASSERT_EQ(b.uart->write(kRead.data(), kRead.size()), kRead.size());
+        }
+      },
+      6);
+  EXPECT_EQ(b.ep->bus().counters().responses, 2);
+  std::vector<uint8_t> two = kStatus;
+  two.insert(two.end(), kStatus.begin(), kStatus.end());
+  EXPECT_EQ(b.rx, two);
+  EXPECT_EQ(b.tm4c->board.gpio.toggles(kDir), 4u);  // TX, RX at 80 us, TX, RX at 3.08 ms
+  EXPECT_FALSE(b.tm4c->board.gpio.output_state(kDir));
+  const auto up = b.to_servos();
+  const auto down = b.to_tm4c();
+  EXPECT_EQ(up.bytes_blocked + up.bytes_truncated + up.collisions, 0);
+  EXPECT_EQ(down.bytes_blocked + down.bytes_truncated + down.collisions, 0);
 }
 
 }  // namespace

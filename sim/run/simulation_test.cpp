@@ -274,6 +274,64 @@ TEST(ServoBus, ARobotStandsOnGoalsSentOverTheSimulatedAx12Bus) {
   EXPECT_EQ(seen, 6);  // 3 s, two directions
 }
 
+// The lower brain's way on the chip: the UART driver turns the bus around (Tm4cUart half_duplex,
+// here HostUart::set_half_duplex), the application only writes packets, on a 20 ms tick.
+TEST(ServoBus, ARobotStandsWhenTheUartDriverTurnsTheBusAround) {
+  Scenario s = scenario("stand_flat");
+  RunOptions o;
+  o.sensors = false;
+  Simulation sim(s, o);
+  SimProcessor& tm4c = sim.harness().add_processor("tm4c", 20000);
+  LineConfig line;
+  line.baud_bps = 1000000;
+  ServoBusEndpoint& ep = sim.wire_servo_bus(tm4c, line, ServoBusTurnaround::kUartDriver);
+  const hal::Hal h = tm4c.board.hal();
+  hal::Uart* bus = h.uart_for(hal::UartId::kServoBus);
+  const RobotModel& m = bluefoot_default_model();
+  const StandController stand(m, StandControllerConfig{});
+  int reads_ok = 0;
+  std::vector<uint8_t> rx;
+  tm4c.step = [&] {
+    uint8_t buf[64];
+    for (size_t n; (n = bus->read(buf, sizeof(buf))) > 0;) {
+      rx.insert(rx.end(), buf, buf + n);
+    }
+    while (rx.size() >= 8) {
+      if (rx[0] == 0xFF && rx[1] == 0xFF && rx[2] == 3 && rx[3] == 4 &&
+          Ax12Bus::checksum(rx.data() + 2, 5) == rx[7]) {
+        ++reads_ok;
+        rx.erase(rx.begin(), rx.begin() + 8);
+      } else {
+        rx.erase(rx.begin());
+      }
+    }
+    if (tm4c.steps == 0) {
+      const auto on = ax12_packet(Ax12Bus::kBroadcastId, 0x03, {24, 1});
+      bus->write(on.data(), on.size());
+    }
+    std::vector<uint8_t> sync = {30, 2};
+    const auto q = stand.goals(static_cast<double>(h.clock->now_us()) * 1e-6);
+    for (int k = 0; k < kJointCount; ++k) {
+      const int steps = servo_steps_from_rad(m.servo, q[static_cast<size_t>(k)]);
+      sync.insert(sync.end(), {static_cast<uint8_t>(k + 1), static_cast<uint8_t>(steps & 0xFF),
+                               static_cast<uint8_t>(steps >> 8)});
+    }
+    const auto goals = ax12_packet(Ax12Bus::kBroadcastId, 0x83, sync);
+    bus->write(goals.data(), goals.size());
+    const auto read = ax12_packet(3, 0x02, {36, 2});
+    bus->write(read.data(), read.size());
+  };
+  for (int i = 0; i < 3000; ++i) {
+    sim.step();
+  }
+  EXPECT_NEAR(sim.world().trunk_pose().translation().z(), m.standing_height_m, 0.005);
+  EXPECT_GT(reads_ok, 140);
+  EXPECT_EQ(tm4c.board.gpio.toggles(hal::DigitalOut::kServoBusTxEnable), 300u);
+  EXPECT_EQ(ep.wire().to_devices().blocked + ep.wire().to_devices().truncated, 0);
+  EXPECT_EQ(ep.wire().to_master().blocked + ep.wire().to_master().collisions, 0);
+  EXPECT_EQ(tm4c.board.gpio.edges_lost(), 0u);
+}
+
 // The same master forgetting the turn-around: its requests reach the servos, every reply is lost
 // at its disabled receiver, and LINK_STATS counts each lost byte.
 TEST(ServoBus, APinLeftInTransmitLosesEveryReplyAndLinkStatsCountsThem) {

@@ -51,6 +51,63 @@ TEST(HostUart, TxCompleteWaitsForTheLine) {
   EXPECT_TRUE(u.tx_complete());
 }
 
+TEST(HostGpio, TheWatchedPinLogsItsChangesWithTheBoardClock) {
+  HostBoard board;
+  const auto dir = hal::DigitalOut::kServoBusTxEnable;
+  board.gpio.write(dir, true);  // not watched yet: not logged
+  board.gpio.watch(dir);
+  board.clock.set_now_us(100);
+  board.gpio.write(dir, false);
+  board.gpio.write(dir, true);                          // same instant: merged, the last level wins
+  board.gpio.write(hal::DigitalOut::kStatusLed, true);  // another pin: not logged
+  board.clock.set_now_us(200);
+  board.gpio.write(dir, true);  // no change
+  board.gpio.write_at(dir, false, 250500);
+  OutputEdge e{};
+  ASSERT_TRUE(board.gpio.pop_edge(e));
+  EXPECT_EQ(e.t_ns, 100000u);
+  EXPECT_TRUE(e.value);
+  ASSERT_TRUE(board.gpio.pop_edge(e));
+  EXPECT_EQ(e.t_ns, 250500u);
+  EXPECT_FALSE(e.value);
+  EXPECT_FALSE(board.gpio.pop_edge(e));
+  // A full log drops the oldest change and counts it.
+  for (uint64_t i = 0; i < HostGpio::kEdgeLogSize + 3; ++i) {
+    board.gpio.write_at(dir, i % 2 == 0, 1000000 + i);
+  }
+  EXPECT_EQ(board.gpio.edges_lost(), 3u);
+  ASSERT_TRUE(board.gpio.pop_edge(e));
+  EXPECT_EQ(e.t_ns, 1000003u);
+}
+
+TEST(HostUart, HalfDuplexDrivesThePinFromTheWriteToTheLastStopBit) {
+  HostBoard board;
+  const auto dir = hal::DigitalOut::kServoBusTxEnable;
+  HostUart& u = board.uart_at(hal::UartId::kServoBus);
+  u.set_half_duplex(&board.gpio, dir);
+  board.gpio.watch(dir);
+  board.clock.set_now_us(40);
+  const uint8_t req[3] = {1, 2, 3};
+  ASSERT_EQ(u.write(req, 3), 3u);
+  EXPECT_TRUE(board.gpio.output_state(dir));
+  uint8_t b = 0;
+  ASSERT_TRUE(u.pop_tx(b));
+  u.line_idle_at(50000);  // the ring still holds bytes: no turn-around
+  EXPECT_TRUE(board.gpio.output_state(dir));
+  ASSERT_TRUE(u.pop_tx(b));
+  ASSERT_TRUE(u.pop_tx(b));
+  EXPECT_FALSE(u.tx_complete());  // the turn-around has not happened yet
+  u.line_idle_at(70000);
+  EXPECT_FALSE(board.gpio.output_state(dir));
+  EXPECT_TRUE(u.tx_complete());
+  OutputEdge e{};
+  ASSERT_TRUE(board.gpio.pop_edge(e));
+  EXPECT_EQ(e.t_ns, 40000u);
+  ASSERT_TRUE(board.gpio.pop_edge(e));
+  EXPECT_EQ(e.t_ns, 70000u);
+  EXPECT_FALSE(e.value);
+}
+
 TEST(HostBoard, HalBundleHasOnlyEnabledUarts) {
   HostBoard board;
   board.enable_uart(hal::UartId::kMotionBrain, 223400);
