@@ -122,8 +122,6 @@ function(bluefoot_chip_port chip)
   bluefoot_firmware_flags(${drivers})
   if(BLUEFOOT_TARGET STREQUAL "host")
     bluefoot_add_gtest(${chip}_drivers_test SOURCES ${ARG_TESTS} LIBS ${drivers} LABELS driver)
-    # The drivers are built without RTTI (firmware rules): UBSan's vptr check would need it.
-    target_compile_options(${chip}_drivers_test PRIVATE -fno-sanitize=vptr)
     return()
   endif()
   add_library(bluefoot_port_${chip} OBJECT ${ARG_PORT})

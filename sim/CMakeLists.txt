@@ -1,7 +1,4 @@
 # The ODE simulator and the software-in-the-loop harness: see docs/simulator.md.
-# Firmware classes (HAL, host port) are built without RTTI; UBSan's vptr check (host-asan) would
-# need their typeinfo here.
-add_compile_options(-fno-sanitize=vptr)
 add_subdirectory(lcmtypes)
 
 # bluefoot_check_failed() for host programs and tests (prints and aborts).

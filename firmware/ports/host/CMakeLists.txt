@@ -1,7 +1,4 @@
 # The host (SIL) port of the HAL: plain fixed-size drivers whose far side the simulator drives
-# The firmware classes are built without RTTI; UBSan's vptr check (host-asan) would need their
-# typeinfo in the code that calls them.
-add_compile_options(-fno-sanitize=vptr)
 # (sim/harness). No heap, no LCM here: the links and the world live in sim/.
 bluefoot_firmware_library(bluefoot_port_host
   SOURCES src/host_uart.cpp src/host_gpio.cpp src/host_devices.cpp src/host_board.cpp
