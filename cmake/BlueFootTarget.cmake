@@ -145,3 +145,15 @@ function(bluefoot_chip_app name)
   string(TOUPPER ${ARG_CHIP} CHIP)
   bluefoot_add_firmware_image(${name} LINKER_SCRIPT ${BLUEFOOT_${CHIP}_LD})
 endfunction()
+
+# A ctest test (chip presets only) that fails if the ELF of <target> defines or references any heap
+# function (the one list: tools/bluefoot_cli/heap_check.py).
+#   bluefoot_add_heap_free_test(<test name> <target>)
+function(bluefoot_add_heap_free_test name target)
+  if(BLUEFOOT_TARGET STREQUAL "host")
+    return()
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/heap_check.py
+                   --nm arm-none-eabi-nm $<TARGET_FILE:${target}>)
+endfunction()

@@ -37,12 +37,8 @@ bluefoot_firmware_library(bluefoot_exi_golden SOURCES ${EXI_GOLDEN_CPP})
 # On-target test: golden vectors and a damaged stream through the codec natively, on QEMU's
 # Cortex-M4F and Cortex-R5F, each chip run compared with the host run (qemu.exi.vs_host).
 bluefoot_add_target_test(NAME exi SOURCES src/exi_target_test.cpp LIBS bluefoot_exi bluefoot_exi_golden)
-if(NOT BLUEFOOT_TARGET STREQUAL "host")
-  # The chip ELF with the codec and decoder links no heap (the kinematics check, reused).
-  add_test(NAME exi.heap_free
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/firmware/lib/kinematics/check_no_heap.py
-                   --nm arm-none-eabi-nm $<TARGET_FILE:target_test_exi>)
-endif()
+# The chip ELF with the codec and decoder links no heap.
+bluefoot_add_heap_free_test(exi.heap_free target_test_exi)
 
 if(NOT BLUEFOOT_TARGET STREQUAL "host")
   return()

@@ -109,3 +109,18 @@ def test_budgets_are_the_issue_figures():
     assert fr.CHIPS["rm48"]["flash_budget"] == 0.25 and fr.CHIPS["rm48"]["ram_budget"] == 0.50
     assert fr.CHIPS["tm4c123"]["flash"][1] == 256 * 1024 and fr.CHIPS["tm4c123"]["ram"][1] == 32 * 1024
     assert fr.CHIPS["rm48"]["flash"][1] == 3 * 1024 * 1024 and fr.CHIPS["rm48"]["ram"][1] == 256 * 1024
+
+
+def test_heap_check_fails_on_an_elf_that_calls_malloc_and_passes_one_that_does_not(tmp_path):
+    # The per-library `*.heap_free` tests and the image budgets use this checker: prove it can fail.
+    import subprocess
+
+    checker = os.path.join(REPO, "tools", "bluefoot_cli", "heap_check.py")
+    for name, body, want in [("heap", "#include <stdlib.h>\nint main(void){return malloc(8)!=0;}", 1),
+                             ("noheap", "int main(void){return 0;}", 0)]:
+        src = tmp_path / f"{name}.c"
+        src.write_text(body)
+        elf = tmp_path / name
+        subprocess.run(["gcc", "-O0", str(src), "-o", str(elf)], check=True)
+        r = subprocess.run([sys.executable, checker, str(elf)], capture_output=True, text=True)
+        assert r.returncode == want, r.stdout

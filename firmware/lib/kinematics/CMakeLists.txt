@@ -17,12 +17,8 @@ endif()
 # The same float32 code on the chips under QEMU (and natively), compared value by value.
 bluefoot_add_target_test(NAME kinematics SOURCES src/kinematics_target_test.cpp
                          LIBS bluefoot_kinematics)
-if(NOT BLUEFOOT_TARGET STREQUAL "host")
-  # The chip ELF links no heap: no malloc, free, _sbrk or operator new in its symbol table.
-  add_test(NAME kinematics.heap_free
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_no_heap.py
-                   --nm arm-none-eabi-nm $<TARGET_FILE:target_test_kinematics>)
-endif()
+# The chip ELF links no heap: no malloc, free, _sbrk or operator new in its symbol table.
+bluefoot_add_heap_free_test(kinematics.heap_free target_test_kinematics)
 
 # Performance: a Google Benchmark program (never a ctest test). tools/bluefoot bench kinematics.
 if(BLUEFOOT_TARGET STREQUAL "host")

@@ -17,6 +17,10 @@ import re
 import subprocess
 import sys
 
+# Run as a script by ctest and imported by tools/bluefoot: find heap_check.py either way.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from heap_check import HEAP_SYMBOLS  # noqa: E402  (the one list of heap symbols)
+
 TOOL_PREFIX = "arm-none-eabi-"
 KIB = 1024
 
@@ -57,9 +61,6 @@ CHIPS = {
     },
 }
 
-HEAP_SYMBOLS = {"malloc", "free", "calloc", "realloc", "_sbrk", "_sbrk_r", "_malloc_r", "_free_r",
-                "_calloc_r", "_realloc_r", "__malloc_av_", "_Znwj", "_Znaj", "_ZdlPv", "_ZdaPv",
-                "_ZdlPvj"}
 
 
 def _tool(name):
