@@ -2,5 +2,5 @@
 # (sim/harness). No heap, no LCM here: the links and the world live in sim/.
 bluefoot_firmware_library(bluefoot_port_host
   SOURCES src/host_uart.cpp src/host_gpio.cpp src/host_devices.cpp src/host_board.cpp
-  PUBLIC_LIBS bluefoot_hal bluefoot_common)
+  PUBLIC_LIBS bluefoot_hal bluefoot_common bluefoot_ring_buffer)
 bluefoot_add_gtest(bluefoot_port_host_test SOURCES src/host_port_test.cpp LIBS bluefoot_port_host bluefoot_sim_check)

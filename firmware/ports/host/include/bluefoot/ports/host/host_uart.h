@@ -6,8 +6,8 @@
 #include <cstdint>
 
 #include "bluefoot/hal/uart.h"
-#include "bluefoot/ports/host/byte_ring.h"
 #include "bluefoot/ports/host/host_gpio.h"
+#include "bluefoot/ring_buffer/byte_ring.h"
 
 namespace bluefoot::ports::host {
 
@@ -52,8 +52,8 @@ class HostUart final : public hal::Uart {
   void line_idle_at(uint64_t t_ns);
 
  private:
-  ByteRing<kTxRingBytes> tx_;
-  ByteRing<kRxRingBytes> rx_;
+  ring_buffer::ByteRing<kTxRingBytes> tx_;
+  ring_buffer::ByteRing<kRxRingBytes> rx_;
   uint32_t baud_bps_ = 0;
   uint32_t rx_overruns_ = 0;
   bool line_busy_ = false;
