@@ -122,8 +122,6 @@ function(bluefoot_chip_port chip)
   bluefoot_firmware_flags(${drivers})
   if(BLUEFOOT_TARGET STREQUAL "host")
     bluefoot_add_gtest(${chip}_drivers_test SOURCES ${ARG_TESTS} LIBS ${drivers} LABELS driver)
-    # The drivers are built without RTTI (firmware rules): UBSan's vptr check would need it.
-    target_compile_options(${chip}_drivers_test PRIVATE -fno-sanitize=vptr)
     return()
   endif()
   add_library(bluefoot_port_${chip} OBJECT ${ARG_PORT})
@@ -146,4 +144,16 @@ function(bluefoot_chip_app name)
   bluefoot_firmware_flags(${name})
   string(TOUPPER ${ARG_CHIP} CHIP)
   bluefoot_add_firmware_image(${name} LINKER_SCRIPT ${BLUEFOOT_${CHIP}_LD})
+endfunction()
+
+# A ctest test (chip presets only) that fails if the ELF of <target> defines or references any heap
+# function (the one list: tools/bluefoot_cli/heap_check.py).
+#   bluefoot_add_heap_free_test(<test name> <target>)
+function(bluefoot_add_heap_free_test name target)
+  if(BLUEFOOT_TARGET STREQUAL "host")
+    return()
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/heap_check.py
+                   --nm arm-none-eabi-nm $<TARGET_FILE:${target}>)
 endfunction()
