@@ -74,3 +74,20 @@ def test_requirements_are_pinned():
     with open(os.path.join(REPO, "tools", "setup", "requirements.txt")) as f:
         reqs = [ln.strip() for ln in f if ln.strip() and not ln.startswith("#")]
     assert reqs and all("==" in r for r in reqs), reqs
+
+
+def test_help_for_every_sub_command_of_every_command():
+    # `tools/bluefoot X Y --help` must work for every action Y too, including those whose own
+    # arguments are required (exi encode TYPE ...).
+    for cmd, actions in {"exi": ["decode", "encode", "types"], "kin": ["fk", "ik", "cog"],
+                         "model": ["json", "urdf"],
+                         "bench": ["exi", "firmware", "kinematics", "sim"]}.items():
+        for a in actions:
+            h = _run(cmd, a, "--help")
+            assert h.returncode == 0 and "usage:" in h.stdout, (cmd, a, h.stderr)
+
+
+def test_an_unwritable_output_path_is_a_message_not_a_traceback():
+    r = _run("model", "urdf", "--out", "/nonexistent_dir_bluefoot/x.urdf")
+    assert r.returncode != 0
+    assert "Traceback" not in r.stderr and "/nonexistent_dir_bluefoot/x.urdf" in r.stderr, r.stderr

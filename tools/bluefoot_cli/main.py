@@ -10,6 +10,7 @@ import argparse
 import importlib
 import os
 import pkgutil
+import re
 import sys
 
 from . import paths
@@ -30,6 +31,23 @@ def _load_commands():
     return load_modules(_commands_path, "bluefoot_cli.commands")
 
 
+# argparse takes only "-5" and "-.5" for negative numbers; "-1e-3", "-inf" and a list such as
+# "-0.1,0.2,0" would be read as unknown options. This matcher accepts every value the commands
+# parse as numbers (float(), int(x, 0), comma-separated lists of them).
+_NUMBER = r"(?:\d+\.?\d*(?:[eE][-+]?\d+)?|\.\d+(?:[eE][-+]?\d+)?|0[xX][0-9a-fA-F]+|inf(?:inity)?|nan)"
+NEGATIVE_NUMBER = re.compile(rf"^-{_NUMBER}(?:,\s*-?{_NUMBER})*,?$", re.IGNORECASE)
+
+
+def accept_negative_numbers(parser):
+    """Makes `parser` and every sub-parser below it take any negative number as a value."""
+    parser._negative_number_matcher = NEGATIVE_NUMBER
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for child in action.choices.values():
+                accept_negative_numbers(child)
+    return parser
+
+
 def build_parser(mods):
     parser = argparse.ArgumentParser(
         prog="tools/bluefoot",
@@ -40,7 +58,7 @@ def build_parser(mods):
         p = sub.add_parser(mod.NAME, help=mod.HELP, description=mod.HELP)
         mod.add_arguments(p)
         p.set_defaults(_module=mod)
-    return parser
+    return accept_negative_numbers(parser)
 
 
 def main(argv):
@@ -61,4 +79,14 @@ def main(argv):
         if rc != 0:
             return rc
         os.execv(paths.VENV_PYTHON, [paths.VENV_PYTHON, os.path.join(paths.TOOLS, "bluefoot")] + argv)
-    return mod.run(args)
+    try:
+        return mod.run(args)
+    except BrokenPipeError:
+        # The reader went away (`... | head`): not an error of ours; silence the flush at exit.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
+    except OSError as e:
+        # A file or directory the user named cannot be read or written: say which, no traceback.
+        where = f": {e.filename}" if e.filename else ""
+        sys.stderr.write(f"tools/bluefoot {mod.NAME}: {e.strerror or e}{where}\n")
+        return 1

@@ -32,9 +32,11 @@ def add_arguments(parser):
     e = sub.add_parser("encode", help="encode one packet and print its bytes as hex",
                        description="Encode one packet; `exi encode TYPE --help` lists its fields.",
                        add_help=False)
-    e.add_argument("type", help="packet type (see `exi types`)")
+    e.add_argument("type", nargs="?", help="packet type (see `exi types`)")
     e.add_argument("fields", nargs=argparse.REMAINDER, help="--seq N and --FIELD VALUE pairs")
-    e.add_argument("-h", "--help", action="store_true", dest="encode_help")
+    e.add_argument("-h", "--help", action="store_true", dest="encode_help",
+                   help="this help, or with TYPE that type's fields")
+    e.set_defaults(_encode_parser=e)
     sub.add_parser("types", help="print every packet type with fields, types and units as JSON",
                    description="Print the schema: protocol constants, then every packet type with "
                                "its fields, wire types, offsets and units, as JSON.")
@@ -111,10 +113,19 @@ def _encode_parser(ptype):
         kind = (f"text, at most {f.count} bytes" if f.is_text else
                 f"{f.count} x {f.type}" if f.array else f.type)
         p.add_argument(f"--{f.name}", metavar="VALUE", help=f"[{f.unit}] ({kind}) {f.doc}")
-    return p
+    from ..main import accept_negative_numbers
+
+    return accept_negative_numbers(p)
 
 
 def run_encode(args):
+    if args.type is None:
+        if args.encode_help:
+            args._encode_parser.print_help()
+            sys.stdout.write("\npacket types: " + ", ".join(p.name for p in exi.SCHEMA.packets) + "\n")
+            return 0
+        return _fail("encode needs a packet type (know: "
+                     f"{', '.join(p.name for p in exi.SCHEMA.packets)})")
     try:
         ptype = exi.SCHEMA.by_name(args.type)
     except KeyError:

@@ -128,3 +128,37 @@ def test_bench_exi_prints_the_link_budget_under_60_percent():
     assert all(ln.rstrip().endswith("yes") for ln in totals)
     # the RM48 -> ODROID line: 103-byte frames at 100 Hz on 22340 B/s
     assert any("10300" in ln and "46.1%" in ln for ln in totals)
+
+
+def test_encode_help_without_a_type_lists_the_types():
+    r = bf("exi", "encode", "--help")
+    assert r.returncode == 0, r.stderr
+    assert b"OdroidToRm48" in r.stdout and b"GsToTm4c" in r.stdout
+    r = bf("exi", "encode")
+    assert r.returncode == 2 and b"encode needs a packet type" in r.stderr
+
+
+def test_negative_values_in_any_notation_are_values_not_options():
+    r = bf("exi", "encode", "Rm48ToOdroid", "--trunk_position_m", "-1,-2.5e-3,-3",
+           "--turning_rate_radps", "0")
+    assert r.returncode != 0 and b"unrecognized arguments: --turning_rate_radps" in r.stderr
+    r = bf("exi", "encode", "Rm48ToOdroid", "--trunk_position_m", "-1,-2.5e-3,-3")
+    assert r.returncode == 0, r.stderr
+    d = lines(bf("exi", "decode", "--hex", stdin=r.stdout))
+    got = d[0]["fields"]["trunk_position_m"]
+    assert got[0] == -1.0 and got[2] == -3.0 and abs(got[1] + 2.5e-3) < 1e-9
+    r = bf("exi", "encode", "Rm48ToOdroid", "--orientation_rad", "-inf,0,0")
+    assert r.returncode == 2 and b"not finite" in r.stderr
+
+
+def test_a_closed_pipe_is_not_a_traceback():
+    raw = b"".join(exi.encode("Tm4cToGs", {}, seq=i % 256) for i in range(5000))
+    p = subprocess.Popen([sys.executable, BLUEFOOT, "exi", "decode"], stdin=subprocess.PIPE,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    p.stdin.write(raw)
+    p.stdin.close()
+    p.stdout.readline()
+    p.stdout.close()  # the reader stops after one line, as `| head -1` does
+    err = p.stderr.read()
+    p.wait()
+    assert b"Traceback" not in err, err
