@@ -103,3 +103,21 @@ def test_usage_errors_are_clear():
     assert r.returncode == 2 and "--q" in r.stderr
     r = kin("ik", "--leg", 1, "--p", 0.1, 0.1, 0.1, ok=False)
     assert r.returncode == 2 and "--gamma" in r.stderr
+
+
+def test_negative_numbers_in_exponent_or_inf_form_are_values():
+    a = kin("ik", "--leg", 1, "--p", 0.2, 0.2, "-1e-1", "--gamma", "-1.5e0")
+    b = kin("ik", "--leg", 1, "--p", 0.2, 0.2, -0.1, "--gamma", -1.5)
+    assert a["q_rad"] == b["q_rad"] and a["status"] == 0
+    out = kin("ik", "--leg", 1, "--p", "-inf", 0, 0, "--gamma", 0)
+    assert "invalid_input" in out["status_flags"]
+    assert all(math.isfinite(v) for v in out["q_rad"])
+
+
+def test_fk_and_cog_refuse_non_finite_input():
+    r = kin("fk", "--leg", 1, "--q", "nan", 0, 0, 0, ok=False)
+    assert r.returncode == 2 and "--q needs finite numbers" in r.stderr, r.stderr
+    r = kin("fk", "--leg", 1, "--q", 0, 0, 0, 0, "--trunk", 0, 0, 0, "-inf", 0, 0, ok=False)
+    assert r.returncode == 2 and "--trunk needs finite numbers" in r.stderr, r.stderr
+    r = kin("cog", "--q", *([0] * 15), "inf", ok=False)
+    assert r.returncode == 2 and "--q needs finite numbers" in r.stderr, r.stderr

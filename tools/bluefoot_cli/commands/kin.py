@@ -38,7 +38,24 @@ def _trunk(args):
     return ["--trunk", *args.trunk] if args.trunk else []
 
 
+def _non_finite(args):
+    """The first option holding NaN or inf, for fk and cog (ik reports it as a status)."""
+    import math
+
+    for name in ("q", "trunk"):
+        vals = getattr(args, name, None) or []
+        if any(not math.isfinite(v) for v in vals):
+            return name
+    return None
+
+
 def run(args):
+    if args.kin_command in ("fk", "cog"):
+        bad = _non_finite(args)
+        if bad:
+            sys.stderr.write(f"kin {args.kin_command}: --{bad} needs finite numbers (got "
+                             f"{' '.join(str(v) for v in getattr(args, bad))})\n")
+            return 2
     try:
         if args.kin_command == "fk":
             out = kin_tool.run_text("fk", "--leg", args.leg, "--q", *args.q, *_trunk(args))
