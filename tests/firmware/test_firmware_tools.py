@@ -124,3 +124,27 @@ def test_heap_check_fails_on_an_elf_that_calls_malloc_and_passes_one_that_does_n
         subprocess.run(["gcc", "-O0", str(src), "-o", str(elf)], check=True)
         r = subprocess.run([sys.executable, checker, str(elf)], capture_output=True, text=True)
         assert r.returncode == want, r.stdout
+
+
+def test_rm48_real_run_needs_a_ccxml_and_never_runs_the_placeholder(tmp_path):
+    # A stand-in dslite.sh that records being run: without --ccxml (or with a missing one) the
+    # command must refuse before calling it.
+    elf = tmp_path / "m.elf"
+    elf.write_bytes(b"\x7fELF")
+    marker = tmp_path / "ran"
+    fake = tmp_path / "bin" / "dslite.sh"
+    fake.parent.mkdir()
+    fake.write_text(f"#!/bin/sh\ntouch {marker}\n")
+    fake.chmod(0o755)
+    env = dict(os.environ, PATH=f"{fake.parent}:{os.environ['PATH']}")
+    for extra in ([], ["--ccxml", str(tmp_path / "none.ccxml")]):
+        r = subprocess.run([sys.executable, BLUEFOOT, "flash", "rm48", "--image-file", str(elf),
+                            *extra], capture_output=True, text=True, env=env)
+        assert r.returncode == 1 and "ccxml" in r.stderr, r.stderr
+        assert not marker.exists()
+    ccxml = tmp_path / "probe.ccxml"
+    ccxml.write_text("<configurations/>")
+    r = subprocess.run([sys.executable, BLUEFOOT, "flash", "rm48", "--image-file", str(elf),
+                        "--ccxml", str(ccxml)], capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    assert marker.exists()

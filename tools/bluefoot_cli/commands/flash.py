@@ -110,4 +110,17 @@ def run(args):
         return 1
     if args.dry_run:
         return 0
-    return subprocess.run(argv).returncode
+    if args.chip == "rm48":
+        # dslite needs the probe's target configuration: never run it with the placeholder.
+        if not args.ccxml:
+            sys.stderr.write("flash: the RM48 needs --ccxml FILE (your probe's UniFlash target "
+                             "configuration, see docs/flashing.md)\n")
+            return 1
+        if not os.path.isfile(args.ccxml):
+            sys.stderr.write(f"flash: --ccxml {args.ccxml}: no such file\n")
+            return 1
+    rc = subprocess.run(argv).returncode
+    if rc != 0:
+        sys.stderr.write(f"flash: {os.path.basename(tool)} failed (exit {rc}): is the board "
+                         "connected and powered, and the probe's USB visible? (docs/flashing.md)\n")
+    return rc
