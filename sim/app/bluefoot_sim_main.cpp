@@ -2,6 +2,9 @@
 //   bluefoot_sim --scenario FILE [--duration S] [--seed N] [--log FILE] [--friction MU]
 //                [--gait walk|trot] [--speed MPS] [--turn RADPS] [--stepper quickstep|exact]
 //                [--iterations N] [--progress] [--json] [--no-sensors]
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -30,12 +33,30 @@ bool parse_double(const char* s, double& out) {
   return end != s && *end == '\0' && std::isfinite(out);
 }
 
+// A seed is an integer in [0, INT64_MAX] (the scenario file's range), taken exactly: a double
+// would round seeds above 2^53 and make those above 2^64 undefined.
+bool parse_seed(const char* s, uint64_t& out) {
+  if (*s < '0' || *s > '9') {
+    return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(s, &end, 10);
+  if (errno != 0 || *end != '\0' || v > static_cast<unsigned long long>(INT64_MAX)) {
+    return false;
+  }
+  out = static_cast<uint64_t>(v);
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace bluefoot::sim;
   std::string scenario_path, log_path, gait;
-  double duration = -1, friction = -1, speed = 0, turn = 0, seed = -1;
+  double duration = -1, friction = -1, speed = 0, turn = 0;
+  uint64_t seed = 0;
+  bool have_seed = false;
   std::string stepper;
   double iterations = -1;
   bool have_speed = false, have_turn = false, progress = false, json = false, sensors = true;
@@ -49,7 +70,7 @@ int main(int argc, char** argv) {
     };
     auto number = [&](const char* name, double& out) {
       if (!parse_double(value(name), out)) {
-        std::exit(usage((std::string(name) + " needs a number").c_str()));
+        std::exit(usage((std::string(name) + " needs a finite number").c_str()));
       }
     };
     if (a == "--scenario") {
@@ -59,7 +80,10 @@ int main(int argc, char** argv) {
     } else if (a == "--duration") {
       number("--duration", duration);
     } else if (a == "--seed") {
-      number("--seed", seed);
+      if (!parse_seed(value("--seed"), seed)) {
+        return usage("--seed needs an integer in 0..9223372036854775807");
+      }
+      have_seed = true;
     } else if (a == "--friction") {
       number("--friction", friction);
     } else if (a == "--speed") {
@@ -108,8 +132,8 @@ int main(int argc, char** argv) {
   } else if (duration == 0 || (duration < 0 && duration != -1)) {
     return usage("--duration must be > 0");
   }
-  if (seed >= 0) {
-    sc.seed = static_cast<uint64_t>(seed);
+  if (have_seed) {
+    sc.seed = seed;
   }
   if (!stepper.empty()) {
     sc.world.physics.quickstep = stepper == "quickstep";
@@ -155,12 +179,19 @@ int main(int argc, char** argv) {
   j["distance_m"] = m.distance_m;
   j["mean_speed_mps"] = m.mean_speed_mps;
   j["lateral_drift_m"] = m.lateral_drift_m;
-  j["rms_roll_rad"] = m.rms_roll_rad;
-  j["rms_pitch_rad"] = m.rms_pitch_rad;
-  j["peak_roll_rad"] = m.peak_roll_rad;
-  j["peak_pitch_rad"] = m.peak_pitch_rad;
+  // Attitude and height are measured only once the robot stands: a run that ends earlier has no
+  // figure for them (null), not a zero that would read as "perfectly level" or "on the ground".
+  const bool measured = r.standing_samples > 0;
+  const auto figure = [measured](double v) {
+    return measured ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+  };
+  j["rms_roll_rad"] = figure(m.rms_roll_rad);
+  j["rms_pitch_rad"] = figure(m.rms_pitch_rad);
+  j["peak_roll_rad"] = figure(m.peak_roll_rad);
+  j["peak_pitch_rad"] = figure(m.peak_pitch_rad);
   j["falls"] = m.falls;
-  j["min_trunk_height_m"] = m.min_trunk_height_m;
+  j["min_trunk_height_m"] = figure(m.min_trunk_height_m);
+  j["standing_samples"] = r.standing_samples;
   j["seed"] = sc.seed;
   j["steps"] = r.steps;
   j["log_events"] = r.log_events;

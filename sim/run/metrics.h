@@ -21,6 +21,8 @@ class RunMetrics {
   /// Samples the world; `active` false (sitting, standing up) excludes attitude and height.
   void sample(const World& world, bool active);
   bluefoot::lcmt_run_metrics message(int64_t utime, double sim_time_s, uint64_t seed) const;
+  /// Samples taken while `active` (standing): 0 means attitude and height were never measured.
+  int64_t active_samples() const { return n_; }
   /// Trunk origin above the ground below it (along the slope's normal on a slope), m.
   static double trunk_height(const World& world);
 

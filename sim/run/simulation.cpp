@@ -331,6 +331,7 @@ RunSummary Simulation::run() {
     }
   }
   summary_.metrics = metrics_->message(stamp_us_, world_->time_s(), scenario_.seed);
+  summary_.standing_samples = metrics_->active_samples();
   lcm_->publish("RUN_METRICS", &summary_.metrics);
   harness_->handle_pending_messages();
   summary_.steps = steps;

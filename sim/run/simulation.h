@@ -43,10 +43,11 @@ struct RunSummary {
   int64_t steps = 0;
   int64_t log_events = 0;
   double wall_time_s = 0.0;
-  double physics_wall_s = 0.0;  ///< inside World::step()
-  double sensors_wall_s = 0.0;  ///< IMU, LIDAR, battery, feedback
-  double publish_wall_s = 0.0;  ///< LCM encode, publish, handle, log write
-  uint8_t ik_status = 0;        ///< IkStatus bits seen by the test controller
+  double physics_wall_s = 0.0;   ///< inside World::step()
+  double sensors_wall_s = 0.0;   ///< IMU, LIDAR, battery, feedback
+  double publish_wall_s = 0.0;   ///< LCM encode, publish, handle, log write
+  uint8_t ik_status = 0;         ///< IkStatus bits seen by the test controller
+  int64_t standing_samples = 0;  ///< metric samples while standing (0: run ended before)
 };
 
 class Simulation {

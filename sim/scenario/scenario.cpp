@@ -284,6 +284,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
   } catch (const YAML::Exception& e) {
     throw ScenarioError(source + ": not valid YAML: " + e.what());
   }
+  if (!root || root.IsNull()) {
+    // An empty file is a mistake (a wrong path, a truncated copy), not "all defaults".
+    throw ScenarioError(source + ": key '(top level)': expected a mapping of keys to values, " +
+                        "got an empty document");
+  }
   Scenario s;
   s.source = source;
   MapReader top(root, "", source);

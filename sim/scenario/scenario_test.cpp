@@ -37,6 +37,14 @@ TEST(Scenario, BadValueNamesFileKeyAndExpectation) {
   EXPECT_NE(e.find("'steep'"), std::string::npos) << e;
 }
 
+TEST(Scenario, EmptyDocumentIsAnErrorNotAllDefaults) {
+  for (const char* text : {"", "\n# only a comment\n", "~\n"}) {
+    const std::string e = error_of(text);
+    EXPECT_NE(e.find("bad.yaml"), std::string::npos) << e;
+    EXPECT_NE(e.find("empty document"), std::string::npos) << "text: '" << text << "' -> " << e;
+  }
+}
+
 TEST(Scenario, OutOfRangeUnknownKeyAndBadChoiceAreErrors) {
   EXPECT_NE(error_of("physics: {friction: -1}").find("'physics.friction'"), std::string::npos);
   const std::string typo = error_of("duraton_s: 5\n");

@@ -67,3 +67,37 @@ def test_unknown_scenario_name_lists_the_known_ones():
 def test_bad_numbers_are_refused():
     assert _sim("--duration", "-1").returncode == 2
     assert _sim("--friction", "-0.1").returncode == 2
+
+
+def test_empty_and_binary_scenarios_are_clear_errors(tmp_path):
+    empty = tmp_path / "empty.yaml"
+    empty.write_text("")
+    r = _sim("--scenario", str(empty))
+    assert r.returncode != 0 and str(empty) in r.stderr and "empty document" in r.stderr, r.stderr
+    junk = tmp_path / "junk.yaml"
+    junk.write_bytes(bytes(range(256)) * 2)
+    r = _sim("--scenario", str(junk))
+    assert r.returncode != 0 and str(junk) in r.stderr, r.stderr
+    assert "Traceback" not in r.stderr, r.stderr
+
+
+def test_seed_is_taken_exactly_and_range_checked():
+    r = _sim("--duration", "0.05", "--json", "--seed", "9007199254740993")  # 2^53 + 1
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["seed"] == 9007199254740993
+    assert _sim("--duration", "0.05", "--seed", str(2**63)).returncode == 2
+
+
+def test_a_run_that_ends_before_standing_reports_no_attitude_figures():
+    s = json.loads(_sim("--duration", "0.5", "--json").stdout)
+    assert s["standing_samples"] == 0
+    for k in ("rms_roll_rad", "rms_pitch_rad", "peak_roll_rad", "peak_pitch_rad",
+              "min_trunk_height_m"):
+        assert s[k] is None, k
+
+
+def test_an_out_path_that_cannot_be_a_directory_is_a_message(tmp_path):
+    f = tmp_path / "a_file"
+    f.write_text("x")
+    r = _sim("--duration", "0.05", "--out", str(f / "sub"))
+    assert r.returncode != 0 and "Traceback" not in r.stderr and str(f) in r.stderr, r.stderr

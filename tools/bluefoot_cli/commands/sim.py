@@ -48,6 +48,8 @@ def _table(summary):
         v = summary[k]
         if isinstance(v, float):
             v = f"{v:.6g}"
+        elif v is None:
+            v = "n/a (the run ended before the robot stood)"
         lines.append(f"  {k:<{width}}  {v}")
     return "\n".join(lines)
 
@@ -56,8 +58,8 @@ def run(args):
     if args.duration is not None and not args.duration > 0:
         sys.stderr.write("sim: --duration must be > 0\n")
         return 2
-    if args.seed is not None and args.seed < 0:
-        sys.stderr.write("sim: --seed must be >= 0\n")
+    if args.seed is not None and not 0 <= args.seed <= 2**63 - 1:
+        sys.stderr.write("sim: --seed must be in 0..9223372036854775807\n")
         return 2
     if args.friction is not None and args.friction < 0:
         sys.stderr.write("sim: --friction must be >= 0\n")

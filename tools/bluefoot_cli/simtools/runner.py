@@ -67,7 +67,9 @@ def run_sim(scenario_file, log_path, extra_args=(), progress=None):
     if progress is not None:
         cmd.append("--progress")
     cmd += list(extra_args)
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # errors="replace": a scenario file of binary junk is echoed in the error message.
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            errors="replace")
     err_lines = []
     for line in proc.stderr:
         if line.startswith("progress ") and progress is not None:
