@@ -54,7 +54,10 @@ bool parse_seed(const char* s, uint64_t& out) {
 int main(int argc, char** argv) {
   using namespace bluefoot::sim;
   std::string scenario_path, log_path, gait;
-  double duration = -1, friction = -1, speed = 0, turn = 0;
+  // No sentinel values: "--duration -1" or "--friction -1" must be refused, not read as "not
+  // given".
+  double duration = 0, friction = 0, speed = 0, turn = 0;
+  bool have_duration = false, have_friction = false;
   uint64_t seed = 0;
   bool have_seed = false;
   std::string stepper;
@@ -79,6 +82,7 @@ int main(int argc, char** argv) {
       log_path = value("--log");
     } else if (a == "--duration") {
       number("--duration", duration);
+      have_duration = true;
     } else if (a == "--seed") {
       if (!parse_seed(value("--seed"), seed)) {
         return usage("--seed needs an integer in 0..9223372036854775807");
@@ -86,6 +90,7 @@ int main(int argc, char** argv) {
       have_seed = true;
     } else if (a == "--friction") {
       number("--friction", friction);
+      have_friction = true;
     } else if (a == "--speed") {
       number("--speed", speed);
       have_speed = true;
@@ -127,10 +132,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
     return 3;
   }
-  if (duration > 0) {
+  if (have_duration) {
+    if (!(duration > 0)) {
+      return usage("--duration must be > 0");
+    }
     sc.duration_s = duration;
-  } else if (duration == 0 || (duration < 0 && duration != -1)) {
-    return usage("--duration must be > 0");
   }
   if (have_seed) {
     sc.seed = seed;
@@ -141,7 +147,10 @@ int main(int argc, char** argv) {
   if (iterations > 0) {
     sc.world.physics.iterations = static_cast<int>(iterations);
   }
-  if (friction >= 0) {
+  if (have_friction) {
+    if (friction < 0) {
+      return usage("--friction must be >= 0");
+    }
     sc.world.physics.friction = friction;
   }
   if (!gait.empty() || have_speed || have_turn) {

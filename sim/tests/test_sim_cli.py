@@ -101,3 +101,16 @@ def test_an_out_path_that_cannot_be_a_directory_is_a_message(tmp_path):
     f.write_text("x")
     r = _sim("--duration", "0.05", "--out", str(f / "sub"))
     assert r.returncode != 0 and "Traceback" not in r.stderr and str(f) in r.stderr, r.stderr
+
+
+def test_the_simulator_itself_refuses_negative_duration_and_friction():
+    # bluefoot_sim once read -1 as "not given" and ran the scenario's defaults.
+    exe = os.path.join(REPO, "build", "host", "sim", "bluefoot_sim")
+    scn = os.path.join(REPO, "sim", "scenarios", "stand_flat.yaml")
+    for flag in ("--duration", "--friction"):
+        r = subprocess.run([exe, "--scenario", scn, flag, "-1", "--json"], capture_output=True,
+                           text=True)
+        assert r.returncode == 2 and flag in r.stderr, (flag, r.stderr)
+    r = subprocess.run([BLUEFOOT, "bench", "sim", "--duration", "-1"], capture_output=True,
+                       text=True)
+    assert r.returncode == 2 and "--duration" in r.stderr, r.stderr
