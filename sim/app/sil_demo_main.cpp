@@ -4,6 +4,7 @@
 //                     [--duration-ms N] [--seed N] [--ber P] [--drop P]
 //                     [--cut-start-ms T --cut-end-ms T] [--latency-us T]
 // Prints the counters of its local processors and lines as one JSON object.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -69,6 +70,20 @@ int main(int argc, char** argv) {
   }
   if (mode == "node" && node != "tm4c" && node != "rm48") {
     return usage("--node must be tm4c or rm48");
+  }
+  // Fault rates are probabilities, times are finite and not negative (NaN fails every test here).
+  const auto in = [](double x, double lo, double hi) { return x >= lo && x <= hi; };
+  if (!in(ber, 0.0, 1.0) || !in(drop, 0.0, 1.0)) {
+    return usage("--ber and --drop must be probabilities in [0, 1]");
+  }
+  if (!in(duration_ms, 1.0, 86400e3) || !in(latency_us, 0.0, 1e6) || !in(cut0, 0.0, 86400e3) ||
+      !in(cut1, 0.0, 86400e3)) {
+    return usage(
+        "--duration-ms must be in 1..86400000, --latency-us in 0..1e6, the cut window "
+        "in 0..86400000 ms");
+  }
+  if (!in(seed, 0.0, 9007199254740992.0) || seed != std::floor(seed)) {
+    return usage("--seed must be an integer in 0..2^53");
   }
   if (mode != "inproc" && !lcm_url_is_local(url)) {
     return usage("the LCM URL must be memq:// or udpm:// with ttl=0: " + url);

@@ -114,3 +114,14 @@ def test_the_simulator_itself_refuses_negative_duration_and_friction():
     r = subprocess.run([BLUEFOOT, "bench", "sim", "--duration", "-1"], capture_output=True,
                        text=True)
     assert r.returncode == 2 and "--duration" in r.stderr, r.stderr
+
+
+def test_the_hal_demo_refuses_impossible_fault_rates_and_times():
+    exe = os.path.join(REPO, "build", "host", "sim", "bluefoot_sil_demo")
+    for args in (["--ber", "2"], ["--ber", "nan"], ["--drop", "-0.1"], ["--duration-ms", "-5"],
+                 ["--latency-us", "inf"], ["--seed", "1.5"]):
+        r = subprocess.run([exe, "--mode", "inproc", *args], capture_output=True, text=True)
+        assert r.returncode == 2 and "must be" in r.stderr, (args, r.stderr)
+    r = subprocess.run([exe, "--mode", "inproc", "--duration-ms", "200", "--ber", "1e-3"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0 and json.loads(r.stdout)["links"], r.stderr
