@@ -67,3 +67,61 @@ def test_unknown_scenario_name_lists_the_known_ones():
 def test_bad_numbers_are_refused():
     assert _sim("--duration", "-1").returncode == 2
     assert _sim("--friction", "-0.1").returncode == 2
+
+
+def test_empty_and_binary_scenarios_are_clear_errors(tmp_path):
+    empty = tmp_path / "empty.yaml"
+    empty.write_text("")
+    r = _sim("--scenario", str(empty))
+    assert r.returncode != 0 and str(empty) in r.stderr and "empty document" in r.stderr, r.stderr
+    junk = tmp_path / "junk.yaml"
+    junk.write_bytes(bytes(range(256)) * 2)
+    r = _sim("--scenario", str(junk))
+    assert r.returncode != 0 and str(junk) in r.stderr, r.stderr
+    assert "Traceback" not in r.stderr, r.stderr
+
+
+def test_seed_is_taken_exactly_and_range_checked():
+    r = _sim("--duration", "0.05", "--json", "--seed", "9007199254740993")  # 2^53 + 1
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["seed"] == 9007199254740993
+    assert _sim("--duration", "0.05", "--seed", str(2**63)).returncode == 2
+
+
+def test_a_run_that_ends_before_standing_reports_no_attitude_figures():
+    s = json.loads(_sim("--duration", "0.5", "--json").stdout)
+    assert s["standing_samples"] == 0
+    for k in ("rms_roll_rad", "rms_pitch_rad", "peak_roll_rad", "peak_pitch_rad",
+              "min_trunk_height_m"):
+        assert s[k] is None, k
+
+
+def test_an_out_path_that_cannot_be_a_directory_is_a_message(tmp_path):
+    f = tmp_path / "a_file"
+    f.write_text("x")
+    r = _sim("--duration", "0.05", "--out", str(f / "sub"))
+    assert r.returncode != 0 and "Traceback" not in r.stderr and str(f) in r.stderr, r.stderr
+
+
+def test_the_simulator_itself_refuses_negative_duration_and_friction():
+    # bluefoot_sim once read -1 as "not given" and ran the scenario's defaults.
+    exe = os.path.join(REPO, "build", "host", "sim", "bluefoot_sim")
+    scn = os.path.join(REPO, "sim", "scenarios", "stand_flat.yaml")
+    for flag in ("--duration", "--friction"):
+        r = subprocess.run([exe, "--scenario", scn, flag, "-1", "--json"], capture_output=True,
+                           text=True)
+        assert r.returncode == 2 and flag in r.stderr, (flag, r.stderr)
+    r = subprocess.run([BLUEFOOT, "bench", "sim", "--duration", "-1"], capture_output=True,
+                       text=True)
+    assert r.returncode == 2 and "--duration" in r.stderr, r.stderr
+
+
+def test_the_hal_demo_refuses_impossible_fault_rates_and_times():
+    exe = os.path.join(REPO, "build", "host", "sim", "bluefoot_sil_demo")
+    for args in (["--ber", "2"], ["--ber", "nan"], ["--drop", "-0.1"], ["--duration-ms", "-5"],
+                 ["--latency-us", "inf"], ["--seed", "1.5"]):
+        r = subprocess.run([exe, "--mode", "inproc", *args], capture_output=True, text=True)
+        assert r.returncode == 2 and "must be" in r.stderr, (args, r.stderr)
+    r = subprocess.run([exe, "--mode", "inproc", "--duration-ms", "200", "--ber", "1e-3"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0 and json.loads(r.stdout)["links"], r.stderr
