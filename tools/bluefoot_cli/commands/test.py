@@ -12,17 +12,19 @@ from .. import paths
 from . import build
 
 NAME = "test"
-HELP = "set up, build host + tm4c123 + rm48, and run the whole ctest suite"
+HELP = "set up, build host + host-asan + tm4c123 + rm48, and run the whole ctest suite"
 NEEDS_VENV = True
 
-SUITES = ["host", "tm4c123", "rm48"]
+# host-asan: the same host suite built Debug with AddressSanitizer and UBSan, so a memory error in
+# any C++ code (simulator, tools, firmware on the host) fails CI, not only in the fuzz target.
+SUITES = ["host", "host-asan", "tm4c123", "rm48"]
 
 
 def add_arguments(parser):
     parser.add_argument("-j", "--jobs", type=int, default=2, help="parallel jobs (default 2)")
     parser.add_argument("-R", "--regex", help="only tests matching this ctest regex")
     parser.add_argument("--preset", action="append", choices=SUITES,
-                        help="only these presets (repeatable; default: all three)")
+                        help="only these presets (repeatable; default: all four)")
 
 
 def run(args):
