@@ -16,7 +16,7 @@ namespace bluefoot::ports::host {
 /// A change of the watched output.
 struct OutputEdge {
   uint64_t t_ns;  ///< simulation time of the change, ns
-  bool value;     ///< the new level
+  bool value;     ///< the level after the change
 };
 
 class HostGpio final : public hal::Gpio {
