@@ -121,3 +121,9 @@ def test_fk_and_cog_refuse_non_finite_input():
     assert r.returncode == 2 and "--trunk needs finite numbers" in r.stderr, r.stderr
     r = kin("cog", "--q", *([0] * 15), "inf", ok=False)
     assert r.returncode == 2 and "--q needs finite numbers" in r.stderr, r.stderr
+
+
+def test_ik_in_the_hip_frame_refuses_a_trunk_pose_it_would_ignore():
+    r = kin("ik", "--leg", 1, "--p", 0.13, 0, -0.13, "--gamma", -1.5708, "--frame", "hip",
+            "--trunk", 0, 0, 0.1, 0, 0, 0, ok=False)
+    assert r.returncode == 2 and "--trunk has no effect with --frame hip" in r.stderr, r.stderr

@@ -50,6 +50,12 @@ def _non_finite(args):
 
 
 def run(args):
+    if args.kin_command == "ik" and args.frame == "hip" and args.trunk:
+        # The hip frame rides on the trunk: a trunk pose changes nothing there, so refuse it
+        # rather than print a pose that was not used.
+        sys.stderr.write("kin ik: --trunk has no effect with --frame hip (the hip frame moves "
+                         "with the trunk); leave one of them out\n")
+        return 2
     if args.kin_command in ("fk", "cog"):
         bad = _non_finite(args)
         if bad:
