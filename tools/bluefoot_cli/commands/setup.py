@@ -43,10 +43,12 @@ def _as_root(cmd):
 
 
 def _apt(missing, log):
+    # With recommends, as the packages were installed when the suite was measured (toolchain.md 6):
+    # a leaner install could pass here and fail on a fresh machine.
     env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
     log(f"setup: installing {len(missing)} Debian package(s): {' '.join(missing)}")
     subprocess.run(_as_root(["apt-get", "update", "-qq"]), env=env, check=False)
-    r = subprocess.run(_as_root(["apt-get", "install", "-y", "-qq", "--no-install-recommends"] + missing),
+    r = subprocess.run(_as_root(["apt-get", "install", "-y", "-qq"] + missing),
                        env=env, capture_output=True, text=True)
     still = [p for p in missing if not _installed(p)]
     if still:
