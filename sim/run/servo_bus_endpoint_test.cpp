@@ -41,6 +41,13 @@ struct Bench {
     uart = h.uart_for(hal::UartId::kServoBus);
   }
 
+  /// The application's side of a request: direction pin to transmit, then the datasheet READ.
+  /// Returns the bytes the UART accepted.
+  size_t send_read() {
+    h.gpio->write(hal::DigitalOut::kServoBusTxEnable, true);
+    return uart->write(kRead.data(), kRead.size());
+  }
+
   /// Runs the TM4C's application `app` (called every tick with its step count) for `ms`.
   void run(std::function<void(int64_t)> app, int64_t ms) {
     tm4c->step = [this, app] {
@@ -77,8 +84,7 @@ TEST(HalfDuplexBus, ACorrectExchangeGetsTheStatusPacket) {
   b.run(
       [&](int64_t k) {
         if (!sent) {
-          b.h.gpio->write(kDir, true);
-          ASSERT_EQ(b.uart->write(kRead.data(), kRead.size()), kRead.size());
+          ASSERT_EQ(b.send_read(), kRead.size());
           sent = true;
         } else if (!released && b.uart->tx_complete()) {
           b.h.gpio->write(kDir, false);  // only after the last stop bit
@@ -104,8 +110,7 @@ TEST(HalfDuplexBus, ReleasingThePinBeforeTheLastByteLosesItAndTheServoStaysSilen
   b.run(
       [&](int64_t k) {
         if (k == 0) {
-          b.h.gpio->write(kDir, true);
-          b.uart->write(kRead.data(), kRead.size());
+          b.send_read();
         } else if (k == 7) {
           // Seven bytes have left, the checksum is next: tx_complete() is still false.
           EXPECT_FALSE(b.uart->tx_complete());
@@ -127,8 +132,7 @@ TEST(HalfDuplexBus, ReleasingThePinMidFrameCorruptsTheChecksum) {
   b.run(
       [&](int64_t k) {
         if (k == 0) {
-          b.h.gpio->write(kDir, true);
-          b.uart->write(kRead.data(), kRead.size());
+          b.send_read();
         } else if (k == 15) {  // 75 us: the checksum frame started at 70 us
           b.h.gpio->write(kDir, false);
         }
@@ -146,8 +150,7 @@ TEST(HalfDuplexBus, LeavingThePinInTransmitLosesTheReply) {
   b.run(
       [&](int64_t k) {
         if (k == 0) {
-          b.h.gpio->write(kDir, true);
-          b.uart->write(kRead.data(), kRead.size());
+          b.send_read();
         }
       },
       2);
@@ -164,8 +167,7 @@ TEST(HalfDuplexBus, SendingWhileTheServoAnswersCollides) {
   b.run(
       [&](int64_t k) {
         if (k == 0) {
-          b.h.gpio->write(kDir, true);
-          b.uart->write(kRead.data(), kRead.size());
+          b.send_read();
         } else if (k == 60) {  // 600 us: the status packet is on the wire from 580 to 650 us
           b.uart->write(kRead.data(), kRead.size());
         }
@@ -186,8 +188,7 @@ TEST(HalfDuplexBus, PollingOnAMillisecondTickTurnsAroundTooLateForALoneRead) {
   b.run(
       [&](int64_t k) {
         if (k == 0) {
-          b.h.gpio->write(kDir, true);
-          b.uart->write(kRead.data(), kRead.size());
+          b.send_read();
         } else if (b.uart->tx_complete()) {
           b.h.gpio->write(kDir, false);
         }

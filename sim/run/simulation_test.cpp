@@ -172,6 +172,51 @@ std::vector<uint8_t> ax12_packet(uint8_t id, uint8_t instr, const std::vector<ui
   return p;
 }
 
+// Status packets of servo 3 (FF FF 03 04 00 lo hi chk) read from the bus: counted, the last
+// position kept; anything else is skipped a byte at a time, as a real master resyncs.
+struct PositionReplies {
+  int ok = 0;
+  int last_pos = -1;
+  std::vector<uint8_t> rx;
+  void drain(hal::Uart* bus) {
+    uint8_t buf[64];
+    for (size_t n; (n = bus->read(buf, sizeof(buf))) > 0;) {
+      rx.insert(rx.end(), buf, buf + n);
+    }
+    while (rx.size() >= 8) {
+      if (rx[0] == 0xFF && rx[1] == 0xFF && rx[2] == 3 && rx[3] == 4 &&
+          Ax12Bus::checksum(rx.data() + 2, 5) == rx[7]) {
+        last_pos = rx[5] | (rx[6] << 8);
+        ++ok;
+        rx.erase(rx.begin(), rx.begin() + 8);
+      } else {
+        rx.erase(rx.begin());
+      }
+    }
+  }
+};
+
+// One bus period of the stand-up master: torque on (first period only), a SYNC_WRITE of the
+// stand controller's goals at time t_s, and a READ of servo 3's present position.
+void send_stand_period(hal::Uart* bus, const RobotModel& m, const StandController& stand,
+                       double t_s, bool first) {
+  if (first) {
+    const auto on = ax12_packet(Ax12Bus::kBroadcastId, 0x03, {24, 1});
+    bus->write(on.data(), on.size());
+  }
+  std::vector<uint8_t> sync = {30, 2};
+  const auto q = stand.goals(t_s);
+  for (int k = 0; k < kJointCount; ++k) {
+    const int steps = servo_steps_from_rad(m.servo, q[static_cast<size_t>(k)]);
+    sync.insert(sync.end(), {static_cast<uint8_t>(k + 1), static_cast<uint8_t>(steps & 0xFF),
+                             static_cast<uint8_t>(steps >> 8)});
+  }
+  const auto goals = ax12_packet(Ax12Bus::kBroadcastId, 0x83, sync);
+  bus->write(goals.data(), goals.size());
+  const auto read = ax12_packet(3, 0x02, {36, 2});
+  bus->write(read.data(), read.size());
+}
+
 // Keeps every lcmt_link_stats published on LINK_STATS.
 struct StatsTap {
   std::vector<bluefoot::lcmt_link_stats> all;
@@ -200,28 +245,12 @@ TEST(ServoBus, ARobotStandsOnGoalsSentOverTheSimulatedAx12Bus) {
   ASSERT_NE(bus, nullptr);
   const RobotModel& m = bluefoot_default_model();
   const StandController stand(m, StandControllerConfig{});
-  int reads_ok = 0;
-  int last_pos = -1;
+  PositionReplies replies;
   int turnarounds = 0;
-  std::vector<uint8_t> rx;
   StatsTap tap;
   lcm::Subscription* sub = sim.lcm().subscribe("LINK_STATS", &StatsTap::on, &tap);
   tm4c.step = [&] {
-    uint8_t buf[64];
-    for (size_t n; (n = bus->read(buf, sizeof(buf))) > 0;) {
-      rx.insert(rx.end(), buf, buf + n);
-    }
-    // Status packets of servo 3: FF FF 03 04 00 lo hi chk.
-    while (rx.size() >= 8) {
-      if (rx[0] == 0xFF && rx[1] == 0xFF && rx[2] == 3 && rx[3] == 4 &&
-          Ax12Bus::checksum(rx.data() + 2, 5) == rx[7]) {
-        last_pos = rx[5] | (rx[6] << 8);
-        ++reads_ok;
-        rx.erase(rx.begin(), rx.begin() + 8);
-      } else {
-        rx.erase(rx.begin());
-      }
-    }
+    replies.drain(bus);
     const uint64_t now_us = h.clock->now_us();
     if (h.gpio->output_state(hal::DigitalOut::kServoBusTxEnable)) {
       if (bus->tx_complete()) {
@@ -234,21 +263,7 @@ TEST(ServoBus, ARobotStandsOnGoalsSentOverTheSimulatedAx12Bus) {
       return;
     }
     h.gpio->write(hal::DigitalOut::kServoBusTxEnable, true);  // before the first start bit
-    if (now_us == 0) {
-      const auto on = ax12_packet(Ax12Bus::kBroadcastId, 0x03, {24, 1});
-      bus->write(on.data(), on.size());
-    }
-    std::vector<uint8_t> sync = {30, 2};
-    const auto q = stand.goals(static_cast<double>(now_us) * 1e-6);
-    for (int k = 0; k < kJointCount; ++k) {
-      const int steps = servo_steps_from_rad(m.servo, q[static_cast<size_t>(k)]);
-      sync.insert(sync.end(), {static_cast<uint8_t>(k + 1), static_cast<uint8_t>(steps & 0xFF),
-                               static_cast<uint8_t>(steps >> 8)});
-    }
-    const auto goals = ax12_packet(Ax12Bus::kBroadcastId, 0x83, sync);
-    bus->write(goals.data(), goals.size());
-    const auto read = ax12_packet(3, 0x02, {36, 2});
-    bus->write(read.data(), read.size());
+    send_stand_period(bus, m, stand, static_cast<double>(now_us) * 1e-6, now_us == 0);
   };
   for (int i = 0; i < 3000; ++i) {
     sim.step();
@@ -256,8 +271,8 @@ TEST(ServoBus, ARobotStandsOnGoalsSentOverTheSimulatedAx12Bus) {
   sim.lcm().unsubscribe(sub);
   EXPECT_NEAR(sim.world().trunk_pose().translation().z(), m.standing_height_m, 0.005);
   EXPECT_EQ(turnarounds, 150);
-  EXPECT_GT(reads_ok, 140);  // one answer per 20 ms period
-  EXPECT_EQ(last_pos, servo_steps_from_rad(m.servo, sim.world().q(2)));
+  EXPECT_GT(replies.ok, 140);  // one answer per 20 ms period
+  EXPECT_EQ(replies.last_pos, servo_steps_from_rad(m.servo, sim.world().q(2)));
   EXPECT_EQ(ep.bus().counters().bad_checksum, 0);
   EXPECT_GE(ep.bus().counters().goals, 16 * 149);
   // Both directions of the servo bus in LINK_STATS (once a second), with nothing lost.
@@ -289,43 +304,17 @@ TEST(ServoBus, ARobotStandsWhenTheUartDriverTurnsTheBusAround) {
   hal::Uart* bus = h.uart_for(hal::UartId::kServoBus);
   const RobotModel& m = bluefoot_default_model();
   const StandController stand(m, StandControllerConfig{});
-  int reads_ok = 0;
-  std::vector<uint8_t> rx;
+  PositionReplies replies;
   tm4c.step = [&] {
-    uint8_t buf[64];
-    for (size_t n; (n = bus->read(buf, sizeof(buf))) > 0;) {
-      rx.insert(rx.end(), buf, buf + n);
-    }
-    while (rx.size() >= 8) {
-      if (rx[0] == 0xFF && rx[1] == 0xFF && rx[2] == 3 && rx[3] == 4 &&
-          Ax12Bus::checksum(rx.data() + 2, 5) == rx[7]) {
-        ++reads_ok;
-        rx.erase(rx.begin(), rx.begin() + 8);
-      } else {
-        rx.erase(rx.begin());
-      }
-    }
-    if (tm4c.steps == 0) {
-      const auto on = ax12_packet(Ax12Bus::kBroadcastId, 0x03, {24, 1});
-      bus->write(on.data(), on.size());
-    }
-    std::vector<uint8_t> sync = {30, 2};
-    const auto q = stand.goals(static_cast<double>(h.clock->now_us()) * 1e-6);
-    for (int k = 0; k < kJointCount; ++k) {
-      const int steps = servo_steps_from_rad(m.servo, q[static_cast<size_t>(k)]);
-      sync.insert(sync.end(), {static_cast<uint8_t>(k + 1), static_cast<uint8_t>(steps & 0xFF),
-                               static_cast<uint8_t>(steps >> 8)});
-    }
-    const auto goals = ax12_packet(Ax12Bus::kBroadcastId, 0x83, sync);
-    bus->write(goals.data(), goals.size());
-    const auto read = ax12_packet(3, 0x02, {36, 2});
-    bus->write(read.data(), read.size());
+    replies.drain(bus);
+    send_stand_period(bus, m, stand, static_cast<double>(h.clock->now_us()) * 1e-6,
+                      tm4c.steps == 0);
   };
   for (int i = 0; i < 3000; ++i) {
     sim.step();
   }
   EXPECT_NEAR(sim.world().trunk_pose().translation().z(), m.standing_height_m, 0.005);
-  EXPECT_GT(reads_ok, 140);
+  EXPECT_GT(replies.ok, 140);
   EXPECT_EQ(tm4c.board.gpio.toggles(hal::DigitalOut::kServoBusTxEnable), 300u);
   EXPECT_EQ(ep.wire().to_devices().blocked + ep.wire().to_devices().truncated, 0);
   EXPECT_EQ(ep.wire().to_master().blocked + ep.wire().to_master().collisions, 0);
