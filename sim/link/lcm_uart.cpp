@@ -26,28 +26,32 @@ void LcmUartSender::pump(int64_t now_ns, int64_t until_ns) {
   lcm_.publish(channel_, &msg_);
 }
 
-bluefoot::lcmt_link_stats LcmUartSender::stats(int64_t utime, int64_t rx_overruns) const {
+bluefoot::lcmt_link_stats link_stats_message(int64_t utime, const std::string& channel,
+                                             const UartLine& line, int64_t bytes_written,
+                                             int64_t rx_overruns,
+                                             const HalfDuplexCounters* half_duplex) {
   bluefoot::lcmt_link_stats s;
-  const LineStats& l = line_.stats();
+  const LineStats& l = line.stats();
   s.utime = utime;
-  s.link = channel_;
-  s.baud = static_cast<int32_t>(line_.config().baud_bps);
-  s.bytes_written = l.bytes_sent + static_cast<int64_t>(tx_->tx_pending());
+  s.link = channel;
+  s.baud = static_cast<int32_t>(line.config().baud_bps);
+  s.bytes_written = bytes_written;
   s.bytes_sent = l.bytes_sent;
   s.bytes_dropped = l.bytes_dropped;
   s.bytes_cut = l.bytes_cut;
   s.bytes_corrupted = l.bytes_corrupted;
   s.bits_flipped = l.bits_flipped;
   s.rx_overruns = rx_overruns;
-  s.bytes_blocked = 0;
-  s.bytes_truncated = 0;
-  s.collisions = 0;
-  if (half_duplex_ != nullptr) {
-    s.bytes_blocked = half_duplex_->blocked;
-    s.bytes_truncated = half_duplex_->truncated;
-    s.collisions = half_duplex_->collisions;
-  }
+  s.bytes_blocked = half_duplex != nullptr ? half_duplex->blocked : 0;
+  s.bytes_truncated = half_duplex != nullptr ? half_duplex->truncated : 0;
+  s.collisions = half_duplex != nullptr ? half_duplex->collisions : 0;
   return s;
+}
+
+bluefoot::lcmt_link_stats LcmUartSender::stats(int64_t utime, int64_t rx_overruns) const {
+  return link_stats_message(utime, channel_, line_,
+                            line_.stats().bytes_sent + static_cast<int64_t>(tx_->tx_pending()),
+                            rx_overruns, half_duplex_);
 }
 
 LcmUartReceiver::LcmUartReceiver(lcm::LCM& lcm, std::string channel, ports::host::HostUart* rx)

@@ -20,6 +20,13 @@
 
 namespace bluefoot::sim {
 
+/// The LINK_STATS message of one direction of a line: what the line model counted, plus the
+/// half-duplex wire's losses where the line is one (`half_duplex`, else nullptr: zeros).
+bluefoot::lcmt_link_stats link_stats_message(int64_t utime, const std::string& channel,
+                                             const UartLine& line, int64_t bytes_written,
+                                             int64_t rx_overruns,
+                                             const HalfDuplexCounters* half_duplex);
+
 class LcmUartSender {
  public:
   /// `tx` is the transmitting processor's UART; it must outlive the sender.

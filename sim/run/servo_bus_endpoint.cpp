@@ -94,22 +94,9 @@ bool ServoBusEndpoint::reaches_master(const LineByte& b) {
 }
 
 bluefoot::lcmt_link_stats ServoBusEndpoint::stats(int64_t utime, int64_t rx_overruns) const {
-  bluefoot::lcmt_link_stats s;
-  const LineStats& l = line_.stats();
-  s.utime = utime;
-  s.link = to_master_;
-  s.baud = static_cast<int32_t>(line_.config().baud_bps);
-  s.bytes_written = l.bytes_sent;
-  s.bytes_sent = l.bytes_sent;
-  s.bytes_dropped = l.bytes_dropped;
-  s.bytes_cut = l.bytes_cut;
-  s.bytes_corrupted = l.bytes_corrupted;
-  s.bits_flipped = l.bits_flipped;
-  s.rx_overruns = rx_overruns;
-  s.bytes_blocked = wire_.to_master().blocked;
-  s.bytes_truncated = wire_.to_master().truncated;
-  s.collisions = wire_.to_master().collisions;
-  return s;
+  // The servos have no transmit queue of their own: what they wrote is what the line sent.
+  return link_stats_message(utime, to_master_, line_, line_.stats().bytes_sent, rx_overruns,
+                            &wire_.to_master());
 }
 
 }  // namespace bluefoot::sim

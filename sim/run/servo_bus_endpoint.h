@@ -16,6 +16,7 @@
 
 #include "bluefoot/ports/host/host_gpio.h"
 #include "link/half_duplex.h"
+#include "link/lcm_uart.h"
 #include "link/uart_line.h"
 #include "world/ax12_bus.h"
 
