@@ -1,0 +1,56 @@
+// Gait control while walking: the commanded twist (ramped), the stride frequency and duty from
+// the speed, each leg's phase, the foot targets (gait_pattern.h), the trunk shift of the
+// four-beat walk, and the IK of all legs (firmware/lib/kinematics). Plain: update(input, dt).
+#pragma once
+
+#include <cstdint>
+
+#include "bluefoot/apps/motion_brain/gait_pattern.h"
+#include "bluefoot/apps/motion_brain/gait_phases.h"
+#include "bluefoot/apps/motion_brain/motion_params.h"
+#include "bluefoot/robot_model/robot_model.h"
+
+namespace bluefoot::apps {
+
+struct WalkInput {
+  BodyTwist command;  ///< wanted twist (already within the command limits)
+  GaitKind gait;      ///< wanted gait
+  float height_m;     ///< trunk over the ground
+  float rpy_rad[3];   ///< trunk pose relative to the heading frame
+  bool stop;          ///< bring the twist to zero and stop at the next touch-down
+};
+
+struct WalkOutput {
+  float q_rad[kJointCount];  ///< IK of the foot targets, leg-major
+  uint8_t ik_status;         ///< OR of the legs' IkStatus bits
+  Vec3f foot_m[kLegCount];   ///< foot targets, heading frame
+};
+
+class WalkController {
+ public:
+  WalkController(const RobotModel& model, const MotionBrainParams& params);
+  /// Starts walking from the standing posture (phases reset, twist from zero).
+  void start(GaitKind gait);
+  void update(const WalkInput& in, float dt_s, WalkOutput& out);
+  /// True once a stop was asked for, the twist is zero, every leg has stepped since, and the
+  /// feet are all on their nominal points (a touch-down boundary): standing may take over.
+  bool stopped() const { return stopped_; }
+  const BodyTwist& twist() const { return twist_; }
+  float stride_frequency_hz() const { return freq_hz_; }
+  const GaitPhases& phases() const { return phases_; }
+  const Vec3f& trunk_shift_m() const { return shift_m_; }
+  /// Neutral foot point of `leg` at trunk height `height_m`, heading frame.
+  Vec3f nominal_foot(int leg, float height_m) const;
+
+ private:
+  const RobotModel& model_;
+  const MotionBrainParams& params_;
+  GaitPhases phases_;
+  BodyTwist twist_{0.0f, 0.0f, 0.0f};
+  float freq_hz_ = 0.0f;
+  Vec3f shift_m_ = Vec3f::Zero();
+  float zero_twist_s_ = 0.0f;
+  bool stopped_ = false;
+};
+
+}  // namespace bluefoot::apps

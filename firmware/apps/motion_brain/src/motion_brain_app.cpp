@@ -1,0 +1,406 @@
+#include "bluefoot/apps/motion_brain/motion_brain_app.h"
+
+#include <cmath>
+
+#include "bluefoot/exi/packets.h"
+#include "bluefoot/kinematics/kinematics.h"
+
+namespace bluefoot::apps {
+
+namespace {
+
+constexpr size_t kReadChunk = 64;
+constexpr int kMaxReadsPerStep = 16;  // bounded: at most 1 KiB per UART per step
+constexpr float kFeedbackSlackRad = 0.2f;
+constexpr uint8_t kSenderRm48 = 3;
+
+// Master toggles state field (protocol.md): what the TM4C is to do with the targets.
+constexpr uint8_t kMasterStandby = 1;    // off: do not drive the servos
+constexpr uint8_t kMasterOnline = 2;     // drive the servos to the targets
+constexpr uint8_t kMasterSuspended = 3;  // fault: hold the last safe pose
+
+float smoothstep(float u) {
+  const float x = u < 0.0f ? 0.0f : (u > 1.0f ? 1.0f : u);
+  return x * x * (3.0f - 2.0f * x);
+}
+
+bool finite_all(const float* v, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(v[i]))
+      return false;
+  }
+  return true;
+}
+
+int16_t to_100urad(float q) {
+  const float c = std::round(q * 1e4f);
+  return static_cast<int16_t>(c > 32767.0f ? 32767.0f : (c < -32767.0f ? -32767.0f : c));
+}
+
+script::ScriptLimits limits_from(const MotionBrainParams& p) {
+  return script::ScriptLimits{p.max_speed_mps, p.max_turn_radps, p.min_height_m,
+                              p.max_height_m,  p.max_tilt_rad,   p.max_yaw_rad};
+}
+
+}  // namespace
+
+MotionBrainApp::MotionBrainApp(const hal::Hal& hal, const RobotModel& model,
+                               const MotionBrainParams& params)
+    : hal_(hal),
+      model_(model),
+      params_(params),
+      dt_s_(1.0f / model.rates.rm48_hz),
+      tm4c_(hal.uart_for(hal::UartId::kLowerBrain)),
+      odroid_(hal.uart_for(hal::UartId::kUpperBrain)),
+      dec_tm4c_(&MotionBrainApp::on_tm4c_frame, this),
+      dec_odroid_(&MotionBrainApp::on_odroid_frame, this),
+      interp_(limits_from(params), &MotionBrainApp::on_script, this),
+      walk_(model, params),
+      guard_(model, params.joint_margin_rad, params.joint_max_step_rad) {
+  cmd_.height_m = params_.stand_height_m;
+  for (int k = 0; k < kJointCount; ++k) {
+    q_sent_[k] = guard_.last_safe()[k];
+  }
+}
+
+void MotionBrainApp::on_tm4c_frame(void* ctx, const exi::Frame& f) {
+  static_cast<MotionBrainApp*>(ctx)->handle_tm4c(f);
+}
+void MotionBrainApp::on_odroid_frame(void* ctx, const exi::Frame& f) {
+  static_cast<MotionBrainApp*>(ctx)->handle_odroid(f);
+}
+void MotionBrainApp::on_script(void* ctx, const script::ScriptCommand& c) {
+  static_cast<MotionBrainApp*>(ctx)->apply_script(c);
+}
+
+void MotionBrainApp::handle_tm4c(const exi::Frame& f) {
+  if (f.type_id == static_cast<uint8_t>(exi::PacketType::kTm4cToRm48)) {
+    exi::Tm4cToRm48 p{};
+    if (!exi::decode(f, &p)) {
+      ++counters_.wrong_type;
+      return;
+    }
+    ++counters_.feedback_packets;
+    // The servos cannot be far outside their joint limits: a reading that is, is a bad packet
+    // (counted) and leaves the last good feedback in place.
+    float q[kJointCount];
+    for (int k = 0; k < kJointCount; ++k) {
+      q[k] = static_cast<float>(p.joint_position_100urad[k]) * 1e-4f;
+      const JointLimit& l = model_.joint_limit[k % kJointsPerLeg];
+      if (q[k] < l.min_rad - kFeedbackSlackRad || q[k] > l.max_rad + kFeedbackSlackRad) {
+        ++counters_.bad_feedback;
+        return;
+      }
+    }
+    for (int k = 0; k < kJointCount; ++k) {
+      q_fb_[k] = q[k];
+    }
+    contacts_ = static_cast<uint8_t>(p.status.feedback_toggles &
+                                     exi::status_bits::kFeedbackTogglesContactMask);
+    battery_dV_ = p.status.battery_voltage_dV;
+    feedback_us_ = now_us_;
+    have_feedback_ = true;
+  } else if (f.type_id == static_cast<uint8_t>(exi::PacketType::kTm4cToRm48Script)) {
+    exi::Tm4cToRm48Script p{};
+    if (!exi::decode(f, &p)) {
+      ++counters_.wrong_type;
+      return;
+    }
+    ++counters_.script_packets;
+    interp_.run(p.script, p.script_len);
+  } else {
+    ++counters_.wrong_type;
+  }
+}
+
+void MotionBrainApp::handle_odroid(const exi::Frame& f) {
+  exi::OdroidToRm48 p{};
+  if (f.type_id != static_cast<uint8_t>(exi::PacketType::kOdroidToRm48) || !exi::decode(f, &p)) {
+    ++counters_.wrong_type;
+    return;
+  }
+  ++counters_.odroid_packets;
+  const float v = p.forward_velocity_mps, w = p.turning_rate_radps;
+  const float* r = p.trunk_pose_rad;
+  const bool ok = std::isfinite(v) && std::isfinite(w) && finite_all(r, 3) &&
+                  std::fabs(v) <= params_.max_speed_mps && std::fabs(w) <= params_.max_turn_radps &&
+                  std::fabs(r[0]) <= params_.max_tilt_rad &&
+                  std::fabs(r[1]) <= params_.max_tilt_rad && std::fabs(r[2]) <= params_.max_yaw_rad;
+  if (!ok) {
+    ++counters_.odroid_rejected;
+    return;
+  }
+  odroid_twist_ = BodyTwist{v, 0.0f, w};
+  for (int i = 0; i < 3; ++i)
+    odroid_rpy_[i] = r[i];
+  odroid_us_ = now_us_;
+  have_odroid_ = true;
+}
+
+void MotionBrainApp::apply_script(const script::ScriptCommand& c) {
+  using script::ScriptVerb;
+  switch (c.verb) {
+    case ScriptVerb::kSit:
+      cmd_.goal = MotionGoal::kSit;
+      break;
+    case ScriptVerb::kStand:
+      cmd_.goal = MotionGoal::kStand;
+      break;
+    case ScriptVerb::kOff:
+      cmd_.goal = MotionGoal::kOff;
+      break;
+    case ScriptVerb::kWalk:
+      cmd_.goal = MotionGoal::kWalk;
+      if (c.has_vx)
+        cmd_.twist.vx_mps = c.vx_mps;
+      if (c.has_vy)
+        cmd_.twist.vy_mps = c.vy_mps;
+      if (c.has_wz)
+        cmd_.twist.wz_radps = c.wz_radps;
+      if (c.has_gait)
+        cmd_.gait = c.gait == script::ScriptGait::kTrot ? GaitKind::kTrot : GaitKind::kWalk;
+      break;
+    case ScriptVerb::kGait:
+      cmd_.gait = c.gait == script::ScriptGait::kTrot ? GaitKind::kTrot : GaitKind::kWalk;
+      break;
+    case ScriptVerb::kHeight:
+      cmd_.height_m = c.height_m;
+      break;
+    case ScriptVerb::kPose:
+      for (int i = 0; i < 3; ++i)
+        cmd_.rpy_rad[i] = c.pose_rad[i];
+      break;
+    case ScriptVerb::kNone:
+      break;
+  }
+}
+
+void MotionBrainApp::poll(hal::Uart* uart, exi::StreamDecoder& dec) {
+  if (uart == nullptr)
+    return;
+  uint8_t chunk[kReadChunk];
+  for (int i = 0; i < kMaxReadsPerStep; ++i) {
+    const size_t n = uart->read(chunk, sizeof(chunk));
+    if (n == 0)
+      break;
+    dec.push(chunk, n);
+  }
+}
+
+void MotionBrainApp::enter(MotionState s) {
+  for (int k = 0; k < kJointCount; ++k) {
+    // A motion starts where the servos were last told to go (or, from off, where they are).
+    q_from_[k] = (state_ == MotionState::kOff || !sending_) ? q_fb_[k] : q_sent_[k];
+  }
+  if (s == MotionState::kWalk) {
+    walk_.start(cmd_.gait);
+  }
+  state_ = s;
+  state_us_ = now_us_;
+}
+
+void MotionBrainApp::enter_fault(FaultReason r) {
+  if (state_ == MotionState::kFault)
+    return;
+  fault_ = r;
+  ++counters_.faults;
+  state_ = MotionState::kFault;
+  state_us_ = now_us_;
+}
+
+void MotionBrainApp::posture(float height_m, float foot_radius_m, const float rpy[3],
+                             float q[kJointCount], uint8_t* ik_status) const {
+  TrunkPose trunk;
+  trunk.rpy_rad = Vec3f(rpy[0], rpy[1], rpy[2]);
+  Vec3f feet[kLegCount];
+  float gamma[kLegCount];
+  IkResult res[kLegCount];
+  const float r = model_.hip_offset_m + foot_radius_m;
+  for (int i = 0; i < kLegCount; ++i) {
+    const float s = model_.leg_angle_rad[i];
+    feet[i] = Vec3f(r * std::cos(s), r * std::sin(s), -(height_m - model_.foot.radius_m));
+    gamma[i] = model_.gait.ankle_gamma_rad;
+  }
+  *ik_status = robot_ik_world<float>(model_, trunk, feet, gamma, q, res);
+}
+
+void MotionBrainApp::targets(float q[kJointCount]) {
+  const float t = static_cast<float>(now_us_ - state_us_) * 1e-6f;
+  const float level[3] = {0.0f, 0.0f, 0.0f};
+  uint8_t ik = 0;
+  const bool odroid_fresh =
+      have_odroid_ && static_cast<float>(now_us_ - odroid_us_) * 1e-6f <= params_.odroid_timeout_s;
+  const float* rpy = odroid_fresh ? odroid_rpy_ : cmd_.rpy_rad;
+  switch (state_) {
+    case MotionState::kOff:
+    case MotionState::kFault:
+      for (int k = 0; k < kJointCount; ++k)
+        q[k] = guard_.last_safe()[k];
+      return;
+    case MotionState::kSit:
+    case MotionState::kSitDown:
+    case MotionState::kStandUp: {
+      // Joint-space motions: smoothstep from where the motion began to the end posture.
+      const bool up = state_ == MotionState::kStandUp;
+      float q_end[kJointCount];
+      if (up) {
+        posture(params_.stand_height_m, params_.stand_foot_radius_m, level, q_end, &ik);
+      } else {
+        posture(params_.sit_height_m, params_.sit_foot_radius_m, level, q_end, &ik);
+      }
+      const float T = up ? params_.stand_up_s : params_.sit_down_s;
+      const float s = smoothstep(t / T);
+      for (int k = 0; k < kJointCount; ++k)
+        q[k] = q_from_[k] + s * (q_end[k] - q_from_[k]);
+      break;
+    }
+    case MotionState::kStand: {
+      // The standing posture at the commanded height and pose, reached from the last targets
+      // in joint space (after a walk: the trunk shift and the last steps are taken back here).
+      float q_end[kJointCount];
+      posture(cmd_.height_m, params_.stand_foot_radius_m, rpy, q_end, &ik);
+      const float s = smoothstep(t / params_.settle_s);
+      for (int k = 0; k < kJointCount; ++k)
+        q[k] = q_from_[k] + s * (q_end[k] - q_from_[k]);
+      break;
+    }
+    case MotionState::kWalk: {
+      WalkInput in;
+      in.command = odroid_fresh ? odroid_twist_ : cmd_.twist;
+      in.gait = cmd_.gait;
+      in.height_m = cmd_.height_m;
+      for (int i = 0; i < 3; ++i)
+        in.rpy_rad[i] = rpy[i];
+      in.stop = cmd_.goal != MotionGoal::kWalk;
+      WalkOutput out;
+      walk_.update(in, dt_s_, out);
+      for (int k = 0; k < kJointCount; ++k)
+        q[k] = out.q_rad[k];
+      ik = out.ik_status;
+      break;
+    }
+  }
+  if (ik & kIkInvalidInput) {
+    enter_fault(FaultReason::kIkInvalid);
+  } else if (ik != kIkOk) {
+    ++counters_.ik_limited_steps;
+  }
+}
+
+void MotionBrainApp::step() {
+  ++counters_.steps;
+  now_us_ = hal_.clock != nullptr ? hal_.clock->now_us() : now_us_ + 10000u;
+  poll(tm4c_, dec_tm4c_);
+  poll(odroid_, dec_odroid_);
+  hal::ImuSample imu{};
+  if (hal_.imu != nullptr) {
+    if (hal_.imu->read_sample(imu) && imu.valid && finite_all(imu.gyro_radps, 3)) {
+      for (int i = 0; i < 3; ++i)
+        gyro_radps_[i] = imu.gyro_radps[i];
+    }
+    hal_.imu->request_sample();
+  }
+
+  // The link to the TM4C is the servos' only path: without fresh feedback nothing moves.
+  if (have_feedback_ && state_ != MotionState::kOff && state_ != MotionState::kFault &&
+      static_cast<float>(now_us_ - feedback_us_) * 1e-6f > params_.feedback_timeout_s) {
+    enter_fault(FaultReason::kFeedbackLost);
+  }
+  if (state_ == MotionState::kOff && !have_feedback_) {
+    send();
+    return;
+  }
+  const StateTiming timing{params_.sit_hold_s, params_.stand_up_s, params_.sit_down_s,
+                           params_.settle_s};
+  const float in_state_s = static_cast<float>(now_us_ - state_us_) * 1e-6f;
+  const MotionState next = next_state(state_, in_state_s, cmd_.goal, timing, walk_.stopped());
+  if (next != state_) {
+    if (next == MotionState::kOff)
+      fault_ = FaultReason::kNone;
+    enter(next);
+  }
+
+  float q[kJointCount];
+  targets(q);
+  if (state_ == MotionState::kOff) {
+    // Nothing is driven: the guard follows the measured pose so that a later start is smooth.
+    guard_.seed(q_fb_);
+    sending_ = false;
+  } else {
+    float safe[kJointCount];
+    if (!guard_.apply(q, safe)) {
+      enter_fault(FaultReason::kNonFiniteTarget);
+    }
+    for (int k = 0; k < kJointCount; ++k)
+      q_sent_[k] = safe[k];
+    sending_ = true;
+  }
+  // Open-loop odometry of the commanded twist (Table 7's trunk position).
+  if (state_ == MotionState::kWalk) {
+    const BodyTwist& tw = walk_.twist();
+    const float c = std::cos(odom_yaw_rad_), s = std::sin(odom_yaw_rad_);
+    odom_xy_m_[0] += (c * tw.vx_mps - s * tw.vy_mps) * dt_s_;
+    odom_xy_m_[1] += (s * tw.vx_mps + c * tw.vy_mps) * dt_s_;
+    odom_yaw_rad_ += tw.wz_radps * dt_s_;
+  }
+  send();
+}
+
+void MotionBrainApp::send() {
+  const bool tm4c_up = have_feedback_ && static_cast<float>(now_us_ - feedback_us_) * 1e-6f <=
+                                             params_.feedback_timeout_s;
+  const bool odroid_up =
+      have_odroid_ && static_cast<float>(now_us_ - odroid_us_) * 1e-6f <= params_.odroid_timeout_s;
+  exi::StatusVector st{};
+  st.master_toggles = state_ == MotionState::kFault ? kMasterSuspended
+                      : sending_                    ? kMasterOnline
+                                                    : kMasterStandby;
+  st.feedback_toggles = contacts_;
+  st.network_info =
+      static_cast<uint16_t>(kSenderRm48 | ((tm4c_up ? 2u : 0u) | (odroid_up ? 4u : 0u))
+                                              << exi::status_bits::kNetworkInfoLinksUpShift);
+  uint8_t buf[exi::kMaxFrame];
+  if (tm4c_ != nullptr) {
+    exi::Rm48ToTm4c p{};
+    p.status = st;
+    p.status.feedback_toggles = 0;  // not the RM48's field on this link
+    for (int k = 0; k < kJointCount; ++k)
+      p.joint_command_100urad[k] = to_100urad(q_sent_[k]);
+    const size_t n = exi::encode(p, seq_tm4c_, buf, sizeof(buf));
+    if (n > 0) {
+      const size_t w = tm4c_->write(buf, n);
+      counters_.bytes_refused += static_cast<uint32_t>(n - w);
+      ++counters_.frames_sent;
+      seq_tm4c_ = static_cast<uint8_t>(seq_tm4c_ + 1);
+    }
+  }
+  if (odroid_ != nullptr) {
+    exi::Rm48ToOdroid p{};
+    p.status = st;
+    for (int i = 0; i < 3; ++i) {
+      p.orientation_rad[i] = attitude_[i];
+      p.angular_rate_radps[i] = gyro_radps_[i];
+    }
+    p.orientation_rad[2] = attitude_[2] + odom_yaw_rad_;
+    p.trunk_position_m[0] = odom_xy_m_[0];
+    p.trunk_position_m[1] = odom_xy_m_[1];
+    p.trunk_position_m[2] = cmd_.height_m;
+    // Feet from the forward kinematics of the joint feedback, body frame.
+    const TrunkPose body;
+    for (int i = 0; i < kLegCount; ++i) {
+      LegPoints pts;
+      leg_fk_world<float>(model_, i, body, &q_fb_[kJointsPerLeg * i], pts);
+      for (int a = 0; a < 3; ++a)
+        p.foot_position_m[3 * i + a] = pts.foot_m[a];
+    }
+    const size_t n = exi::encode(p, seq_odroid_, buf, sizeof(buf));
+    if (n > 0) {
+      const size_t w = odroid_->write(buf, n);
+      counters_.bytes_refused += static_cast<uint32_t>(n - w);
+      ++counters_.frames_sent;
+      seq_odroid_ = static_cast<uint8_t>(seq_odroid_ + 1);
+    }
+  }
+}
+
+}  // namespace bluefoot::apps
