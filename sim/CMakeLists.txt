@@ -40,10 +40,11 @@ bluefoot_add_gtest(bluefoot_sim_world_test
 find_package(yaml-cpp REQUIRED)
 add_library(bluefoot_sim_run STATIC
   scenario/scenario.cpp control/stand_controller.cpp run/metrics.cpp run/simulation.cpp
-  run/servo_bus_endpoint.cpp)
+  run/servo_bus_endpoint.cpp firmware/firmware_rig.cpp firmware/tm4c_standin.cpp
+  firmware/gait_metrics.cpp)
 target_include_directories(bluefoot_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_sim_world bluefoot_sim_link bluefoot_kinematics
-                                              yaml-cpp)
+                                              bluefoot_motion_brain yaml-cpp)
 bluefoot_project_flags(bluefoot_sim_run)
 
 add_executable(bluefoot_sim app/bluefoot_sim_main.cpp)

@@ -12,10 +12,47 @@
 
 #include <nlohmann/json.hpp>
 
+#include "firmware/firmware_rig.h"
 #include "run/simulation.h"
 #include "scenario/scenario.h"
 
 namespace {
+
+using bluefoot::sim::FirmwareRig;
+using bluefoot::sim::GaitFigures;
+
+// The motion brain's own account of the run: its state, fault, counters, the link's decoder.
+nlohmann::ordered_json firmware_json(const FirmwareRig& rig) {
+  const auto& a = rig.app();
+  const auto& c = a.counters();
+  const auto& s = a.script_counters();
+  const auto& g = a.guard_counters();
+  const auto& d = a.tm4c_decoder();
+  nlohmann::ordered_json j;
+  j["state"] = bluefoot::apps::motion_state_name(a.state());
+  j["fault"] = bluefoot::apps::fault_reason_name(a.fault_reason());
+  j["steps"] = c.steps;
+  j["feedback_packets"] = c.feedback_packets;
+  j["script_packets"] = c.script_packets;
+  j["scripts_accepted"] = s.accepted;
+  j["scripts_rejected"] = s.rejected;
+  j["script_last_error"] = bluefoot::script::script_error_name(s.last_error);
+  j["frames_sent"] = c.frames_sent;
+  j["bytes_refused"] = c.bytes_refused;
+  j["faults"] = c.faults;
+  j["ik_limited_steps"] = c.ik_limited_steps;
+  j["guard_range_clamps"] = g.range_clamps;
+  j["guard_rate_clamps"] = g.rate_clamps;
+  j["guard_non_finite"] = g.non_finite;
+  j["rm48_rx"] = {{"delivered", d.delivered},
+                  {"bad_crc", d.bad_crc},
+                  {"bad_header_crc", d.bad_header_crc},
+                  {"seq_gaps", d.seq_gaps},
+                  {"discarded_bytes", d.discarded_bytes}};
+  j["tm4c_commands_received"] = rig.tm4c().commands_received();
+  j["tm4c_scripts_sent"] = rig.tm4c().scripts_sent();
+  return j;
+}
 
 int usage(const char* why) {
   std::fprintf(
@@ -177,9 +214,20 @@ int main(int argc, char** argv) {
   RunSummary r;
   int64_t sticking_steps = 0;
   int64_t redone_steps = 0;
+  GaitFigures gf;
+  nlohmann::ordered_json firmware;
   {
     Simulation sim(sc, opt);
+    // The motion brain in SIL (scenario controller `type: firmware`).
+    std::unique_ptr<FirmwareRig> rig;
+    if (sc.controller.type == "firmware") {
+      rig = std::make_unique<FirmwareRig>(sim);
+    }
     r = sim.run();
+    if (rig) {
+      gf = rig->gait_figures();
+      firmware = firmware_json(*rig);
+    }
     sticking_steps = sim.world().sticking_steps();
     redone_steps = sim.world().redone_steps();
   }  // the log is closed here
@@ -227,6 +275,23 @@ int main(int argc, char** argv) {
     j["command"] = {{"gait", sc.commands.front().gait},
                     {"speed_mps", sc.commands.front().speed_mps},
                     {"turn_radps", sc.commands.front().turn_radps}};
+  }
+  if (!firmware.is_null()) {
+    j["gait"] = gf.gait;
+    j["phase_offsets"] =
+        gf.have_phases ? nlohmann::ordered_json(gf.phase_offsets) : nlohmann::ordered_json(nullptr);
+    j["duty_factor"] = gf.duty_factor;
+    j["stride_frequency_hz"] = gf.stride_frequency_hz;
+    j["mean_yaw_rate_radps"] = gf.mean_yaw_rate_radps;
+    j["forward_speed_mps"] = gf.forward_speed_mps;
+    j["lateral_speed_mps"] = gf.lateral_speed_mps;
+    j["path_length_m"] = gf.path_length_m;
+    j["energy_J"] = gf.energy_J;
+    j["energy_total_J"] = gf.energy_total_J;
+    j["cost_of_transport"] = gf.path_length_m > 0.01 ? nlohmann::ordered_json(gf.cost_of_transport)
+                                                     : nlohmann::ordered_json(nullptr);
+    j["gait_window_s"] = gf.window_s;
+    j["firmware"] = firmware;
   }
   if (json) {
     std::cout << j.dump() << std::endl;

@@ -64,6 +64,7 @@ class Simulation {
   lcm::LCM& lcm() { return *lcm_; }
   const Scenario& scenario() const { return scenario_; }
   RunMetrics& metrics() { return *metrics_; }
+  const BatteryModel& battery() const { return *battery_; }
   int64_t now_us() const { return stamp_us_; }
 
   /// Wires a simulated lower brain (TM4C) board to the robot: every tick its foot-contact inputs

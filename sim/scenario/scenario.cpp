@@ -335,7 +335,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
   {
     MapReader c = top.map("controller");
     ControllerConfig& k = s.controller;
-    k.type = c.choice("type", k.type, {"stand"});
+    k.type = c.choice("type", k.type, {"firmware", "stand"});
     k.sit_s = c.number("sit_s", k.sit_s, 0.0, 60.0, "s");
     k.rise_s = c.number("rise_s", k.rise_s, 0.1, 60.0, "s");
     k.sit_height_m = c.number("sit_height_m", k.sit_height_m, 0.02, 0.3, "m");
@@ -349,6 +349,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     seg.gait = c.choice("gait", "walk", {"walk", "trot"});
     seg.speed_mps = c.number("speed_mps", 0.0, -1.0, 1.0, "m/s");
     seg.turn_radps = c.number("turn_radps", 0.0, -3.0, 3.0, "rad/s");
+    seg.lateral_mps = c.number("lateral_mps", 0.0, -1.0, 1.0, "m/s");
+    seg.script = c.text("script", "");
     c.finish();
     s.commands.push_back(seg);
   }

@@ -27,10 +27,15 @@ struct CommandSegment {
   std::string gait = "walk";  ///< "walk" or "trot" (the gait controller's issue)
   double speed_mps = 0.0;     ///< forward speed in the trunk's heading
   double turn_radps = 0.0;    ///< yaw rate
+  double lateral_mps = 0.0;   ///< sideways speed (body y)
+  /// Script text sent instead of the one made from the fields (firmware controller; "" = none).
+  std::string script;
 };
 
 struct ControllerConfig {
-  std::string type = "stand";   ///< "stand": sit, stand up through the IK, hold
+  /// "firmware": the motion brain application in SIL with the commands as EXI scripts;
+  /// "stand": the test controller (sit, stand up through the IK, hold) for physics tests.
+  std::string type = "firmware";
   double sit_s = 0.5;           ///< time held in the sitting pose before rising
   double rise_s = 2.0;          ///< time to rise from sitting to standing
   double sit_height_m = 0.08;   ///< trunk origin above the feet's contact plane when sitting

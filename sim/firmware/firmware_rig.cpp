@@ -1,0 +1,88 @@
+#include "firmware/firmware_rig.h"
+
+#include "bluefoot/lcmt_motion_brain.hpp"
+#include "link/table2_links.h"
+#include "run/simulation.h"
+#include "support/rng.h"
+
+namespace bluefoot::sim {
+
+FirmwareRig::FirmwareRig(Simulation& sim)
+    : sim_(sim),
+      metrics_(0.5 * sim.scenario().duration_s,
+               static_cast<double>(bluefoot_default_model().total_mass_kg),
+               static_cast<double>(bluefoot_default_model().gravity_mps2)) {
+  const RobotModel& model = bluefoot_default_model();
+  SilHarness& h = sim_.harness();
+  const int64_t step_us = h.step_us();
+  const auto period = [step_us](float hz) {
+    const int64_t p = static_cast<int64_t>(std::llround(1e6 / static_cast<double>(hz)));
+    return std::max<int64_t>(step_us, (p / step_us) * step_us);
+  };
+  rm48_ = &h.add_processor("rm48", period(model.rates.rm48_hz));
+  // The stand-in runs the TM4C's end of the link at the link's packet rate (Tm4cToRm48, 100 Hz).
+  tm4c_p_ = &h.add_processor("tm4c", period(model.rates.rm48_hz));
+  // Table 2: TM4C UART1 <-> RM48 LIN/SCI, 223.4 kbaud, both directions.
+  const Table2Link& l = kTable2Links[2];
+  LineConfig a{l.baud_bps, l.latency_ns, {}, derive_seed(sim_.scenario().seed, l.a_to_b)};
+  LineConfig b{l.baud_bps, l.latency_ns, {}, derive_seed(sim_.scenario().seed, l.b_to_a)};
+  h.connect(l.a_to_b, l.a, l.a_uart, l.b, l.b_uart, a);
+  h.connect(l.b_to_a, l.b, l.b_uart, l.a, l.a_uart, b);
+  // Table 2: RM48 SCI2 -> ODROID over USB-serial (no upper brain runs yet: its end is silent).
+  const Table2Link& o = kTable2Links[3];
+  h.connect_device(
+      o.a_to_b, o.b_to_a, *rm48_, o.a_uart,
+      LineConfig{o.baud_bps, o.latency_ns, {}, derive_seed(sim_.scenario().seed, o.a_to_b)});
+  sim_.wire_motion_brain(*rm48_);
+  app_ =
+      std::make_unique<apps::MotionBrainApp>(rm48_->board.hal(), model, apps::kMotionBrainDefaults);
+  tm4c_ = std::make_unique<Tm4cStandIn>(*tm4c_p_, sim_.world(), model, sim_.scenario().commands,
+                                        period(model.rates.servo_command_hz));
+  rm48_->step = [this] {
+    app_->step();
+    publish(static_cast<int64_t>(rm48_->board.clock.now_us()));
+  };
+  tm4c_p_->step = [this] { tm4c_->step(); };
+  // After the physics of each tick (hooks run in the order added: the world steps first).
+  h.add_post_step([this](int64_t) {
+    metrics_.sample(sim_.world(), sim_.battery().state(), sim_.world().config().physics.step_s);
+  });
+}
+
+FirmwareRig::~FirmwareRig() = default;
+
+bool FirmwareRig::standing() const {
+  const apps::MotionState s = app_->state();
+  return s == apps::MotionState::kStand || s == apps::MotionState::kWalk;
+}
+
+void FirmwareRig::publish(int64_t t_us) {
+  bluefoot::lcmt_motion_brain m;
+  m.utime = t_us;
+  const apps::MotionBrainApp& a = *app_;
+  m.state = static_cast<int8_t>(a.state());
+  m.fault = static_cast<int8_t>(a.fault_reason());
+  m.gait = static_cast<int8_t>(a.command().gait);
+  const apps::GaitPhases& ph = a.walk().phases();
+  for (int i = 0; i < kLegCount; ++i) {
+    m.phase[i] = ph.phase(i);
+    m.swing[i] = ph.leg(i).swing ? 1 : 0;
+    m.cpg_y1[i] = 0.0f;
+    m.cpg_y2[i] = 0.0f;
+  }
+  m.twist[0] = a.walk().twist().vx_mps;
+  m.twist[1] = a.walk().twist().vy_mps;
+  m.twist[2] = a.walk().twist().wz_radps;
+  m.stride_frequency_hz = a.walk().stride_frequency_hz();
+  m.duty = ph.duty();
+  for (int i = 0; i < 3; ++i) {
+    m.trunk_shift_m[i] = a.walk().trunk_shift_m()[i];
+    m.attitude_rad[i] = a.attitude()[i];
+  }
+  for (int k = 0; k < kJointCount; ++k)
+    m.q_target_rad[k] = a.joint_targets()[k];
+  m.contacts = static_cast<int8_t>(a.contacts());
+  sim_.lcm().publish("MOTION_BRAIN", &m);
+}
+
+}  // namespace bluefoot::sim
