@@ -3,7 +3,8 @@
 bluefoot_firmware_library(bluefoot_motion_brain
   SOURCES src/motion_brain_app.cpp src/motion_state.cpp src/walk_controller.cpp
           src/gait_phases.cpp src/gait_pattern.cpp src/joint_guard.cpp
-  PUBLIC_LIBS bluefoot_hal bluefoot_exi bluefoot_kinematics bluefoot_script bluefoot_common)
+  PUBLIC_LIBS bluefoot_hal bluefoot_exi bluefoot_kinematics bluefoot_script bluefoot_params
+              bluefoot_common)
 
 bluefoot_add_gtest(bluefoot_motion_brain_test
   SOURCES src/motion_state_test.cpp src/gait_pattern_test.cpp src/joint_guard_test.cpp
