@@ -9,9 +9,12 @@
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "bluefoot/params/param_table.h"
 #include "firmware/firmware_rig.h"
 #include "run/simulation.h"
 #include "scenario/scenario.h"
@@ -89,6 +92,7 @@ bool parse_seed(const char* s, uint64_t& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::vector<std::pair<std::string, double>> param_overrides;
   using namespace bluefoot::sim;
   std::string scenario_path, log_path, gait;
   // No sentinel values: "--duration -1" or "--friction -1" must be refused, not read as "not
@@ -155,6 +159,20 @@ int main(int argc, char** argv) {
       json = true;
     } else if (a == "--no-sensors") {
       sensors = false;
+    } else if (a == "--param") {
+      // --param NAME=VALUE: a firmware parameter (docs/parameters.md), range-checked.
+      const std::string nv = value("--param");
+      const size_t eq = nv.find('=');
+      double v = 0.0;
+      std::string name = eq == std::string::npos ? nv : nv.substr(0, eq);
+      if (name.find('.') == std::string::npos)
+        name = "motion_brain." + name;
+      const bluefoot::params::ParamInfo* info = bluefoot::params::param_find(name.c_str());
+      if (eq == std::string::npos || info == nullptr || !parse_double(nv.c_str() + eq + 1, v) ||
+          !bluefoot::params::param_in_range(*info, static_cast<float>(v))) {
+        return usage(("--param " + nv + ": no such parameter or value out of its range").c_str());
+      }
+      param_overrides.emplace_back(name, v);
     } else {
       return usage(("unknown option " + a).c_str());
     }
@@ -174,6 +192,9 @@ int main(int argc, char** argv) {
       return usage("--duration must be > 0");
     }
     sc.duration_s = duration;
+  }
+  for (const auto& p : param_overrides) {
+    sc.controller.params.push_back(p);
   }
   if (have_seed) {
     sc.seed = seed;
@@ -291,6 +312,7 @@ int main(int argc, char** argv) {
     j["cost_of_transport"] = gf.path_length_m > 0.01 ? nlohmann::ordered_json(gf.cost_of_transport)
                                                      : nlohmann::ordered_json(nullptr);
     j["gait_window_s"] = gf.window_s;
+    j["stance_slip_mps"] = gf.stance_slip_mps;
     j["firmware"] = firmware;
   }
   if (json) {

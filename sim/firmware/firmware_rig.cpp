@@ -34,8 +34,15 @@ FirmwareRig::FirmwareRig(Simulation& sim)
       o.a_to_b, o.b_to_a, *rm48_, o.a_uart,
       LineConfig{o.baud_bps, o.latency_ns, {}, derive_seed(sim_.scenario().seed, o.a_to_b)});
   sim_.wire_motion_brain(*rm48_);
-  app_ =
-      std::make_unique<apps::MotionBrainApp>(rm48_->board.hal(), model, apps::kMotionBrainDefaults);
+  // The parameter table with the scenario's values (checked when the scenario was read).
+  params_ = params::kParamDefaults;
+  for (const auto& [name, value] : sim_.scenario().controller.params) {
+    const params::ParamInfo* info = params::param_find(name.c_str());
+    if (info != nullptr) {
+      params::param_set(params_, info->id, static_cast<float>(value));
+    }
+  }
+  app_ = std::make_unique<apps::MotionBrainApp>(rm48_->board.hal(), model, params_.motion_brain);
   tm4c_ = std::make_unique<Tm4cStandIn>(*tm4c_p_, sim_.world(), model, sim_.scenario().commands,
                                         period(model.rates.servo_command_hz));
   rm48_->step = [this] {

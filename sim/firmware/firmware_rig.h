@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "bluefoot/apps/motion_brain/motion_brain_app.h"
+#include "bluefoot/params/param_table.h"
 #include "firmware/gait_metrics.h"
 #include "firmware/tm4c_standin.h"
 #include "harness/sil_harness.h"
@@ -30,6 +31,7 @@ class FirmwareRig {
   void publish(int64_t t_us);
 
   Simulation& sim_;
+  params::ParamSet params_;  ///< the table's defaults with the scenario's values
   SimProcessor* rm48_ = nullptr;
   SimProcessor* tm4c_p_ = nullptr;
   std::unique_ptr<apps::MotionBrainApp> app_;

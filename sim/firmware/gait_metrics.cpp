@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "bluefoot/kinematics/kinematics.h"
 #include "run/metrics.h"
 
 namespace bluefoot::sim {
@@ -80,6 +81,24 @@ void GaitMetrics::sample(const World& world, const BatteryState& b, double dt_s)
   fwd_m_ += vh.dot(heading) * dt_s;
   lat_m_ += (-heading.y() * vh.x() + heading.x() * vh.y()) * dt_s;
   path_m_ += vh.norm() * dt_s;
+  // Feet from the forward kinematics of the true joint angles and trunk pose.
+  TrunkPoseT<double> tp;
+  tp.position_m = T.translation();
+  tp.rpy_rad = rpy;
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    double q[kJointsPerLeg];
+    for (int j = 0; j < kJointsPerLeg; ++j)
+      q[j] = world.q(kJointsPerLeg * leg + j);
+    LegPointsT<double> pts;
+    leg_fk_world<double>(world.model(), leg, tp, q, pts);
+    const Eigen::Vector3d d = pts.foot_m - foot_prev_[static_cast<size_t>(leg)];
+    if (have_feet_ && contact_[static_cast<size_t>(leg)]) {
+      slip_m_ += std::hypot(d.x(), d.y());
+      slip_s_ += dt_s;
+    }
+    foot_prev_[static_cast<size_t>(leg)] = pts.foot_m;
+  }
+  have_feet_ = true;
   e2_J_ += b.net2_volts * b.net2_current_A * dt_s;
   etot_J_ += (b.net1_volts * b.net1_current_A + b.net2_volts * b.net2_current_A) * dt_s;
   window_s_ += dt_s;
@@ -101,6 +120,7 @@ GaitFigures GaitMetrics::figures() const {
   f.path_length_m = path_m_;
   f.mean_yaw_rate_radps = (yaw_ - yaw0_) / window_s_;
   f.energy_J = e2_J_;
+  f.stance_slip_mps = slip_s_ > 0.0 ? slip_m_ / slip_s_ : 0.0;
   f.energy_total_J = etot_J_;
   f.cost_of_transport = path_m_ > 0.01 ? e2_J_ / (mass_kg_ * g_ * path_m_) : 0.0;
   const std::vector<double>& fl = touch_downs_[0];

@@ -29,6 +29,7 @@ struct GaitFigures {
   double energy_total_J = 0.0;                    ///< both nets
   double cost_of_transport = 0.0;  ///< energy_J / (m g path_length); 0 when no travel
   double window_s = 0.0;           ///< length of the window
+  double stance_slip_mps = 0.0;    ///< mean horizontal foot speed while in contact
 };
 
 class GaitMetrics {
@@ -51,6 +52,9 @@ class GaitMetrics {
   double yaw0_ = 0.0, yaw_ = 0.0, last_yaw_raw_ = 0.0;
   bool started_ = false;
   double e2_J_ = 0.0, etot_J_ = 0.0;
+  std::array<Eigen::Vector3d, kLegCount> foot_prev_{};
+  bool have_feet_ = false;
+  double slip_m_ = 0.0, slip_s_ = 0.0;
 };
 
 /// The gait named by phase offsets and duty factor (tolerance 0.1 of a stride).

@@ -1,5 +1,7 @@
 #include "scenario/scenario.h"
 
+#include "bluefoot/params/param_table.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -125,6 +127,38 @@ class MapReader {
       }
     }
     fail(key_path(key), what, n);
+  }
+
+  /// Every key of the mapping `key` as a parameter of the table (docs/parameters.md): the full
+  /// name "group.field", or "field" of `group`; each value within its range.
+  std::vector<std::pair<std::string, double>> params(const std::string& key, const char* group) {
+    std::vector<std::pair<std::string, double>> out;
+    YAML::Node n = child(key);
+    if (!n) {
+      return out;
+    }
+    if (!n.IsMap()) {
+      fail(key_path(key), "a mapping of parameter names to values", n);
+    }
+    for (const auto& kv : n) {
+      const std::string name = kv.first.Scalar();
+      const std::string full =
+          name.find('.') == std::string::npos ? std::string(group) + "." + name : name;
+      const params::ParamInfo* info = params::param_find(full.c_str());
+      if (info == nullptr) {
+        fail(key_path(key) + "." + name, "a parameter of the table (docs/parameters.md)", kv.first);
+      }
+      double v = 0.0;
+      if (!kv.second.IsScalar() || !YAML::convert<double>::decode(kv.second, v) ||
+          !params::param_in_range(*info, static_cast<float>(v))) {
+        fail(key_path(key) + "." + name,
+             "a value in [" + std::to_string(info->min) + ", " + std::to_string(info->max) + "] " +
+                 info->unit,
+             kv.second);
+      }
+      out.emplace_back(full, v);
+    }
+    return out;
   }
 
   std::string text(const std::string& key, const std::string& def) {
@@ -341,6 +375,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     k.sit_height_m = c.number("sit_height_m", k.sit_height_m, 0.02, 0.3, "m");
     k.stand_height_m = c.number("stand_height_m", k.stand_height_m, 0.0, 0.3, "m");
     k.foot_radius_m = c.number("foot_radius_m", k.foot_radius_m, 0.05, 0.3, "m");
+    k.params = c.params("params", "motion_brain");
     c.finish();
   }
   for (MapReader c : top.list_of_maps("commands")) {

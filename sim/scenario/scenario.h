@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "link/uart_line.h"
@@ -41,6 +42,8 @@ struct ControllerConfig {
   double sit_height_m = 0.08;   ///< trunk origin above the feet's contact plane when sitting
   double stand_height_m = 0.0;  ///< 0: the robot model's standing height
   double foot_radius_m = 0.13;  ///< foot distance from the hip axis, horizontal (hip frame)
+  /// Firmware parameters to set before the run: full table names and values (range-checked).
+  std::vector<std::pair<std::string, double>> params;
 };
 
 struct Scenario {

@@ -37,11 +37,13 @@ Vec3f foot_target(const Vec3f& nominal_m, const BodyTwist& twist, float stance_t
   const float s = phase.progress < 0.0f ? 0.0f : (phase.progress > 1.0f ? 1.0f : phase.progress);
   Vec3f p = nominal_m;
   if (phase.swing) {
-    // Cycloid: zero velocity relative to the body at lift-off and touch-down, no jerk at the
-    // ends; the bump (1 - cos) / 2 lifts and lowers the foot vertically.
+    // Horizontal: a cycloid, zero velocity relative to the body at lift-off and touch-down.
+    // Vertical: a half sine, which lifts the foot off at once (a (1 - cos) / 2 bump lifts it so
+    // slowly that the lagging servos drag it forward on the ground for a tenth of the stride:
+    // measured, 24 % of the speed lost and the touch-downs 0.1 stride off the trot pattern).
     const float x = s - std::sin(kTwoPi * s) / kTwoPi;
     p += L * (x - 0.5f);
-    p.z() += step_height_m * 0.5f * (1.0f - std::cos(kTwoPi * s));
+    p.z() += step_height_m * std::sin(0.5f * kTwoPi * s);
   } else {
     p += L * (0.5f - s);
   }
