@@ -10,8 +10,9 @@ namespace bluefoot::sim {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
-// A touch-down counts after the foot was off the ground this long (contact chatter is no step).
-constexpr double kMinAirS = 0.03;
+// A touch-down counts after the foot was off the ground this long: a foot that loses contact
+// for a moment in its stance (the trunk swaying off it, a bounce) makes no step.
+constexpr double kMinAirS = 0.1;  // a swing lasts at least 0.2 s (2.5 Hz, duty 0.5)
 
 double circ_dist(double a, double b) {
   double d = std::fmod(std::fabs(a - b), 1.0);

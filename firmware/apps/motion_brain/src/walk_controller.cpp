@@ -17,6 +17,8 @@ float clampf(float x, float lo, float hi) {
   return x < lo ? lo : (x > hi ? hi : x);
 }
 
+float smooth01(float u) { return u * u * (3.0f - 2.0f * u); }
+
 }  // namespace
 
 WalkController::WalkController(const RobotModel& model, const MotionBrainParams& params)
@@ -49,47 +51,49 @@ void WalkController::update(const WalkInput& in, float dt_s, WalkOutput& out) {
   const float r_foot = model_.hip_offset_m + params_.stand_foot_radius_m;
   const float speed =
       std::hypot(twist_.vx_mps, twist_.vy_mps) + std::fabs(twist_.wz_radps) * r_foot;
-  freq_hz_ = clampf(params_.stride_freq_min_hz + params_.stride_freq_gain_hz_per_mps * speed,
-                    params_.stride_freq_min_hz, params_.stride_freq_max_hz);
+  // The frequency law is the trot's; other duty factors keep the trot's swing time (the swing
+  // is what the servos' speed limits), so the walk's stride is (1 - 0.75) / (1 - 0.5) = 1/2 as
+  // frequent at the same speed.
+  const float trot_freq =
+      clampf(params_.stride_freq_min_hz + params_.stride_freq_gain_hz_per_mps * speed,
+             params_.stride_freq_min_hz, params_.stride_freq_max_hz);
+  freq_hz_ = trot_freq * (1.0f - phases_.duty()) / (1.0f - params_.trot_duty);
   const float duty = in.gait == GaitKind::kTrot ? params_.trot_duty : params_.walk_duty;
   phases_.update(dt_s, freq_hz_, in.gait, duty, params_.gait_blend_s);
   const float step_h = clampf(params_.step_height_min_m + params_.step_height_gain_s * speed,
                               params_.step_height_min_m, params_.step_height_max_m);
   const float stance_s = phases_.duty() / freq_hz_;
 
-  // Four-beat walk: shift the trunk toward the centroid of the three legs that carry it while
-  // the fourth swings or is about to (the leg nearest its lift-off), so that the COG stays
-  // inside the support triangle. A trot needs none (its support is a diagonal line).
+  // Four-beat walk: the trunk moves away from the leg that swings, so that the COG stays on the
+  // side of the supporting diagonal where the third supporting foot is. In the walk's sequence
+  // (FL, RR, FR, RL) the COG must cross a diagonal at every touch-down, so each leg's weight
+  // ramps in before its lift-off and out after its touch-down, and the crossing is smooth.
+  // A trot needs none (its support is the diagonal itself).
   Vec3f nominal[kLegCount];
   for (int i = 0; i < kLegCount; ++i) {
     nominal[i] = nominal_foot(i, in.height_m);
   }
-  Vec3f shift_target = Vec3f::Zero();
-  const float walkness =
-      clampf((phases_.duty() - params_.trot_duty) / (params_.walk_duty - params_.trot_duty + 1e-6f),
-             0.0f, 1.0f);
-  if (walkness > 0.0f && params_.walk_sway_gain > 0.0f) {
-    int lifted = 0;
-    float best = 2.0f;
+  shift_m_ = Vec3f::Zero();
+  const float walkness = clampf((phases_.duty() - params_.trot_duty) /
+                                    (params_.walk_duty - params_.trot_duty + 1e-6f),
+                                0.0f, 1.0f);
+  if (walkness > 0.0f && params_.walk_sway_m > 0.0f) {
+    const float r = params_.walk_sway_ramp;
+    const float sw = 1.0f - phases_.duty();
     for (int i = 0; i < kLegCount; ++i) {
-      const float p = phases_.phase(i);
-      const float to_lift = phases_.leg(i).swing ? 0.0f : 1.0f - p;  // strides to lift-off
-      if (to_lift < best) {
-        best = to_lift;
-        lifted = i;
+      const float x = wrap01(phases_.phase(i) + r);
+      float w = 0.0f;
+      if (x < r) {
+        w = smooth01(x / r);
+      } else if (x < r + sw) {
+        w = 1.0f;
+      } else if (x < 2.0f * r + sw) {
+        w = 1.0f - smooth01((x - r - sw) / r);
       }
+      const Vec3f u(nominal[i].x(), nominal[i].y(), 0.0f);
+      shift_m_ -= u.normalized() * (w * params_.walk_sway_m * walkness);
     }
-    Vec3f c = Vec3f::Zero();
-    for (int i = 0; i < kLegCount; ++i) {
-      if (i != lifted)
-        c += nominal[i];
-    }
-    c /= 3.0f;
-    shift_target = Vec3f(c.x(), c.y(), 0.0f) * (params_.walk_sway_gain * walkness);
   }
-  // First-order approach with a time constant of an eighth of a stride.
-  const float tau = 0.125f / freq_hz_;
-  shift_m_ += (shift_target - shift_m_) * clampf(dt_s / tau, 0.0f, 1.0f);
 
   // Foot targets in the heading frame, then the IK with the commanded trunk orientation.
   TrunkPose trunk;

@@ -1,0 +1,10 @@
+# Trot at 80 mm/s up a 10 deg slope (rising along +x).
+name: trot_slope_up
+duration_s: 60
+seed: 1
+terrain: {type: slope, slope_deg: 10}
+physics: {stepper: exact, friction: 0.8}
+controller: {type: firmware}
+commands:
+  - {time_s: 0, gait: trot, speed_mps: 0.08}
+sensors: {imu: {enabled: true}, battery: {net2_charge: 1.0}}
