@@ -272,6 +272,8 @@ void MotionBrainApp::targets(float q[kJointCount]) {
       for (int i = 0; i < 3; ++i)
         in.rpy_rad[i] = rpy[i];
       in.stop = cmd_.goal != MotionGoal::kWalk;
+      in.tilt_rad[0] = attitude_[0];
+      in.tilt_rad[1] = attitude_[1];
       WalkOutput out;
       walk_.update(in, dt_s_, out);
       for (int k = 0; k < kJointCount; ++k)

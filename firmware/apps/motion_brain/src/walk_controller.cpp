@@ -17,7 +17,9 @@ float clampf(float x, float lo, float hi) {
   return x < lo ? lo : (x > hi ? hi : x);
 }
 
-float smooth01(float u) { return u * u * (3.0f - 2.0f * u); }
+float smooth01(float u) {
+  return u * u * (3.0f - 2.0f * u);
+}
 
 }  // namespace
 
@@ -74,9 +76,9 @@ void WalkController::update(const WalkInput& in, float dt_s, WalkOutput& out) {
     nominal[i] = nominal_foot(i, in.height_m);
   }
   shift_m_ = Vec3f::Zero();
-  const float walkness = clampf((phases_.duty() - params_.trot_duty) /
-                                    (params_.walk_duty - params_.trot_duty + 1e-6f),
-                                0.0f, 1.0f);
+  const float walkness =
+      clampf((phases_.duty() - params_.trot_duty) / (params_.walk_duty - params_.trot_duty + 1e-6f),
+             0.0f, 1.0f);
   if (walkness > 0.0f && params_.walk_sway_m > 0.0f) {
     const float r = params_.walk_sway_ramp;
     const float sw = 1.0f - phases_.duty();
@@ -94,6 +96,15 @@ void WalkController::update(const WalkInput& in, float dt_s, WalkOutput& out) {
       shift_m_ -= u.normalized() * (w * params_.walk_sway_m * walkness);
     }
   }
+
+  // On a slope the trunk stands parallel to the ground and gravity pulls its COG downhill of
+  // the support by H tan(tilt), H the COG's height over the foot centres: the trunk moves that
+  // far uphill (x forward against pitch, y left with roll; REP-103 signs).
+  const float H = in.height_m - model_.foot.radius_m;
+  const float k = params_.slope_shift_gain;
+  const float tp = clampf(in.tilt_rad[1], -params_.max_slope_rad, params_.max_slope_rad);
+  const float tr = clampf(in.tilt_rad[0], -params_.max_slope_rad, params_.max_slope_rad);
+  shift_m_ += Vec3f(-k * H * std::tan(tp), k * H * std::tan(tr), 0.0f);
 
   // Foot targets in the heading frame, then the IK with the commanded trunk orientation.
   TrunkPose trunk;

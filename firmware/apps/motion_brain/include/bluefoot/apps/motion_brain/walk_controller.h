@@ -18,6 +18,7 @@ struct WalkInput {
   float height_m;     ///< trunk over the ground
   float rpy_rad[3];   ///< trunk pose relative to the heading frame
   bool stop;          ///< bring the twist to zero and stop at the next touch-down
+  float tilt_rad[2];  ///< estimated trunk roll and pitch against gravity (EKF), for slopes
 };
 
 struct WalkOutput {
