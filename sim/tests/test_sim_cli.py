@@ -15,7 +15,7 @@ def _sim(*args):
 
 
 def test_json_summary_has_the_issue_keys_and_stands():
-    r = _sim("--duration", "3", "--json")
+    r = _sim("--scenario", "stand_flat", "--duration", "3", "--json")
     assert r.returncode == 0, r.stderr
     s = json.loads(r.stdout)
     for k in KEYS:
@@ -89,7 +89,7 @@ def test_seed_is_taken_exactly_and_range_checked():
 
 
 def test_a_run_that_ends_before_standing_reports_no_attitude_figures():
-    s = json.loads(_sim("--duration", "0.5", "--json").stdout)
+    s = json.loads(_sim("--scenario", "stand_flat", "--duration", "0.5", "--json").stdout)
     assert s["standing_samples"] == 0
     for k in ("rms_roll_rad", "rms_pitch_rad", "peak_roll_rad", "peak_pitch_rad",
               "min_trunk_height_m"):
@@ -125,3 +125,36 @@ def test_the_hal_demo_refuses_impossible_fault_rates_and_times():
     r = subprocess.run([exe, "--mode", "inproc", "--duration-ms", "200", "--ber", "1e-3"],
                        capture_output=True, text=True)
     assert r.returncode == 0 and json.loads(r.stdout)["links"], r.stderr
+
+
+GAIT_KEYS = ["gait", "phase_offsets", "duty_factor", "stride_frequency_hz", "mean_yaw_rate_radps",
+             "energy_J", "cost_of_transport"]
+
+
+def test_the_default_run_trots_with_its_gait_keys_and_plots(tmp_path):
+    # The default scenario: the motion brain sits, stands up and trots at 100 mm/s.
+    out = tmp_path / "run"
+    r = _sim("--duration", "10", "--out", str(out), "--json")
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    for k in KEYS + GAIT_KEYS:
+        assert k in s, k
+    assert s["scenario"] == "trot_flat" and s["controller"] == "firmware"
+    assert s["falls"] == 0
+    assert s["gait"] == "trot", s["gait"]
+    assert len(s["phase_offsets"]) == 4 and s["phase_offsets"][0] == 0.0
+    assert all(0.0 <= x < 1.0 for x in s["phase_offsets"])
+    assert 0.3 < s["duty_factor"] < 0.7
+    assert 1.0 < s["stride_frequency_hz"] < 3.0
+    assert s["forward_speed_mps"] > 0.05
+    assert s["energy_J"] > 0 and s["cost_of_transport"] > 0
+    for f in ("cpg.png", "phase_portraits.png", "gait_diagram.png", "attitude.png"):
+        assert (out / f).stat().st_size > 500, f
+
+
+def test_gait_speed_and_turn_act():
+    a = json.loads(_sim("--duration", "10", "--json", "--speed", "0.15").stdout)
+    b = json.loads(_sim("--duration", "10", "--json", "--speed", "0.0", "--turn", "0.3",
+                        "--gait", "trot").stdout)
+    assert a["command"]["speed_mps"] == 0.15 and a["forward_speed_mps"] > 0.1
+    assert abs(b["forward_speed_mps"]) < 0.01 and b["mean_yaw_rate_radps"] > 0.2

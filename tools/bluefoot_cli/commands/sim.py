@@ -10,16 +10,20 @@ import shutil
 import sys
 import tempfile
 
-from ..simtools import plots, runner
+from ..simtools import gait_plots, plots, runner
 
 NAME = "sim"
-HELP = "run the headless ODE simulation of BlueFoot (default: stand on flat ground for 60 s)"
+HELP = ("run the headless ODE simulation of BlueFoot (default: the motion brain sits, stands up "
+        "and trots at 100 mm/s for 60 s on flat ground)")
 NEEDS_VENV = True
 
 # The keys of --json the issue fixes, in order (others follow).
 KEYS = ["sim_time_s", "wall_time_s", "real_time_factor", "distance_m", "mean_speed_mps",
         "lateral_drift_m", "rms_roll_rad", "rms_pitch_rad", "peak_roll_rad", "peak_pitch_rad",
         "falls", "min_trunk_height_m", "seed", "log_sha256"]
+# The gait's keys (motion brain runs), shown in the table after them.
+GAIT_KEYS = ["gait", "phase_offsets", "duty_factor", "stride_frequency_hz", "forward_speed_mps",
+             "mean_yaw_rate_radps", "energy_J", "cost_of_transport"]
 
 
 def add_arguments(parser):
@@ -39,7 +43,7 @@ def add_arguments(parser):
 
 
 def _table(summary):
-    rows = [k for k in KEYS if k in summary] + \
+    rows = [k for k in KEYS + GAIT_KEYS if k in summary] + \
         [k for k in ("scenario", "terrain", "friction", "stepper", "controller", "us_per_step",
                      "physics_us_per_step") if k in summary]
     width = max(len(k) for k in rows)
@@ -48,6 +52,8 @@ def _table(summary):
         v = summary[k]
         if isinstance(v, float):
             v = f"{v:.6g}"
+        elif isinstance(v, list):
+            v = "[" + ", ".join(f"{x:.3f}" for x in v) + "]"
         elif v is None:
             v = "n/a (the run ended before the robot stood)"
         lines.append(f"  {k:<{width}}  {v}")
@@ -103,6 +109,9 @@ def run(args):
             if not args.no_plots:
                 files = plots.write_plots(log_path, args.out, runner.lcmtypes_python_path(),
                                           title=summary.get("scenario", ""))
+                files += gait_plots.write_gait_plots(log_path, args.out,
+                                                     runner.lcmtypes_python_path(),
+                                                     title=summary.get("scenario", ""))
                 ordered["plots"] = files
             ordered["log"] = log_path
         if args.json:

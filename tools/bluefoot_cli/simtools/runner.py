@@ -8,7 +8,7 @@ import sys
 from .. import paths
 
 SCENARIOS = os.path.join(paths.REPO, "sim", "scenarios")
-DEFAULT_SCENARIO = "stand_flat"
+DEFAULT_SCENARIO = "trot_flat"
 
 
 def exe_path():
