@@ -13,3 +13,9 @@ bluefoot_add_gtest(bluefoot_motion_brain_test
 
 # The RM48 image: the port's drivers under the motion brain, one step per 10 ms.
 bluefoot_chip_app(motion_brain_rm48 CHIP rm48 SOURCES src/main_rm48.cpp LIBS bluefoot_motion_brain)
+
+# The whole application on the chips under QEMU (and natively), compared with the host run; its
+# walking step's instruction count is what `tools/bluefoot bench gait` reports.
+bluefoot_add_target_test(NAME motion_brain SOURCES src/motion_brain_target_test.cpp
+                         LIBS bluefoot_motion_brain bluefoot_ring_buffer TOLERANCE 1e-3)
+bluefoot_add_heap_free_test(motion_brain.heap_free target_test_motion_brain)
