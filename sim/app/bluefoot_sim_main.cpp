@@ -54,6 +54,8 @@ nlohmann::ordered_json firmware_json(const FirmwareRig& rig) {
                   {"discarded_bytes", d.discarded_bytes}};
   j["tm4c_commands_received"] = rig.tm4c().commands_received();
   j["tm4c_scripts_sent"] = rig.tm4c().scripts_sent();
+  j["app_us_per_step"] = c.steps > 0 ? 1e6 * rig.app_wall_s() / c.steps : 0.0;
+  j["app_wall_s"] = rig.app_wall_s();
   return j;
 }
 

@@ -1,5 +1,7 @@
 #include "firmware/firmware_rig.h"
 
+#include <chrono>
+
 #include "bluefoot/lcmt_motion_brain.hpp"
 #include "link/table2_links.h"
 #include "run/simulation.h"
@@ -46,7 +48,10 @@ FirmwareRig::FirmwareRig(Simulation& sim)
   tm4c_ = std::make_unique<Tm4cStandIn>(*tm4c_p_, sim_.world(), model, sim_.scenario().commands,
                                         period(model.rates.servo_command_hz));
   rm48_->step = [this] {
+    // Wall time of the application's steps, for the benchmark only (never reaches the run).
+    const auto t0 = std::chrono::steady_clock::now();
     app_->step();
+    app_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     publish(static_cast<int64_t>(rm48_->board.clock.now_us()));
   };
   tm4c_p_->step = [this] { tm4c_->step(); };

@@ -26,6 +26,8 @@ class FirmwareRig {
   const apps::MotionBrainApp& app() const { return *app_; }
   const Tm4cStandIn& tm4c() const { return *tm4c_; }
   GaitFigures gait_figures() const { return metrics_.figures(); }
+  /// Wall time spent in the application's step() [s] (benchmark figure, not simulation data).
+  double app_wall_s() const { return app_wall_s_; }
 
  private:
   void publish(int64_t t_us);
@@ -37,6 +39,7 @@ class FirmwareRig {
   std::unique_ptr<apps::MotionBrainApp> app_;
   std::unique_ptr<Tm4cStandIn> tm4c_;
   GaitMetrics metrics_;
+  double app_wall_s_ = 0.0;
 };
 
 }  // namespace bluefoot::sim

@@ -19,3 +19,11 @@ bluefoot_chip_app(motion_brain_rm48 CHIP rm48 SOURCES src/main_rm48.cpp LIBS blu
 bluefoot_add_target_test(NAME motion_brain SOURCES src/motion_brain_target_test.cpp
                          LIBS bluefoot_motion_brain bluefoot_ring_buffer TOLERANCE 1e-3)
 bluefoot_add_heap_free_test(motion_brain.heap_free target_test_motion_brain)
+
+# Performance: a Google Benchmark program (never a ctest test). tools/bluefoot bench gait.
+if(BLUEFOOT_TARGET STREQUAL "host")
+  add_executable(bluefoot_motion_brain_benchmark src/motion_brain_benchmark.cpp)
+  target_link_libraries(bluefoot_motion_brain_benchmark PRIVATE bluefoot_motion_brain
+                        bluefoot_ring_buffer benchmark::benchmark)
+  bluefoot_project_flags(bluefoot_motion_brain_benchmark)
+endif()
