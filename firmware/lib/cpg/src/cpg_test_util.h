@@ -20,15 +20,13 @@ inline const CpgModel& default_model() {
 /// Every y drawn uniformly in [-2, 2] from seed (std::mt19937_64, the CLI draws the same way).
 template <typename T>
 void random_state(std::uint64_t seed, CpgStateT<T>& s) {
+  cpg_reset(cpg_model_cast<T>(default_model()), s, Gait::kTrot, T(0));
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-2.0, 2.0);
   for (int i = 0; i < kLegs; ++i) {
     s.y1[i] = static_cast<T>(u(rng));
     s.y2[i] = static_cast<T>(u(rng));
   }
-  s.time_s = T(0);
-  s.rejected_inputs = 0;
-  s.state_resets = 0;
 }
 
 template <typename T>

@@ -51,20 +51,33 @@ bool finite(T x) {
   return std::isfinite(x);
 }
 
-/// Time phase of a point on the shaped cycle (eq. 5.4 with a sharp switch): alpha in [0, 2pi)
-/// is the forward angle (-atan2(y2, y1)), 0 at touch-down; the stance half alpha < pi takes the
-/// fraction beta of the cycle, the swing half the rest. Returns cycles in [0, 1).
+/// Time phase of a point on the shaped limit cycle: alpha in [0, 2pi) is the forward angle
+/// (-atan2(y2, y1)), 0 at touch-down; table[k] is the fraction of the cycle the eq. 5.4
+/// oscillator takes from alpha = 0 to alpha = 2pi k / kShapeCells (duty_shaping() fills it).
+/// Linear within a cell. Returns cycles in [0, 1).
 template <typename T>
-T time_phase(T alpha, T beta) {
-  const T pi = T(0.5) * kTwoPi<T>;
-  return alpha < pi ? beta * alpha / pi : beta + (T(1) - beta) * (alpha - pi) / pi;
+T time_phase(T alpha, const T* table) {
+  const T x = alpha * static_cast<T>(kShapeCells) / kTwoPi<T>;
+  int k = static_cast<int>(x);
+  k = k < 0 ? 0 : (k >= kShapeCells ? kShapeCells - 1 : k);
+  return wrap01(table[k] + (x - static_cast<T>(k)) * (table[k + 1] - table[k]));
 }
 
-/// Inverse of time_phase: cycles in [0, 1) -> forward angle in [0, 2pi).
+/// Inverse of time_phase: cycles in [0, 1) -> forward angle in [0, 2pi) (binary search, 7 steps).
 template <typename T>
-T forward_angle(T tau, T beta) {
-  const T pi = T(0.5) * kTwoPi<T>;
-  return tau < beta ? pi * tau / beta : pi + pi * (tau - beta) / (T(1) - beta);
+T forward_angle(T tau, const T* table) {
+  int lo = 0, hi = kShapeCells;  // table[lo] <= tau < table[hi]
+  while (hi - lo > 1) {
+    const int mid = (lo + hi) / 2;
+    if (table[mid] <= tau) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  const T span = table[lo + 1] - table[lo];
+  const T frac = span > T(0) ? (tau - table[lo]) / span : T(0);
+  return (static_cast<T>(lo) + frac) * kTwoPi<T> / static_cast<T>(kShapeCells);
 }
 
 /// Coefficients held constant over one update() (computed from the inputs at its start).
@@ -72,7 +85,7 @@ template <typename T>
 struct StepCoefficients {
   T omega_stance;       // w_st [rad/s]
   T omega_swing;        // w_sw [rad/s]
-  T beta;               // duty factor in use
+  const T* time_table;  // time phase of the shaped cycle (CpgStateT::shape_table)
   T reflex[kLegs];      // sig part of psi_i (eq. 5.2), without the swing factor mu_i
   T lag[kLegs][kLegs];  // psi_i - psi_j [cycles]
 };
@@ -91,7 +104,7 @@ void derivative(const CpgModelT<T>& m, const StepCoefficients<T>& c, const T y1[
     if (alpha < T(0)) {
       alpha += kTwoPi<T>;
     }
-    tau[j] = time_phase(alpha, c.beta);
+    tau[j] = time_phase(alpha, c.time_table);
   }
   for (int i = 0; i < kLegs; ++i) {
     // mu_i, "leg i scheduled to swing" (errata 11), as the same smooth step as eq. 5.4.
@@ -108,7 +121,7 @@ void derivative(const CpgModelT<T>& m, const StepCoefficients<T>& c, const T y1[
       if (j == i) {
         continue;
       }
-      const T target = forward_angle(wrap01(tau[j] - c.lag[i][j]), c.beta);
+      const T target = forward_angle(wrap01(tau[j] - c.lag[i][j]), c.time_table);
       // The point at forward angle `target` on leg j's circle: (cos a, -sin a) r_j.
       a1 += m.coupling_per_s * (radius[j] * std::cos(target) - y1[i]);
       a2 += m.coupling_per_s * (-radius[j] * std::sin(target) - y2[i]);
@@ -161,7 +174,8 @@ void cpg_phase_offsets(const CpgStateT<T>& s, T out[kLegs]) {
 }
 
 /// Puts the oscillators on the limit cycle in the locked pattern of `gait`, FL at phase
-/// `phase_fl` [cycles]; clears the counters.
+/// `phase_fl` [cycles]; clears the counters and caches. Call it on every new state before the
+/// first cpg_update() (a state may then be overwritten with any y, e.g. a random start).
 template <typename T>
 void cpg_reset(const CpgModelT<T>& m, CpgStateT<T>& s, Gait gait, T phase_fl) {
   const int g = static_cast<int>(gait);
@@ -173,6 +187,12 @@ void cpg_reset(const CpgModelT<T>& m, CpgStateT<T>& s, Gait gait, T phase_fl) {
   }
   s.blend = gait == Gait::kWalk ? T(1) : T(0);
   s.time_s = T(0);
+  s.shape_beta = T(-1);
+  s.shape_beta_eff = T(0.5);
+  s.shape_scale = T(1);
+  for (int k = 0; k <= kShapeCells; ++k) {
+    s.shape_table[k] = static_cast<T>(k) / static_cast<T>(kShapeCells);
+  }
   s.rejected_inputs = 0;
   s.state_resets = 0;
 }

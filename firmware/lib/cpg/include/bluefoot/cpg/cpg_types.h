@@ -26,6 +26,9 @@ enum class Gait : std::uint8_t {
 };
 inline constexpr int kGaitCount = 2;
 
+/// Cells of the quadrature of the shaped cycle (duty-factor correction and time-phase table).
+inline constexpr int kShapeCells = 128;
+
 /// Desired lag of each leg behind FL [cycles], order FL, RL, RR, FR. These define the gaits (they
 /// are not tuning constants). The walk is the lateral-sequence walk (left hind, left fore, right
 /// hind, right fore: after FL comes RR, then FR, then RL), the creeping gait of largest static
@@ -76,7 +79,14 @@ struct CpgStateT {
   /// Where the phase pattern and duty factor are between the gaits: 0 = trot, 1 = walk. Moves
   /// toward the commanded gait at 1 / gait_blend_time_s.
   T blend;
-  T time_s;                       ///< integrated time [s]
+  T time_s;  ///< integrated time [s]
+  // Cache of the duty-factor shaping (recomputed when the duty factor in use changes).
+  T shape_beta;      ///< duty factor the two below were computed for (-1: none yet)
+  T shape_beta_eff;  ///< beta_e used in eq. 5.4 so that the stance fraction is shape_beta
+  T shape_scale;     ///< frequency scale that makes the cycle last 1/f
+  /// Time phase [cycles] at forward angle 2pi k / kShapeCells of the shaped cycle (the coupling
+  /// pulls toward lags in time, not in angle).
+  T shape_table[kShapeCells + 1];
   std::uint32_t rejected_inputs;  ///< non-finite or out-of-range inputs replaced by safe values
   std::uint32_t state_resets;  ///< non-finite states replaced by the locked pattern (never, in use)
 };

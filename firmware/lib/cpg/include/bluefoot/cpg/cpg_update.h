@@ -40,44 +40,65 @@ CpgInputT<T> sanitize_input(const CpgInputT<T>& in, std::uint32_t& rejected) {
   return c;
 }
 
-/// f times the cycle time of the uncoupled eq. 5.4 oscillator on its limit cycle (radius
-/// sqrt(Gamma)) with w_st = pi f / beta, w_sw = pi f / (1 - beta): 1 for a sharp switch.
-/// Fixed 64-point midpoint rule over the forward angle (bounded loop).
+/// The uncoupled eq. 5.4 oscillator on its limit cycle (radius sqrt(Gamma)) with
+/// w_st = pi f / beta_e, w_sw = pi f / (1 - beta_e): f times the time of each of the kShapeCells
+/// cells of forward angle (midpoint rule), their total, and the part with y2 <= 0.
 template <typename T>
-T cycle_time_scale(const CpgModelT<T>& m, T beta) {
-  constexpr int kN = 64;
+void cycle_times(const CpgModelT<T>& m, T beta_e, T* cell, T& total, T& stance) {
   const T r = std::sqrt(m.amplitude_sq);
   const T pi = T(0.5) * kTwoPi<T>;
-  const T da = kTwoPi<T> / static_cast<T>(kN);
-  T cycles = T(0);
-  for (int k = 0; k < kN; ++k) {
+  const T da = kTwoPi<T> / static_cast<T>(kShapeCells);
+  total = T(0);
+  stance = T(0);
+  for (int k = 0; k < kShapeCells; ++k) {
     const T alpha = (static_cast<T>(k) + T(0.5)) * da;
     const T mu = sigmoid(-m.shape_sharpness * r * std::sin(alpha));  // y2 = -r sin(alpha)
-    // w / f = pi ((1 - mu) / beta + mu / (1 - beta)); cycles += da / (w / f).
-    cycles += da / (pi * ((T(1) - mu) / beta + mu / (T(1) - beta)));
+    // w / f = pi ((1 - mu) / beta_e + mu / (1 - beta_e)); time += da / w.
+    cell[k] = da / (pi * ((T(1) - mu) / beta_e + mu / (T(1) - beta_e)));
+    total += cell[k];
+    stance += k < kShapeCells / 2 ? cell[k] : T(0);  // alpha in (0, pi): y2 < 0
   }
-  return cycles;
+}
+
+/// The smooth switch of eq. 5.4 lets each half's speed leak into the other: the cycle gets
+/// shorter and the stance fraction moves toward 0.5. Finds the beta_e whose stance fraction is
+/// beta (fixed-point iteration, 4 rounds), the scale that makes the cycle last 1/f, and the
+/// time-phase table of that cycle.
+template <typename T>
+void duty_shaping(const CpgModelT<T>& m, T beta, T& beta_e, T& scale, T table[kShapeCells + 1]) {
+  T cell[kShapeCells];
+  beta_e = beta;
+  T total = T(1), stance = beta;
+  for (int it = 0; it < 4; ++it) {
+    cycle_times(m, beta_e, cell, total, stance);
+    beta_e += beta - stance / total;
+    beta_e = beta_e < T(0.02) ? T(0.02) : (beta_e > T(0.98) ? T(0.98) : beta_e);
+  }
+  cycle_times(m, beta_e, cell, total, stance);
+  scale = total;
+  table[0] = T(0);
+  for (int k = 0; k < kShapeCells; ++k) {
+    table[k + 1] = table[k] + cell[k] / total;
+  }
+  table[kShapeCells] = T(1);
 }
 
 template <typename T>
-void fill_coefficients(const CpgModelT<T>& m, const CpgInputT<T>& in, T blend,
-                       StepCoefficients<T>& c, T& frequency_hz, T& beta, T eps_xy[2]) {
+void fill_coefficients(const CpgModelT<T>& m, const CpgInputT<T>& in, T blend, T beta_e, T scale,
+                       const T* table, StepCoefficients<T>& c, T& frequency_hz, T& beta,
+                       T eps_xy[2]) {
   T psi[kLegs];
   cpg_pattern(m, blend, psi, beta);
   frequency_hz = cpg_frequency_hz(m, in.speed_mps, in.turn_rate_radps);
   // eq. 5.4 with the stance and swing halves timed so that the cycle lasts 1/f and the stance
   // half beta/f (the printed alpha omega_s / (1-alpha) omega_s give duty factor 1 - alpha and
   // period 4pi/omega_s at alpha = 0.5; docs/errata_resolutions.md).
-  const T pi_f = T(0.5) * kTwoPi<T> * frequency_hz;
-  c.omega_stance = pi_f / beta;
-  c.omega_swing = pi_f / (T(1) - beta);
-  // The smooth switch of eq. 5.4 shortens the cycle a little (the faster half leaks into the
-  // slower one); scale both so the limit cycle lasts exactly 1/f.
-  const T scale = cycle_time_scale(m, beta);
-  c.omega_stance *= scale;
-  c.omega_swing *= scale;
+  // beta_e and scale (duty_shaping) correct for the smooth switch: stance fraction beta, cycle 1/f.
+  const T pi_f = T(0.5) * kTwoPi<T> * frequency_hz * scale;
+  c.omega_stance = pi_f / beta_e;
+  c.omega_swing = pi_f / (T(1) - beta_e);
+  c.time_table = table;
   cpg_reflex(m, in, eps_xy, c.reflex);
-  c.beta = beta;
   for (int i = 0; i < kLegs; ++i) {
     for (int j = 0; j < kLegs; ++j) {
       c.lag[i][j] = psi[i] - psi[j];
@@ -137,14 +158,42 @@ void fill_output(const CpgModelT<T>& m, const CpgStateT<T>& s, const StepCoeffic
 
 }  // namespace detail
 
+/// Bounds of the state: a non-finite state (impossible with finite inputs, kept as a guard)
+/// restarts the locked pattern of `gait` (counted); a radius above max_radius is scaled back.
+template <typename T>
+void cpg_bound_state(const CpgModelT<T>& m, Gait gait, CpgStateT<T>& s) {
+  bool ok = true;
+  for (int i = 0; i < kLegs; ++i) {
+    ok = ok && detail::finite(s.y1[i]) && detail::finite(s.y2[i]);
+  }
+  if (!ok) {
+    CpgStateT<T> fresh = s;
+    cpg_reset(m, fresh, gait, T(0));
+    for (int i = 0; i < kLegs; ++i) {
+      s.y1[i] = fresh.y1[i];
+      s.y2[i] = fresh.y2[i];
+    }
+    ++s.state_resets;
+  }
+  for (int i = 0; i < kLegs; ++i) {
+    const T r = std::sqrt(s.y1[i] * s.y1[i] + s.y2[i] * s.y2[i]);
+    if (r > m.max_radius) {
+      s.y1[i] *= m.max_radius / r;
+      s.y2[i] *= m.max_radius / r;
+    }
+  }
+}
+
 template <typename T>
 void cpg_output(const CpgModelT<T>& m, const CpgStateT<T>& s, const CpgInputT<T>& in,
                 CpgOutputT<T>& out) {
   std::uint32_t ignored = 0;
   const CpgInputT<T> c_in = detail::sanitize_input(in, ignored);
   detail::StepCoefficients<T> c;
-  T f, beta, eps[2];
-  detail::fill_coefficients(m, c_in, s.blend, c, f, beta, eps);
+  T f, beta, eps[2], psi[kLegs], beta_e, scale, table[kShapeCells + 1];
+  cpg_pattern(m, s.blend, psi, beta);
+  detail::duty_shaping(m, beta, beta_e, scale, table);
+  detail::fill_coefficients(m, c_in, s.blend, beta_e, scale, table, c, f, beta, eps);
   detail::fill_output(m, s, c, f, beta, eps, out);
 }
 
@@ -166,9 +215,20 @@ void cpg_update(const CpgModelT<T>& m, CpgStateT<T>& s, const CpgInputT<T>& in, 
     s.blend = s.blend - rate < goal ? goal : s.blend - rate;
   }
 
+  // The duty-factor shaping is recomputed only when beta changes (during a gait change).
+  T psi[kLegs], beta;
+  cpg_pattern(m, s.blend, psi, beta);
+  if (!(beta == s.shape_beta)) {
+    detail::duty_shaping(m, beta, s.shape_beta_eff, s.shape_scale, s.shape_table);
+    s.shape_beta = beta;
+  }
   detail::StepCoefficients<T> c;
-  T f, beta, eps[2];
-  detail::fill_coefficients(m, c_in, s.blend, c, f, beta, eps);
+  T f, eps[2];
+  detail::fill_coefficients(m, c_in, s.blend, s.shape_beta_eff, s.shape_scale, s.shape_table, c, f,
+                            beta, eps);
+
+  // A state beyond max_radius (or not finite) is brought back before it is integrated.
+  cpg_bound_state(m, c_in.gait, s);
 
   // Fixed-step RK4; the substep count is bounded so one update costs a known time.
   const int n = m.substeps < 1 ? 1 : (m.substeps > 64 ? 64 : m.substeps);
@@ -178,30 +238,7 @@ void cpg_update(const CpgModelT<T>& m, CpgStateT<T>& s, const CpgInputT<T>& in, 
   }
   s.time_s += dt;
 
-  // Bounds: a non-finite state (impossible with finite inputs, kept as a guard) restarts the
-  // locked pattern; a radius above max_radius is scaled back onto it.
-  bool ok = true;
-  for (int i = 0; i < kLegs; ++i) {
-    ok = ok && detail::finite(s.y1[i]) && detail::finite(s.y2[i]);
-  }
-  if (!ok) {
-    const std::uint32_t rejected = s.rejected_inputs;
-    const std::uint32_t resets = s.state_resets + 1;
-    const T t = s.time_s;
-    const T blend = s.blend;
-    cpg_reset(m, s, c_in.gait, T(0));
-    s.rejected_inputs = rejected;
-    s.state_resets = resets;
-    s.time_s = t;
-    s.blend = blend;
-  }
-  for (int i = 0; i < kLegs; ++i) {
-    const T r = std::sqrt(s.y1[i] * s.y1[i] + s.y2[i] * s.y2[i]);
-    if (r > m.max_radius) {
-      s.y1[i] *= m.max_radius / r;
-      s.y2[i] *= m.max_radius / r;
-    }
-  }
+  cpg_bound_state(m, c_in.gait, s);
   detail::fill_output(m, s, c, f, beta, eps, out);
 }
 
