@@ -1,6 +1,6 @@
 # ZMP trunk placement of thesis 5.4 (eq. 5.10-5.13): static ZMP from the point-mass model, trunk
 # reference pulled toward the support, workspace force.
 bluefoot_firmware_library(bluefoot_zmp SOURCES src/zmp_model.cpp src/zmp_float.cpp
-                          PUBLIC_LIBS bluefoot_kinematics)
+                          PUBLIC_LIBS bluefoot_kinematics bluefoot_params)
 
 bluefoot_add_gtest(bluefoot_zmp_test SOURCES src/zmp_test.cpp LIBS bluefoot_zmp)

@@ -1,5 +1,5 @@
-// Default foothold model. The values and their sources are in docs/gait.md (parameter table);
-// they move to firmware/lib/params/schema/foothold.toml when the parameter table lands.
+// The foothold model from the parameter table (firmware/lib/params/schema/foothold.toml,
+// docs/gait.md) and the robot model. No tuning constant is written here.
 #include "bluefoot/foothold/foothold_model.h"
 
 #include <cmath>
@@ -15,23 +15,26 @@ void foothold_set_nominal_feet(const RobotModel& robot, float stance_reach_m, Fo
   }
 }
 
-FootholdModel foothold_default_model(const RobotModel& robot) {
+FootholdModel foothold_model_from(const params::FootholdParams& p, const RobotModel& robot) {
   FootholdModel m{};
-  // Standing pose reach: a1 + a2 (thigh level, shank down), the robot model's standing feet.
-  foothold_set_nominal_feet(robot, robot.link_length_m[0] + robot.link_length_m[1], m);
-  m.attraction_per_s2 = 900.0f;  // omega_n = 30 rad/s
-  m.damping_per_s = 60.0f;       // 2 omega_n: critically damped
-  m.disturbance_gain = 30.0f;
-  m.stride_lead = 1.0f;
-  m.step_height_min_m = 0.018f;
-  m.step_height_per_speed_s = 0.15f;
-  m.step_height_max_m = 0.045f;
-  m.turn_speed_radius_m = 0.22f;
-  m.early_touchdown_progress = 0.5f;
-  m.max_speed_mps = 0.3f;
-  m.max_turn_rate_radps = 1.0f;
-  m.recenter_distance_m = 1.0f;
+  foothold_set_nominal_feet(robot, p.stance_reach_m, m);
+  m.attraction_per_s2 = p.attraction_per_s2;
+  m.damping_per_s = p.damping_per_s;
+  m.disturbance_gain = p.disturbance_gain;
+  m.stride_lead = p.stride_lead;
+  m.step_height_min_m = p.step_height_min_m;
+  m.step_height_per_speed_s = p.step_height_per_speed_s;
+  m.step_height_max_m = p.step_height_max_m;
+  m.turn_speed_radius_m = p.turn_speed_radius_m;
+  m.early_touchdown_progress = p.early_touchdown_progress;
+  m.max_speed_mps = p.max_speed_mps;
+  m.max_turn_rate_radps = p.max_turn_rate_radps;
+  m.recenter_distance_m = p.recenter_distance_m;
   return m;
+}
+
+FootholdModel foothold_default_model(const RobotModel& robot) {
+  return foothold_model_from(params::kFootholdDefaults, robot);
 }
 
 }  // namespace foothold

@@ -1,21 +1,25 @@
-// Default ZMP model. The values and their sources are in docs/gait.md (parameter table); they
-// move to firmware/lib/params/schema/zmp.toml when the parameter table lands.
+// The ZMP model from the parameter table (firmware/lib/params/schema/zmp.toml, docs/gait.md).
+// No tuning constant is written here.
 #include "bluefoot/zmp/zmp_model.h"
 
 namespace bluefoot {
 namespace zmp {
 
-ZmpModel zmp_default_model() {
+ZmpModel zmp_model_from(const params::ZmpParams& p) {
   ZmpModel m{};
-  m.gain_per_s2 = 25.0f;    // omega_n = 5 rad/s
-  m.damping_per_s = 10.0f;  // 2 omega_n: critically damped
-  m.max_offset_m = 0.04f;
-  m.reach_min_m = 0.085f;
-  m.reach_max_m = 0.170f;
-  m.reach_sharpness_per_m = 200.0f;
-  m.reach_gain_mps2 = 1.0f;
-  m.support_threshold = 0.5f;
+  m.gain_per_s2 = p.gain_per_s2;
+  m.damping_per_s = p.damping_per_s;
+  m.max_offset_m = p.max_offset_m;
+  m.reach_min_m = p.reach_min_m;
+  m.reach_max_m = p.reach_max_m;
+  m.reach_sharpness_per_m = p.reach_sharpness_per_m;
+  m.reach_gain_mps2 = p.reach_gain_mps2;
+  m.support_threshold = p.support_threshold;
   return m;
+}
+
+ZmpModel zmp_default_model() {
+  return zmp_model_from(params::kZmpDefaults);
 }
 
 }  // namespace zmp

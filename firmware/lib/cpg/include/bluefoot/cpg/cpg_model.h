@@ -2,13 +2,17 @@
 #pragma once
 
 #include "bluefoot/cpg/cpg_types.h"
+#include "bluefoot/params/cpg_params.h"
 #include "bluefoot/robot_model/robot_model.h"
 
 namespace bluefoot {
 namespace cpg {
 
-/// The default CPG model: every tuning constant at its documented default, the hip directions
-/// from `robot`'s sigma_i.
+/// The CPG model from the parameters `p` (group "cpg" of the parameter table), the gait phase
+/// patterns of kGaitPhaseOffsets and the hip directions of `robot`'s sigma_i.
+CpgModel cpg_model_from(const params::CpgParams& p, const RobotModel& robot);
+
+/// cpg_model_from(params::kCpgDefaults, robot).
 CpgModel cpg_default_model(const RobotModel& robot);
 
 /// The same model in another scalar (host tests run the algorithm in double against float).

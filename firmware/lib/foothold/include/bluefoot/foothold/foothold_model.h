@@ -2,13 +2,17 @@
 #pragma once
 
 #include "bluefoot/foothold/foothold_types.h"
+#include "bluefoot/params/foothold_params.h"
 #include "bluefoot/robot_model/robot_model.h"
 
 namespace bluefoot {
 namespace foothold {
 
-/// The default model: every tuning constant at its documented default (docs/gait.md); the
-/// nominal feet at stance_reach_m from each hip-yaw axis along sigma_i.
+/// The model from the parameters `p` (group "foothold" of the parameter table): the nominal feet
+/// at p.stance_reach_m from each hip-yaw axis of `robot` along sigma_i.
+FootholdModel foothold_model_from(const params::FootholdParams& p, const RobotModel& robot);
+
+/// foothold_model_from(params::kFootholdDefaults, robot).
 FootholdModel foothold_default_model(const RobotModel& robot);
 
 /// Nominal feet for a given reach from the hip-yaw axes [m] (in the virtual-body frame, z = 0).

@@ -1,12 +1,16 @@
 // The ZMP controller's model from the parameter defaults.
 #pragma once
 
+#include "bluefoot/params/zmp_params.h"
 #include "bluefoot/zmp/zmp_types.h"
 
 namespace bluefoot {
 namespace zmp {
 
-/// The default model: every tuning constant at its documented default (docs/gait.md).
+/// The model from the parameters `p` (group "zmp" of the parameter table).
+ZmpModel zmp_model_from(const params::ZmpParams& p);
+
+/// zmp_model_from(params::kZmpDefaults).
 ZmpModel zmp_default_model();
 
 /// The same model in another scalar (host tests run the algorithm in double against float).
