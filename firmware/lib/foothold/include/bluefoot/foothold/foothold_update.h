@@ -168,7 +168,12 @@ void foothold_update(const FootholdModelT<T>& m, FootholdStateT<T>& s, const Foo
       s.landed_early[i] = false;
     }
     if (!in.swing[i]) {
-      // Stance: the foot is on the ground and does not move.
+      // Stance: the foot is on the ground and does not move. At the scheduled touch-down it is
+      // put on the plane (the last swing sample is a few mm above it), unless it already
+      // stands on something it touched early.
+      if (s.swing[i] && !s.landed_early[i]) {
+        s.height_m[i] = T(0);
+      }
       s.foot_velocity_mps[i] = Vec3T<T>::Zero();
       s.landed_early[i] = false;
     } else if (!s.landed_early[i] && in.contacts_valid && in.contact[i] &&
@@ -190,7 +195,7 @@ void foothold_update(const FootholdModelT<T>& m, FootholdStateT<T>& s, const Foo
       s.height_m[i] = (T(1) - p) * s.ground_height_m[i] + height * in.lift[i];
     }
     if (s.landed_early[i]) {
-      target[i] = s.foot_m[i];  // the virtual foothold resets to the contact
+      target[i] = s.foot_m[i] + s.height_m[i] * n;  // the virtual foothold resets to the contact
     }
     s.swing[i] = in.swing[i];
   }
