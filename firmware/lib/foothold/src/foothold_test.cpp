@@ -146,7 +146,7 @@ TEST(Foothold, UnexpectedTouchdownHoldsTheFootAndResetsItsFoothold) {
   }
   EXPECT_EQ(s3.early_touchdowns, 1u);
   EXPECT_EQ(o3.foot_m[0], o2.foot_m[0]);
-  EXPECT_GT(o2.foot_m[0](2), 0.005f);  // it stands on the obstacle, above the plane
+  EXPECT_GT(o2.foot_m[0](2), 0.005f);                 // it stands on the obstacle, above the plane
   EXPECT_EQ(o3.virtual_foothold_m[0], o3.foot_m[0]);  // the foothold is the contact now
   // The next swing starts from the obstacle's height and lands on the plane again.
   swing_once(s2, in, 0.5f, o2, &peak);
