@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "cpg_test_util.h"
+#include "cpg_util_test.h"
 
 namespace bluefoot {
 namespace cpg {

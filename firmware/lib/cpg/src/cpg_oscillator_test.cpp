@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "cpg_test_util.h"
+#include "cpg_util_test.h"
 
 namespace bluefoot {
 namespace cpg {

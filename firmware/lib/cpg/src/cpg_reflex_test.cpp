@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "cpg_test_util.h"
+#include "cpg_util_test.h"
 
 namespace bluefoot {
 namespace cpg {
