@@ -4,3 +4,12 @@ bluefoot_firmware_library(bluefoot_zmp SOURCES src/zmp_model.cpp src/zmp_float.c
                           PUBLIC_LIBS bluefoot_kinematics bluefoot_params)
 
 bluefoot_add_gtest(bluefoot_zmp_test SOURCES src/zmp_test.cpp LIBS bluefoot_zmp)
+
+# Fails if one second of the whole gait loop (CPG, foothold, IK, ZMP) touches the heap (operator
+# new replaced, malloc & co. wrapped).
+bluefoot_add_gtest(bluefoot_gait_no_alloc_test SOURCES src/gait_no_alloc_test.cpp
+                   LIBS bluefoot_zmp bluefoot_foothold)
+if(TARGET bluefoot_gait_no_alloc_test)
+  target_link_options(bluefoot_gait_no_alloc_test PRIVATE
+    -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign)
+endif()
