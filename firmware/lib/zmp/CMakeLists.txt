@@ -13,3 +13,10 @@ if(TARGET bluefoot_gait_no_alloc_test)
   target_link_options(bluefoot_gait_no_alloc_test PRIVATE
     -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign)
 endif()
+
+# The same float32 gait loop on the chips under QEMU (and natively), compared value by value.
+# Tolerance 1e-4 (absolute below 1): newlib's and glibc's sinf/expf/atan2f differ by an ulp, and
+# the contracting CPG keeps such differences at that size over the 300 steps.
+bluefoot_add_target_test(NAME gait SOURCES src/gait_target_test.cpp
+                         LIBS bluefoot_zmp bluefoot_foothold TOLERANCE 1e-4)
+bluefoot_add_heap_free_test(gait.heap_free target_test_gait)
