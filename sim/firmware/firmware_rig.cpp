@@ -44,7 +44,7 @@ FirmwareRig::FirmwareRig(Simulation& sim)
       params::param_set(params_, info->id, static_cast<float>(value));
     }
   }
-  app_ = std::make_unique<apps::MotionBrainApp>(rm48_->board.hal(), model, params_.motion_brain);
+  app_ = std::make_unique<apps::MotionBrainApp>(rm48_->board.hal(), model, params_);
   tm4c_ = std::make_unique<Tm4cStandIn>(*tm4c_p_, sim_.world(), model, sim_.scenario().commands,
                                         period(model.rates.servo_command_hz));
   rm48_->step = [this] {

@@ -21,6 +21,7 @@ void GaitPhases::reset(GaitKind g, float duty) {
   for (int i = 0; i < kLegCount; ++i) {
     was_swing_[i] = leg(i).swing;
   }
+  from_cpg_ = false;
   touched_down_ = false;
   touch_downs_ = 0;
 }
@@ -42,6 +43,27 @@ void GaitPhases::update(float dt_s, float freq_hz, GaitKind g, float duty_target
   const float dd = duty_target - duty_;
   const float dstep = 0.25f * rate;
   duty_ += dd > dstep ? dstep : (dd < -dstep ? -dstep : dd);
+  from_cpg_ = false;
+  count_touch_downs();
+}
+
+void GaitPhases::set_from_cpg(const cpg::CpgOutput& out, GaitKind g) {
+  constexpr float kPi = 3.14159265359f;
+  target_ = g;
+  duty_ = out.duty_factor;
+  for (int i = 0; i < kLegCount; ++i) {
+    float alpha = -std::atan2(out.y2[i], out.y1[i]);
+    if (alpha < 0.0f)
+      alpha += 2.0f * kPi;
+    const float since_touch_down =
+        alpha < kPi ? duty_ * alpha / kPi : duty_ + (1.0f - duty_) * (alpha - kPi) / kPi;
+    cpg_phase_[i] = wrap01(since_touch_down - duty_);
+  }
+  from_cpg_ = true;
+  count_touch_downs();
+}
+
+void GaitPhases::count_touch_downs() {
   touched_down_ = false;
   for (int i = 0; i < kLegCount; ++i) {
     const bool swing = leg(i).swing;
@@ -55,6 +77,8 @@ void GaitPhases::update(float dt_s, float freq_hz, GaitKind g, float duty_target
 
 // Leg i runs offset_i of a stride behind leg 1: its touch-down phase relative to leg 1.
 float GaitPhases::phase(int leg) const {
+  if (from_cpg_)
+    return cpg_phase_[leg];
   return wrap01(master_ - offset_[leg]);
 }
 

@@ -44,19 +44,18 @@ script::ScriptLimits limits_from(const MotionBrainParams& p) {
 
 }  // namespace
 
-MotionBrainApp::MotionBrainApp(const hal::Hal& hal, const RobotModel& model,
-                               const MotionBrainParams& params)
+MotionBrainApp::MotionBrainApp(const hal::Hal& hal, const RobotModel& model, const ParamSet& params)
     : hal_(hal),
       model_(model),
-      params_(params),
+      params_(params.motion_brain),
       dt_s_(1.0f / model.rates.rm48_hz),
       tm4c_(hal.uart_for(hal::UartId::kLowerBrain)),
       odroid_(hal.uart_for(hal::UartId::kUpperBrain)),
       dec_tm4c_(&MotionBrainApp::on_tm4c_frame, this),
       dec_odroid_(&MotionBrainApp::on_odroid_frame, this),
-      interp_(limits_from(params), &MotionBrainApp::on_script, this),
+      interp_(limits_from(params.motion_brain), &MotionBrainApp::on_script, this),
       walk_(model, params),
-      guard_(model, params.joint_margin_rad, params.joint_max_step_rad) {
+      guard_(model, params.motion_brain.joint_margin_rad, params.motion_brain.joint_max_step_rad) {
   cmd_.height_m = params_.stand_height_m;
   for (int k = 0; k < kJointCount; ++k) {
     q_sent_[k] = guard_.last_safe()[k];
@@ -274,6 +273,8 @@ void MotionBrainApp::targets(float q[kJointCount]) {
       in.stop = cmd_.goal != MotionGoal::kWalk;
       in.tilt_rad[0] = attitude_[0];
       in.tilt_rad[1] = attitude_[1];
+      in.rate_radps[0] = gyro_radps_[0];
+      in.rate_radps[1] = gyro_radps_[1];
       WalkOutput out;
       walk_.update(in, dt_s_, out);
       for (int k = 0; k < kJointCount; ++k)

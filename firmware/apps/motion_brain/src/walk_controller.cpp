@@ -23,8 +23,8 @@ float smooth01(float u) {
 
 }  // namespace
 
-WalkController::WalkController(const RobotModel& model, const MotionBrainParams& params)
-    : model_(model), params_(params) {}
+WalkController::WalkController(const RobotModel& model, const ParamSet& params)
+    : model_(model), params_(params.motion_brain), cpg_model_(cpg_model_for(model, params)) {}
 
 Vec3f WalkController::nominal_foot(int leg, float height_m) const {
   const float sigma = model_.leg_angle_rad[leg];
@@ -33,8 +33,24 @@ Vec3f WalkController::nominal_foot(int leg, float height_m) const {
   return Vec3f(r * std::cos(sigma), r * std::sin(sigma), -(height_m - model_.foot.radius_m));
 }
 
+cpg::CpgModel cpg_model_for(const RobotModel& model, const ParamSet& params) {
+  cpg::CpgModel m = cpg::cpg_model_from(params.cpg, model);
+  // The stance fractions are the gait's, tuned with the rest of it (docs/gait.md).
+  m.duty_factor[static_cast<int>(cpg::Gait::kTrot)] = params.motion_brain.trot_duty;
+  m.duty_factor[static_cast<int>(cpg::Gait::kWalk)] = params.motion_brain.walk_duty;
+  return m;
+}
+
 void WalkController::start(GaitKind gait) {
   phases_.reset(gait, gait == GaitKind::kTrot ? params_.trot_duty : params_.walk_duty);
+  // The CPG starts locked in the gait's pattern with front-left at lift-off (phase 0.5 of the
+  // oscillator), as the clock does.
+  const cpg::Gait g = gait == GaitKind::kTrot ? cpg::Gait::kTrot : cpg::Gait::kWalk;
+  cpg::cpg_reset(cpg_model_, cpg_, g, 0.5f);
+  cpg_out_ = cpg::CpgOutput{};
+  for (int i = 0; i < kLegCount; ++i) {
+    last_foot_m_[i] = nominal_foot(i, params_.stand_height_m);
+  }
   twist_ = BodyTwist{0.0f, 0.0f, 0.0f};
   shift_m_ = Vec3f::Zero();
   zero_twist_s_ = 0.0f;
@@ -61,7 +77,27 @@ void WalkController::update(const WalkInput& in, float dt_s, WalkOutput& out) {
              params_.stride_freq_min_hz, params_.stride_freq_max_hz);
   freq_hz_ = trot_freq * (1.0f - phases_.duty()) / (1.0f - params_.trot_duty);
   const float duty = in.gait == GaitKind::kTrot ? params_.trot_duty : params_.walk_duty;
-  phases_.update(dt_s, freq_hz_, in.gait, duty, params_.gait_blend_s);
+  if (params_.use_cpg) {
+    // The CPG (eq. 5.1-5.4) with its reflexes (eq. 5.2-5.3). It runs in its own time: the step
+    // is scaled so that it turns at this stride frequency rather than at its own law's (a time
+    // scaling keeps its limit cycle, its locking and its phase pattern).
+    cpg::CpgInput ci;
+    ci.gait = in.gait == GaitKind::kTrot ? cpg::Gait::kTrot : cpg::Gait::kWalk;
+    ci.speed_mps = std::hypot(twist_.vx_mps, twist_.vy_mps);
+    ci.turn_rate_radps = twist_.wz_radps;
+    ci.reflex_enabled = params_.reflex_enabled;
+    ci.trunk_rate_radps[0] = in.rate_radps[0];
+    ci.trunk_rate_radps[1] = in.rate_radps[1];
+    for (int i = 0; i < kLegCount; ++i) {
+      ci.foot_xy_m[i][0] = last_foot_m_[i].x();
+      ci.foot_xy_m[i][1] = last_foot_m_[i].y();
+    }
+    const float f_own = cpg::cpg_frequency_hz(cpg_model_, ci.speed_mps, ci.turn_rate_radps);
+    cpg::cpg_update(cpg_model_, cpg_, ci, dt_s * freq_hz_ / f_own, cpg_out_);
+    phases_.set_from_cpg(cpg_out_, in.gait);
+  } else {
+    phases_.update(dt_s, freq_hz_, in.gait, duty, params_.gait_blend_s);
+  }
   const float step_h = clampf(params_.step_height_min_m + params_.step_height_gain_s * speed,
                               params_.step_height_min_m, params_.step_height_max_m);
   const float stance_s = phases_.duty() / freq_hz_;
@@ -121,6 +157,9 @@ void WalkController::update(const WalkInput& in, float dt_s, WalkOutput& out) {
     gamma[i] = model_.gait.ankle_gamma_rad;
   }
   out.ik_status = robot_ik_world<float>(model_, trunk, out.foot_m, gamma, out.q_rad, res);
+  for (int i = 0; i < kLegCount; ++i) {
+    last_foot_m_[i] = out.foot_m[i] - shift_m_;  // relative to the trunk, for the reflexes
+  }
 
   // Stopping: once the twist is zero, every leg steps once more onto its nominal point; at the
   // first touch-down boundary after a whole stride all feet are down (the standing posture then

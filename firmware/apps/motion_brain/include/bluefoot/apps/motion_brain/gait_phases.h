@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "bluefoot/apps/motion_brain/gait_pattern.h"
+#include "bluefoot/cpg/cpg_types.h"
 #include "bluefoot/robot_model/robot_model.h"
 
 namespace bluefoot::apps {
@@ -24,6 +25,10 @@ class GaitPhases {
   void reset(GaitKind g, float duty);
   /// Advances by dt at `freq_hz`; the offsets and duty move toward `g`'s over `blend_s`.
   void update(float dt_s, float freq_hz, GaitKind g, float duty_target, float blend_s);
+  /// Takes the phases from the CPG instead of the clock: each oscillator's forward angle
+  /// alpha = -atan2(y2, y1) (0 at touch-down, stance while alpha < pi) turned into time since
+  /// lift-off with the CPG's duty factor (eq. 5.4 runs each half at its own constant rate).
+  void set_from_cpg(const cpg::CpgOutput& out, GaitKind g);
   float phase(int leg) const;  ///< [0, 1), 0 = lift-off
   LegPhase leg(int leg) const { return split_phase(phase(leg), duty_); }
   float duty() const { return duty_; }
@@ -34,7 +39,11 @@ class GaitPhases {
   uint32_t touch_downs() const { return touch_downs_; }
 
  private:
+  void count_touch_downs();
+
   float master_ = 0.0f;
+  bool from_cpg_ = false;
+  float cpg_phase_[kLegCount] = {};
   float offset_[kLegCount] = {};
   float duty_ = 0.5f;
   GaitKind target_ = GaitKind::kTrot;

@@ -50,7 +50,7 @@ class MotionBrainApp {
  public:
   /// `hal` must hold the kLowerBrain UART (TM4C link); kUpperBrain (ODROID) and the IMU are used
   /// when present. `model` and `params` must outlive the application.
-  MotionBrainApp(const hal::Hal& hal, const RobotModel& model, const MotionBrainParams& params);
+  MotionBrainApp(const hal::Hal& hal, const RobotModel& model, const ParamSet& params);
   void step();
 
   MotionState state() const { return state_; }

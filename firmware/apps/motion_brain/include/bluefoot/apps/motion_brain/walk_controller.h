@@ -8,17 +8,20 @@
 #include "bluefoot/apps/motion_brain/gait_pattern.h"
 #include "bluefoot/apps/motion_brain/gait_phases.h"
 #include "bluefoot/apps/motion_brain/motion_params.h"
+#include "bluefoot/cpg/cpg.h"
+#include "bluefoot/cpg/cpg_model.h"
 #include "bluefoot/robot_model/robot_model.h"
 
 namespace bluefoot::apps {
 
 struct WalkInput {
-  BodyTwist command;  ///< wanted twist (already within the command limits)
-  GaitKind gait;      ///< wanted gait
-  float height_m;     ///< trunk over the ground
-  float rpy_rad[3];   ///< trunk pose relative to the heading frame
-  bool stop;          ///< bring the twist to zero and stop at the next touch-down
-  float tilt_rad[2];  ///< estimated trunk roll and pitch against gravity (EKF), for slopes
+  BodyTwist command;    ///< wanted twist (already within the command limits)
+  GaitKind gait;        ///< wanted gait
+  float height_m;       ///< trunk over the ground
+  float rpy_rad[3];     ///< trunk pose relative to the heading frame
+  bool stop;            ///< bring the twist to zero and stop at the next touch-down
+  float tilt_rad[2];    ///< estimated trunk roll and pitch against gravity (EKF), for slopes
+  float rate_radps[2];  ///< estimated trunk roll and pitch rate, body frame (reflexes, eq. 5.3)
 };
 
 struct WalkOutput {
@@ -27,9 +30,12 @@ struct WalkOutput {
   Vec3f foot_m[kLegCount];   ///< foot targets, heading frame
 };
 
+/// The CPG model the walk runs: the table's CPG group with the motion brain's duty factors.
+cpg::CpgModel cpg_model_for(const RobotModel& model, const ParamSet& params);
+
 class WalkController {
  public:
-  WalkController(const RobotModel& model, const MotionBrainParams& params);
+  WalkController(const RobotModel& model, const ParamSet& params);
   /// Starts walking from the standing posture (phases reset, twist from zero).
   void start(GaitKind gait);
   void update(const WalkInput& in, float dt_s, WalkOutput& out);
@@ -40,12 +46,19 @@ class WalkController {
   float stride_frequency_hz() const { return freq_hz_; }
   const GaitPhases& phases() const { return phases_; }
   const Vec3f& trunk_shift_m() const { return shift_m_; }
+  /// The CPG's last output (zero while the phase clock runs: motion_brain.use_cpg off).
+  const cpg::CpgOutput& cpg_output() const { return cpg_out_; }
+  bool uses_cpg() const { return params_.use_cpg; }
   /// Neutral foot point of `leg` at trunk height `height_m`, heading frame.
   Vec3f nominal_foot(int leg, float height_m) const;
 
  private:
   const RobotModel& model_;
   const MotionBrainParams& params_;
+  cpg::CpgModel cpg_model_;
+  cpg::CpgState cpg_{};
+  cpg::CpgOutput cpg_out_{};
+  Vec3f last_foot_m_[kLegCount];
   GaitPhases phases_;
   BodyTwist twist_{0.0f, 0.0f, 0.0f};
   float freq_hz_ = 0.0f;
