@@ -275,6 +275,8 @@ void MotionBrainApp::targets(float q[kJointCount]) {
       in.tilt_rad[1] = attitude_[1];
       in.rate_radps[0] = gyro_radps_[0];
       in.rate_radps[1] = gyro_radps_[1];
+      in.q_rad = q_sent_;
+      in.contacts = contacts_;
       WalkOutput out;
       walk_.update(in, dt_s_, out);
       for (int k = 0; k < kJointCount; ++k)

@@ -24,7 +24,11 @@ float smooth01(float u) {
 }  // namespace
 
 WalkController::WalkController(const RobotModel& model, const ParamSet& params)
-    : model_(model), params_(params.motion_brain), cpg_model_(cpg_model_for(model, params)) {}
+    : model_(model),
+      params_(params.motion_brain),
+      cpg_model_(cpg_model_for(model, params)),
+      foothold_model_(foothold::foothold_model_from(params.foothold, model)),
+      zmp_model_(zmp::zmp_model_from(params.zmp)) {}
 
 Vec3f WalkController::nominal_foot(int leg, float height_m) const {
   const float sigma = model_.leg_angle_rad[leg];
@@ -48,6 +52,9 @@ void WalkController::start(GaitKind gait) {
   const cpg::Gait g = gait == GaitKind::kTrot ? cpg::Gait::kTrot : cpg::Gait::kWalk;
   cpg::cpg_reset(cpg_model_, cpg_, g, 0.5f);
   cpg_out_ = cpg::CpgOutput{};
+  foothold::foothold_reset(foothold_model_, foothold_);
+  zmp::zmp_reset(zmp_);
+  zmp_out_.offset_m[0] = zmp_out_.offset_m[1] = 0.0f;
   for (int i = 0; i < kLegCount; ++i) {
     last_foot_m_[i] = nominal_foot(i, params_.stand_height_m);
   }
@@ -95,6 +102,10 @@ void WalkController::update(const WalkInput& in, float dt_s, WalkOutput& out) {
     const float f_own = cpg::cpg_frequency_hz(cpg_model_, ci.speed_mps, ci.turn_rate_radps);
     cpg::cpg_update(cpg_model_, cpg_, ci, dt_s * freq_hz_ / f_own, cpg_out_);
     phases_.set_from_cpg(cpg_out_, in.gait);
+    if (params_.use_foothold) {
+      update_foothold(in, dt_s, out);
+      return;
+    }
   } else {
     phases_.update(dt_s, freq_hz_, in.gait, duty, params_.gait_blend_s);
   }
@@ -164,6 +175,48 @@ void WalkController::update(const WalkInput& in, float dt_s, WalkOutput& out) {
   // Stopping: once the twist is zero, every leg steps once more onto its nominal point; at the
   // first touch-down boundary after a whole stride all feet are down (the standing posture then
   // takes the trunk shift back in joint space, on four feet).
+  const bool still = twist_.vx_mps == 0.0f && twist_.vy_mps == 0.0f && twist_.wz_radps == 0.0f;
+  zero_twist_s_ = (in.stop && still) ? zero_twist_s_ + dt_s : 0.0f;
+  stopped_ = in.stop && zero_twist_s_ * freq_hz_ >= 1.0f && phases_.touched_down();
+}
+
+// The thesis's chain (docs/gait.md, "Using the libraries"): the foothold controller (eq. 5.7-5.9)
+// moves the feet in its ground-fixed walk frame W after the virtual body, on the CPG's schedule;
+// the ZMP controller (eq. 5.10-5.13) places the trunk; the IK takes both in W.
+void WalkController::update_foothold(const WalkInput& in, float dt_s, WalkOutput& out) {
+  foothold::FootholdInput fi;
+  fi.velocity_mps[0] = twist_.vx_mps;
+  fi.velocity_mps[1] = twist_.vy_mps;
+  fi.turn_rate_radps = twist_.wz_radps;
+  foothold::foothold_schedule_from_cpg(cpg_out_, fi);
+  fi.stance_time_s = phases_.duty() / freq_hz_;  // the CPG runs time-scaled (above)
+  fi.contacts_valid = true;
+  for (int i = 0; i < kLegCount; ++i)
+    fi.contact[i] = ((in.contacts >> i) & 1u) != 0;
+  foothold::FootholdOutput fo;
+  foothold::foothold_update(foothold_model_, foothold_, fi, dt_s, fo);
+  // Heights in W are measured from the foot-sphere centres.
+  const float h = in.height_m - model_.foot.radius_m;
+  const TrunkPose trunk =
+      foothold::foothold_trunk_pose(foothold_, zmp_.offset_m, h, in.rpy_rad[0], in.rpy_rad[1]);
+  float gamma[kLegCount];
+  IkResult res[kLegCount];
+  for (int i = 0; i < kLegCount; ++i) {
+    out.foot_m[i] = fo.foot_m[i];
+    gamma[i] = model_.gait.ankle_gamma_rad;
+  }
+  out.ik_status = robot_ik_world<float>(model_, trunk, out.foot_m, gamma, out.q_rad, res);
+  zmp::ZmpInput zi;
+  zi.trunk = trunk;
+  for (int k = 0; k < kJointCount; ++k)
+    zi.q_rad[k] = in.q_rad != nullptr ? in.q_rad[k] : out.q_rad[k];
+  for (int i = 0; i < kLegCount; ++i) {
+    zi.support_weight[i] = cpg::cpg_support_weight(cpg_model_, cpg_, i, params_.zmp_lead_cycles);
+    zi.foot_m[i] = fo.foot_m[i];
+  }
+  zmp::zmp_update(zmp_model_, model_, zmp_, zi, dt_s, zmp_out_);
+  shift_m_ = Vec3f(zmp_.offset_m[0], zmp_.offset_m[1], 0.0f);
+  foothold::foothold_feet_in_body(trunk, fo.foot_m, last_foot_m_);
   const bool still = twist_.vx_mps == 0.0f && twist_.vy_mps == 0.0f && twist_.wz_radps == 0.0f;
   zero_twist_s_ = (in.stop && still) ? zero_twist_s_ + dt_s : 0.0f;
   stopped_ = in.stop && zero_twist_s_ * freq_hz_ >= 1.0f && phases_.touched_down();

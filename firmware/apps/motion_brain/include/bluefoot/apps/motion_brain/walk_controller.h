@@ -10,7 +10,11 @@
 #include "bluefoot/apps/motion_brain/motion_params.h"
 #include "bluefoot/cpg/cpg.h"
 #include "bluefoot/cpg/cpg_model.h"
+#include "bluefoot/foothold/foothold.h"
+#include "bluefoot/foothold/foothold_model.h"
 #include "bluefoot/robot_model/robot_model.h"
+#include "bluefoot/zmp/zmp.h"
+#include "bluefoot/zmp/zmp_model.h"
 
 namespace bluefoot::apps {
 
@@ -22,6 +26,8 @@ struct WalkInput {
   bool stop;            ///< bring the twist to zero and stop at the next touch-down
   float tilt_rad[2];    ///< estimated trunk roll and pitch against gravity (EKF), for slopes
   float rate_radps[2];  ///< estimated trunk roll and pitch rate, body frame (reflexes, eq. 5.3)
+  const float* q_rad;   ///< the last joint targets, leg-major (the ZMP's leg point masses)
+  uint8_t contacts;     ///< foot contact bits (bit leg), for the foothold controller's resets
 };
 
 struct WalkOutput {
@@ -49,15 +55,24 @@ class WalkController {
   /// The CPG's last output (zero while the phase clock runs: motion_brain.use_cpg off).
   const cpg::CpgOutput& cpg_output() const { return cpg_out_; }
   bool uses_cpg() const { return params_.use_cpg; }
+  /// The ZMP controller's last output (use_foothold only).
+  const zmp::ZmpOutput& zmp_output() const { return zmp_out_; }
   /// Neutral foot point of `leg` at trunk height `height_m`, heading frame.
   Vec3f nominal_foot(int leg, float height_m) const;
 
  private:
+  void update_foothold(const WalkInput& in, float dt_s, WalkOutput& out);
+
   const RobotModel& model_;
   const MotionBrainParams& params_;
   cpg::CpgModel cpg_model_;
   cpg::CpgState cpg_{};
   cpg::CpgOutput cpg_out_{};
+  foothold::FootholdModel foothold_model_;
+  foothold::FootholdState foothold_{};
+  zmp::ZmpModel zmp_model_;
+  zmp::ZmpState zmp_{};
+  zmp::ZmpOutput zmp_out_{};
   Vec3f last_foot_m_[kLegCount];
   GaitPhases phases_;
   BodyTwist twist_{0.0f, 0.0f, 0.0f};
