@@ -21,6 +21,19 @@ def circ(a, b):
     return min(d, 1.0 - d)
 
 
+WALL_CLOCK = ("wall_time_s", "real_time_factor", "us_per_step", "physics_us_per_step",
+              "sensors_us_per_step", "harness_log_us_per_step")
+
+
+def strip_wall_clock(summary):
+    """The summary without the figures measured on the wall clock (never simulation data)."""
+    s = {k: v for k, v in summary.items() if k not in WALL_CLOCK}
+    if "firmware" in s:
+        s["firmware"] = {k: v for k, v in s["firmware"].items()
+                         if k not in ("app_us_per_step", "app_wall_s")}
+    return s
+
+
 def run(sim, scenario, duration, log, speed=None):
     cmd = [sim, "--scenario", scenario, "--json", "--log", log]
     if speed is not None:
@@ -58,11 +71,7 @@ def main():
                     os.path.join(tmp, "b.lcmlog"), "rb") as fb:
                 if fa.read() != fb.read():
                     failures.append("the two runs' logs differ")
-            if j != {**k, "wall_time_s": j["wall_time_s"], "real_time_factor": j["real_time_factor"],
-                     "us_per_step": j["us_per_step"],
-                     "physics_us_per_step": j["physics_us_per_step"],
-                     "sensors_us_per_step": j["sensors_us_per_step"],
-                     "harness_log_us_per_step": j["harness_log_us_per_step"]}:
+            if strip_wall_clock(j) != strip_wall_clock(k):
                 failures.append("the two runs' summaries differ (beyond wall-clock timings)")
     fw = j.get("firmware", {})
     summary = {key: j.get(key) for key in (
