@@ -31,7 +31,7 @@ LegPhase split_phase(float phase, float duty) {
 }
 
 Vec3f foot_target(const Vec3f& nominal_m, const BodyTwist& twist, float stance_time_s,
-                  float step_height_m, const LegPhase& phase) {
+                  float step_height_m, const LegPhase& phase, float reach) {
   // Stride of the stance foot relative to the body: it travels -L from +L/2 to -L/2.
   const Vec3f L = body_velocity_at(twist, nominal_m) * stance_time_s;
   const float s = phase.progress < 0.0f ? 0.0f : (phase.progress > 1.0f ? 1.0f : phase.progress);
@@ -41,7 +41,10 @@ Vec3f foot_target(const Vec3f& nominal_m, const BodyTwist& twist, float stance_t
     // Vertical: a half sine, which lifts the foot off at once (a (1 - cos) / 2 bump lifts it so
     // slowly that the lagging servos drag it forward on the ground for a tenth of the stride:
     // measured, 24 % of the speed lost and the touch-downs 0.1 stride off the trot pattern).
-    const float x = s - std::sin(kTwoPi * s) / kTwoPi;
+    // The horizontal return ends before the foot comes down (swing_reach_fraction of the swing),
+    // so a foot that meets the ground early (an uphill slope, a bump) lands without sliding.
+    const float u = s >= reach ? 1.0f : s / reach;
+    const float x = u - std::sin(kTwoPi * u) / kTwoPi;
     p += L * (x - 0.5f);
     p.z() += step_height_m * std::sin(0.5f * kTwoPi * s);
   } else {

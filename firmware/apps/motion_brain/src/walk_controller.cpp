@@ -164,7 +164,8 @@ void WalkController::update(const WalkInput& in, float dt_s, WalkOutput& out) {
     // compliance slope and the link): the foot targets are taken that far ahead in the stride.
     const LegPhase ahead =
         split_phase(phases_.phase(i) + params_.servo_lead_s * freq_hz_, phases_.duty());
-    out.foot_m[i] = foot_target(nominal[i], twist_, stance_s, step_h, ahead);
+    out.foot_m[i] =
+        foot_target(nominal[i], twist_, stance_s, step_h, ahead, params_.swing_reach_fraction);
     gamma[i] = model_.gait.ankle_gamma_rad;
   }
   out.ik_status = robot_ik_world<float>(model_, trunk, out.foot_m, gamma, out.q_rad, res);

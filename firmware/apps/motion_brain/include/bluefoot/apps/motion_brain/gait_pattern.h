@@ -24,9 +24,10 @@ struct BodyTwist {
 Vec3f body_velocity_at(const BodyTwist& twist, const Vec3f& p_m);
 
 /// The foot target of one leg: `nominal_m` its neutral point (heading frame), the stride of
-/// the stance foot `stance_time_s` long, the swing lifting `step_height_m`.
+/// the stance foot `stance_time_s` long, the swing lifting `step_height_m` and finishing its
+/// horizontal return at `reach` (0..1] of the swing.
 Vec3f foot_target(const Vec3f& nominal_m, const BodyTwist& twist, float stance_time_s,
-                  float step_height_m, const LegPhase& phase);
+                  float step_height_m, const LegPhase& phase, float reach = 1.0f);
 
 /// A leg's phase in [0, 1) (0 = lift-off) split into swing and stance, with `duty` the stance
 /// fraction (swing is [0, 1 - duty)).
