@@ -39,7 +39,17 @@ def _measure(preset):
     if rc != 0 or not parsed["bench"]:
         sys.stderr.write("\n".join(lines) + f"\nbench firmware: {preset} run failed (rc {rc})\n")
         return None
-    return parsed["bench"]
+    bench = dict(parsed["bench"])
+    # The whole motion brain step (firmware/apps/motion_brain's on-target test), on the RM48.
+    if preset == "rm48":
+        mb = os.path.join(paths.build_dir(preset), "target_tests", "motion_brain.elf")
+        rc, lines = qemu.run_qemu(machine, mb, icount=True)
+        got = qemu.parse(lines)["bench"] if rc == 0 else {}
+        if not got:
+            sys.stderr.write("\n".join(lines) + "\nbench firmware: the motion brain run failed\n")
+            return None
+        bench.update(got)
+    return bench
 
 
 def run(args):
