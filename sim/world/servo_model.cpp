@@ -4,24 +4,36 @@
 #include <cmath>
 #include <limits>
 
+#include "bluefoot/robot_model/servo_units.h"
+
 namespace bluefoot::sim {
 
 namespace {
 double d(float v) {
   return static_cast<double>(v);
 }
+
+// double -> float without the undefined conversion of a finite value beyond the float range.
+float to_float_saturating(double v) {
+  constexpr double kMax = static_cast<double>(std::numeric_limits<float>::max());
+  if (v > kMax) {
+    return std::numeric_limits<float>::infinity();
+  }
+  if (v < -kMax) {
+    return -std::numeric_limits<float>::infinity();
+  }
+  return static_cast<float>(v);  // NaN stays NaN
+}
+
 }  // namespace
 
 int32_t servo_steps_from_rad(const ServoModel& s, double q_rad) {
-  if (!std::isfinite(q_rad)) {
-    return s.center_step;  // never NaN to a servo: a non-finite goal holds the centre
-  }
-  const double steps = std::round(q_rad / static_cast<double>(s.rad_per_step)) + s.center_step;
-  return static_cast<int32_t>(std::clamp(steps, 0.0, static_cast<double>(s.position_steps - 1)));
+  return servo_position_from_rad(s, to_float_saturating(q_rad));
 }
 
 double servo_rad_from_steps(const ServoModel& s, int32_t steps) {
-  return static_cast<double>(steps - s.center_step) * static_cast<double>(s.rad_per_step);
+  const int32_t clamped = std::clamp<int32_t>(steps, 0, s.position_steps - 1);
+  return static_cast<double>(servo_rad_from_position(s, static_cast<uint16_t>(clamped)));
 }
 
 double servo_quantise_rad(const ServoModel& s, double q_rad) {

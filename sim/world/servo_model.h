@@ -16,7 +16,10 @@
 
 namespace bluefoot::sim {
 
-/// Goal position units of the AX-12A: 1024 steps over 300 deg, `center_step` = joint zero.
+/// Goal position units of the AX-12A: 1024 steps over 300 deg, `center_step` = joint zero. These
+/// are the firmware's conversion (bluefoot/robot_model/servo_units.h), so the simulated servos
+/// quantise exactly as the firmware does, NaN and +-inf included: q is taken as float32 (a double
+/// beyond the float range saturates to +-inf, clamped to the ends).
 int32_t servo_steps_from_rad(const ServoModel& s, double q_rad);
 double servo_rad_from_steps(const ServoModel& s, int32_t steps);
 /// q quantised to the nearest goal-position step (and clamped to the 0..1023 range).
