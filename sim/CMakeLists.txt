@@ -18,6 +18,7 @@ bluefoot_project_flags(bluefoot_sim_link)
 
 bluefoot_add_gtest(bluefoot_sim_link_test
   SOURCES link/uart_line_test.cpp link/lcm_uart_test.cpp link/half_duplex_test.cpp
+          link/table2_links_test.cpp
   LIBS bluefoot_sim_link bluefoot_sim_check)
 
 # The ODE world: robot from the robot model, servo model, terrain, contacts, disturbances.

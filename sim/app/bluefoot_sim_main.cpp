@@ -215,7 +215,7 @@ int main(int argc, char** argv) {
       r.steps > 0 ? 1e6 * r.sensors_wall_s / static_cast<double>(r.steps) : 0.0;
   j["harness_log_us_per_step"] =
       r.steps > 0 ? 1e6 * r.publish_wall_s / static_cast<double>(r.steps) : 0.0;
-  j["controller"] = sc.controller.type;
+  j["controller"] = sc.controller_type;
   j["ik_status"] = r.ik_status;
   j["friction"] = sc.world.physics.friction;
   j["terrain"] = terrain_type_name(sc.world.terrain.type);

@@ -25,8 +25,8 @@ struct HalDemoOptions {
 };
 
 // The TM4C <-> RM48 pair of thesis Table 2.
-inline constexpr const char* kDemoChannelTm4cToRm48 = kTable2Links[2].a_to_b;
-inline constexpr const char* kDemoChannelRm48ToTm4c = kTable2Links[2].b_to_a;
+inline constexpr const char* kDemoChannelTm4cToRm48 = table2_link(hal::UartId::kMotionBrain).a_to_b;
+inline constexpr const char* kDemoChannelRm48ToTm4c = table2_link(hal::UartId::kMotionBrain).b_to_a;
 
 /// The processors and applications of the demo inside one harness. A processor that is not
 /// local here (multi-process) has no application in this process.

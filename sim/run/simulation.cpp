@@ -28,16 +28,6 @@ int64_t period_us(double rate_hz, int64_t step_us) {
   return std::max<int64_t>(step_us, (p / step_us) * step_us);
 }
 
-StandControllerConfig controller_config(const ControllerConfig& c) {
-  StandControllerConfig s;
-  s.sit_s = c.sit_s;
-  s.rise_s = c.rise_s;
-  s.sit_height_m = c.sit_height_m;
-  s.stand_height_m = c.stand_height_m;
-  s.foot_radius_m = c.foot_radius_m;
-  return s;
-}
-
 }  // namespace
 
 Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
@@ -52,7 +42,7 @@ Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
   scenario_.world.terrain.seed = derive_seed(scenario_.seed, "terrain");
   world_ = std::make_unique<World>(model_, scenario_.world);
   harness_ = std::make_unique<SilHarness>(*lcm_, step_us_);
-  controller_ = std::make_unique<StandController>(model_, controller_config(scenario_.controller));
+  controller_ = std::make_unique<StandController>(model_, scenario_.controller);
   goal_period_us_ = period_us(static_cast<double>(model_.rates.servo_command_hz), step_us_);
   const double imu_hz = scenario_.imu.rate_hz > 0.0 ? scenario_.imu.rate_hz
                                                     : static_cast<double>(model_.rates.rm48_hz);
@@ -283,7 +273,7 @@ void Simulation::wire_motion_brain(SimProcessor& p) {
 
 ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& config,
                                              ServoBusTurnaround turnaround) {
-  const auto& link = kTable2Links[1];  // TM4C UART2 <-> AX-12 network
+  const Table2Link& link = table2_link(hal::UartId::kServoBus);  // TM4C UART2 <-> AX-12 bus
   LineConfig line = config;
   line.seed = derive_seed(scenario_.seed, link.a_to_b);
   const SilHarness::DeviceLink ends =

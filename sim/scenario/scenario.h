@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "control/stand_controller.h"
 #include "link/uart_line.h"
 #include "sensors/battery_model.h"
 #include "sensors/imu_sensor.h"
@@ -29,15 +30,6 @@ struct CommandSegment {
   double turn_radps = 0.0;    ///< yaw rate
 };
 
-struct ControllerConfig {
-  std::string type = "stand";   ///< "stand": sit, stand up through the IK, hold
-  double sit_s = 0.5;           ///< time held in the sitting pose before rising
-  double rise_s = 2.0;          ///< time to rise from sitting to standing
-  double sit_height_m = 0.08;   ///< trunk origin above the feet's contact plane when sitting
-  double stand_height_m = 0.0;  ///< 0: the robot model's standing height
-  double foot_radius_m = 0.13;  ///< foot distance from the hip axis, horizontal (hip frame)
-};
-
 struct Scenario {
   std::string name;
   std::string source;  ///< the file it came from
@@ -46,7 +38,8 @@ struct Scenario {
   Eigen::Vector3d start_xyz_m = Eigen::Vector3d::Zero();  ///< trunk start over the ground, m
   double start_yaw_rad = 0.0;
   WorldConfig world;
-  ControllerConfig controller;
+  std::string controller_type = "stand";  ///< "stand": sit, stand up through the IK, hold
+  StandControllerConfig controller;       ///< the scenario's `controller:` map
   std::vector<CommandSegment> commands;
   ImuConfig imu;
   bool imu_enabled = true;

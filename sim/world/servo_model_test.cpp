@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+
+#include "bluefoot/robot_model/servo_units.h"
 
 namespace bluefoot::sim {
 namespace {
@@ -20,6 +23,29 @@ TEST(ServoModel, QuantisesTo1024StepsOver300Degrees) {
   EXPECT_EQ(servo_steps_from_rad(s, 10.0), 1023);  // clamped to the range
   EXPECT_EQ(servo_steps_from_rad(s, -10.0), 0);
   EXPECT_EQ(servo_steps_from_rad(s, std::nan("")), 512);  // never NaN to a servo
+}
+
+// The simulated servos quantise exactly as the firmware does (one conversion): the same step for
+// every angle, NaN, +-inf and doubles beyond the float range included.
+TEST(ServoModel, QuantisesExactlyAsTheFirmware) {
+  const ServoModel& s = servo();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(servo_steps_from_rad(s, inf), 1023);
+  EXPECT_EQ(servo_steps_from_rad(s, -inf), 0);
+  EXPECT_EQ(servo_steps_from_rad(s, 1e39), 1023);
+  EXPECT_EQ(servo_steps_from_rad(s, -1e300), 0);
+  const float finf = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(servo_steps_from_rad(s, inf), servo_position_from_rad(s, finf));
+  EXPECT_EQ(servo_steps_from_rad(s, -inf), servo_position_from_rad(s, -finf));
+  EXPECT_EQ(servo_steps_from_rad(s, std::nan("")),
+            servo_position_from_rad(s, std::numeric_limits<float>::quiet_NaN()));
+  for (double q = -3.0; q <= 3.0; q += 0.000731) {
+    ASSERT_EQ(servo_steps_from_rad(s, q), servo_position_from_rad(s, static_cast<float>(q))) << q;
+  }
+  for (int p = 0; p < 1024; ++p) {
+    ASSERT_EQ(servo_rad_from_steps(s, p),
+              static_cast<double>(servo_rad_from_position(s, static_cast<uint16_t>(p))));
+  }
 }
 
 TEST(ServoModel, LoadRegisterRoundTrips) {

@@ -153,7 +153,7 @@ constexpr RobotModel make_default_model() {
   s.joint_viscous_Nms_per_rad = 0.01f;
   s.joint_coulomb_Nm = 0.03f;
 
-  m.rates = ControlRates{50.0f, 100.0f, 1000.0f, 50.0f};
+  m.rates = kControlRates;
 
   // Standing pose: thigh level, shank and foot link straight down (gamma = -pi/2).
   m.standing_q_rad[0] = 0.0f;

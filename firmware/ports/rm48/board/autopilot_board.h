@@ -5,22 +5,26 @@
 // sensor parts are not known), see docs/firmware.md.
 #pragma once
 
+#include "bluefoot/hal/uart_rates.h"
 #include "bluefoot/rm48/regs/sci.h"
 #include "bluefoot/rm48/regs/spi.h"
 #include "bluefoot/rm48/regs/sys.h"
 #include "bluefoot/rm48/regs/vim.h"
 #include "bluefoot/rm48/sci_uart.h"
 #include "bluefoot/rm48/spi_bus.h"
+#include "bluefoot/robot_model/robot_model.h"
 
 namespace bluefoot::rm48::board {
 
-/// Control period of the motion brain: the thesis's ~100 Hz loop (3.1.1).
-constexpr uint32_t kControlPeriod_us = 10000U;
+/// Control period of the motion brain: the thesis's ~100 Hz loop (3.1.1), from the model.
+constexpr uint32_t kControlPeriod_us = period_us_from_hz(kControlRates.rm48_hz);
 /// RTI tick: 1 kHz.
 constexpr uint32_t kTick_us = 1000U;
 
-constexpr SciConfig kSciLowerBrain{reg::SCILIN_BASE, reg::VIM_CH_LIN_LVL0, 223400U};
-constexpr SciConfig kSciUpperBrain{reg::SCI_BASE, reg::VIM_CH_SCI_LVL0, 223400U};
+constexpr SciConfig kSciLowerBrain{reg::SCILIN_BASE, reg::VIM_CH_LIN_LVL0,
+                                   hal::uart_baud_bps(hal::UartId::kLowerBrain)};
+constexpr SciConfig kSciUpperBrain{reg::SCI_BASE, reg::VIM_CH_SCI_LVL0,
+                                   hal::uart_baud_bps(hal::UartId::kUpperBrain)};
 
 /// IMU bus [U]: MibSPI1, SCS0, 1 MHz, mode 3 (CPOL 1, CPHA 0 in TI's phase convention), the
 /// usual set-up of MEMS IMUs; check against the sensor parts once they are known.

@@ -1,6 +1,7 @@
 // Pin assignments of the AutoPilot's TM4C123 (see autopilot_board.h for what is confirmed).
 #include "autopilot_board.h"
 
+#include "bluefoot/hal/uart_rates.h"
 #include "bluefoot/tm4c123/regs/core.h"
 #include "bluefoot/tm4c123/regs/gpio.h"
 #include "bluefoot/tm4c123/regs/uart.h"
@@ -12,14 +13,26 @@ using namespace reg;  // NOLINT: register names as the datasheet spells them
 // Servo-bus direction pin (tristate buffer enable, high = transmit) [U].
 constexpr Pin kServoDir{GPIO_PORTD_BASE, 2, false};
 
-const UartConfig kUartGroundStation{UART0_BASE, 1U << 0, INT_UART0, 57600U, GPIO_PORTA_BASE, 0, 1,
-                                    1,          false,   0U,        0};
-const UartConfig kUartMotionBrain{UART1_BASE, 1U << 1, INT_UART1, 223400U, GPIO_PORTB_BASE, 0, 1,
-                                  1,          false,   0U,        0};
+const UartConfig kUartGroundStation{
+    UART0_BASE,      1U << 0, INT_UART0, hal::uart_baud_bps(hal::UartId::kGroundStation),
+    GPIO_PORTA_BASE, 0,       1,         1,
+    false,           0U,      0};
+const UartConfig kUartMotionBrain{
+    UART1_BASE,      1U << 1, INT_UART1, hal::uart_baud_bps(hal::UartId::kMotionBrain),
+    GPIO_PORTB_BASE, 0,       1,         1,
+    false,           0U,      0};
 // PD7 (U2TX) is a locked pin: the UART driver unlocks it (GPIOLOCK key, GPIOCR) before muxing.
-const UartConfig kUartServoBus{
-    UART2_BASE, 1U << 2, INT_UART2,           1000000U,     GPIO_PORTD_BASE, 6, 7,
-    1,          true,    kServoDir.port_base, kServoDir.pin};
+const UartConfig kUartServoBus{UART2_BASE,
+                               1U << 2,
+                               INT_UART2,
+                               hal::uart_baud_bps(hal::UartId::kServoBus),
+                               GPIO_PORTD_BASE,
+                               6,
+                               7,
+                               1,
+                               true,
+                               kServoDir.port_base,
+                               kServoDir.pin};
 
 // Order = hal::DigitalOut / hal::DigitalIn order.
 const GpioMap kGpio{

@@ -8,14 +8,15 @@
 // JTAG pins (PC0-PC3) and the UART pins, and must be checked against the board before use.
 #pragma once
 
+#include "bluefoot/robot_model/robot_model.h"
 #include "bluefoot/tm4c123/adc_driver.h"
 #include "bluefoot/tm4c123/gpio_driver.h"
 #include "bluefoot/tm4c123/uart_driver.h"
 
 namespace bluefoot::tm4c123::board {
 
-/// Control period of the lower brain: the thesis's ~50 Hz servo loop (3.1.1).
-constexpr uint32_t kControlPeriod_us = 20000U;
+/// Control period of the lower brain: the thesis's ~50 Hz servo loop (3.1.1), from the model.
+constexpr uint32_t kControlPeriod_us = period_us_from_hz(kControlRates.tm4c_hz);
 /// SysTick rate: 1 kHz (clock resolution between ticks comes from the SysTick counter).
 constexpr uint32_t kTick_Hz = 1000U;
 

@@ -101,6 +101,19 @@ struct ControlRates {
   float servo_command_hz;  ///< servo goal updates, 50 Hz (thesis 4.3)
 };
 
+/// The rates of thesis 3.1.1 and 4.3, the one place they are written: the model's `rates`, the
+/// chip ports' control periods and the simulator's periods are all derived from these.
+inline constexpr ControlRates kControlRates{50.0f, 100.0f, 1000.0f, 50.0f};
+
+/// The period of a loop at `rate_hz`, whole microseconds (rounded).
+constexpr uint32_t period_us_from_hz(float rate_hz) {
+  return static_cast<uint32_t>(1e6 / static_cast<double>(rate_hz) + 0.5);
+}
+
+static_assert(period_us_from_hz(kControlRates.tm4c_hz) == 20000U, "lower brain: 50 Hz");
+static_assert(period_us_from_hz(kControlRates.rm48_hz) == 10000U, "motion brain: 100 Hz");
+static_assert(period_us_from_hz(kControlRates.simulator_hz) == 1000U, "simulator: 1 kHz");
+
 /// Defaults of the gait (chapter V); the gait controller owns their tuning.
 struct GaitDefaults {
   float forward_speed_mps;  ///< nominal commanded speed v_c (thesis trials: 0.06-0.10)
