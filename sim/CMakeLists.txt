@@ -41,6 +41,7 @@ bluefoot_add_gtest(bluefoot_sim_world_test
 find_package(yaml-cpp REQUIRED)
 add_library(bluefoot_sim_run STATIC
   scenario/scenario.cpp control/stand_controller.cpp run/metrics.cpp run/simulation.cpp
+  run/sim_messages.cpp
   run/servo_bus_endpoint.cpp)
 target_include_directories(bluefoot_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_sim_world bluefoot_sim_link bluefoot_kinematics

@@ -91,7 +91,8 @@ int main(int argc, char** argv) {
   HalDemoOptions opt;
   opt.seed = static_cast<uint64_t>(seed);
   for (LineConfig* l : {&opt.tm4c_to_rm48, &opt.rm48_to_tm4c}) {
-    l->baud_bps = table2_link(hal::UartId::kMotionBrain).baud_bps;  // TM4C UART1 <-> RM48 LIN
+    l->baud_bps =
+        table2_link(bluefoot::hal::UartId::kMotionBrain).baud_bps;  // TM4C UART1 <-> RM48 LIN
     l->latency_ns = static_cast<int64_t>(latency_us * 1000.0);
     l->faults.bit_error_rate = ber;
     l->faults.drop_probability = drop;

@@ -25,7 +25,7 @@ void physics_steps(benchmark::State& state, bool sticking_feet) {
   o.publish = false;
   Simulation sim(s, o);
   for (int i = 0; i < 3000; ++i) {
-    sim.step();
+    sim.tick();
   }
   World& w = sim.world();
   for (auto _ : state) {
@@ -91,10 +91,10 @@ void BM_FullStep(benchmark::State& state) {
   o.log_path = "/dev/null";
   Simulation sim(s, o);
   for (int i = 0; i < 3000; ++i) {
-    sim.step();
+    sim.tick();
   }
   for (auto _ : state) {
-    sim.step();
+    sim.tick();
   }
 }
 BENCHMARK(BM_FullStep)

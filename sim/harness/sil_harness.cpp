@@ -53,14 +53,20 @@ SilHarness::DeviceLink SilHarness::connect_device(const std::string& to_device,
   return DeviceLink{senders_.back().get(), receivers_.back().get()};
 }
 
-void SilHarness::deliver_and_step_processors() {
+void SilHarness::deliver_bytes() {
   const int64_t now_ns = now_us_ * 1000;
   for (auto& r : receivers_) {
     r->deliver(now_ns);
   }
+}
+
+void SilHarness::run_pre_hooks() {
   for (auto& hook : pre_) {
     hook(now_us_);
   }
+}
+
+void SilHarness::step_processors() {
   for (auto& p : processors_) {
     if (!p->local || now_us_ % p->period_us != 0 || !p->step) {
       continue;
@@ -72,6 +78,12 @@ void SilHarness::deliver_and_step_processors() {
     p->step();
     ++p->steps;
   }
+}
+
+void SilHarness::deliver_and_step_processors() {
+  deliver_bytes();
+  run_pre_hooks();
+  step_processors();
 }
 
 void SilHarness::pump_lines() {

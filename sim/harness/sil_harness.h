@@ -66,8 +66,11 @@ class SilHarness {
   /// Runs one whole tick in this process (memq:// or single-process udpm).
   void step();
 
-  // The pieces of step(), for the lockstep node (multi-process).
-  void deliver_and_step_processors();
+  // The pieces of step(), for Simulation::tick() and the lockstep node (multi-process).
+  void deliver_bytes();    ///< (1) bytes that have arrived by now reach the receiving UARTs
+  void run_pre_hooks();    ///< (2)
+  void step_processors();  ///< (3) every local processor due now steps once
+  void deliver_and_step_processors();  ///< (1) to (3)
   void pump_lines();
   void run_post_hooks();
   void handle_pending_messages();

@@ -3,14 +3,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "bluefoot/lcmt_battery.hpp"
-#include "bluefoot/lcmt_imu.hpp"
-#include "bluefoot/lcmt_joint_feedback.hpp"
-#include "bluefoot/lcmt_lidar_scan.hpp"
-#include "bluefoot/lcmt_sim_truth.hpp"
 #include "link/table2_links.h"
 #include "support/rng.h"
-#include "world/servo_model.h"
 
 namespace bluefoot::sim {
 
@@ -57,7 +51,9 @@ Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
     const std::string stream = "lidar" + std::to_string(i);
     lidars_.push_back(std::make_unique<LidarSensor>(scenario_.lidars[i],
                                                     derive_seed(scenario_.seed, stream.c_str())));
+    lidar_period_us_.push_back(period_us(scenario_.lidars[i].rate_hz, step_us_));
   }
+  samples_.lidar_ranges.assign(lidars_.size(), nullptr);
   battery_ = std::make_unique<BatteryModel>(scenario_.battery, model_.servo);
   place_robot();
   const Eigen::Matrix3d base = world_->terrain().base_rotation();
@@ -65,18 +61,6 @@ Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
                                                          std::sin(scenario_.start_yaw_rad), 0);
   metrics_ = std::make_unique<RunMetrics>(*world_, heading,
                                           0.5 * static_cast<double>(model_.standing_height_m));
-  // The physics and the sensors run after the processors in each harness tick.
-  harness_->add_post_step([this](int64_t t_us) {
-    stamp_us_ = t_us + step_us_;
-    const auto t0 = Clock::now();
-    world_->step();
-    summary_.physics_wall_s += seconds_since(t0);
-    run_sensors(stamp_us_);
-    if (options_.publish) {
-      publish_truth(stamp_us_);
-    }
-    metrics_->sample(*world_, controller_->standing(world_->time_s()));
-  });
 }
 
 Simulation::~Simulation() = default;
@@ -97,7 +81,99 @@ void Simulation::place_robot() {
   world_->place_robot(T, q);
 }
 
-void Simulation::run_sensors(int64_t t_us) {
+// One tick at time t (harness().now_us()), the physics step taking the world to t + step.
+// Every phase is one call; a new simulated part gets its own phase here, in its place.
+void Simulation::tick() {
+  const auto t0 = Clock::now();
+  const int64_t t_us = harness_->now_us();
+  // 1. The test controller sends goal positions, until a servo bus is wired (then only the bus
+  //    moves the joints).
+  command_test_controller(t_us);
+  // 2. Bytes that have arrived on the simulated lines by t reach the receiving UARTs.
+  harness_->deliver_bytes();
+  // 3. The robot's signals reach the boards: foot switches, battery ADC pins, the IMU sample of
+  //    the last tick. Then the harness's own pre-step hooks (HalDemo, tests).
+  write_board_inputs();
+  harness_->run_pre_hooks();
+  // 4. Every firmware processor due at t steps once: the lower brain, the motion brain, the
+  //    upper brain (whatever was added with harness().add_processor()).
+  step_firmware_processors();
+  // 5. The lines carry the bytes the processors started sending in [t, t + step).
+  harness_->pump_lines();
+  // 6. Physics: servo torques, disturbances, contacts, one ODE step to t + step.
+  stamp_us_ = t_us + step_us_;
+  step_physics();
+  // 7. Sensors are sampled at their rates (the battery integrates every step); nothing is
+  //    published yet.
+  sample_sensors(stamp_us_);
+  // 8. The samples of this tick and the ground truth go on LCM (and so into the log).
+  if (options_.publish) {
+    publish_samples(stamp_us_);
+  }
+  metrics_->sample(*world_, controller_->standing(world_->time_s()));
+  // 9. The boards' outputs reach the robot: leg power switches take effect from the next step.
+  read_board_outputs();
+  // 10. The servo bus: goals that arrived take effect from the next step, present values
+  //     follow the joints, status packets released before the next tick go on the line.
+  exchange_servo_bus(t_us);
+  harness_->run_post_hooks();
+  // 11. LCM messages are handled (the log is written), and time advances to t + step.
+  harness_->handle_pending_messages();
+  harness_->advance();
+  // 12. Once a second: run metrics and link statistics.
+  publish_run_status(harness_->now_us());
+  summary_.publish_wall_s += seconds_since(t0);
+}
+
+void Simulation::command_test_controller(int64_t t_us) {
+  if (servo_bus_ || t_us % goal_period_us_ != 0) {
+    return;
+  }
+  // Goal positions arrive at the servo bus rate (thesis 4.3: 50 Hz).
+  uint8_t status = 0;
+  const std::array<double, kJointCount> q = controller_->goals(world_->time_s(), &status);
+  ik_status_ = static_cast<uint8_t>(ik_status_ | status);
+  for (int k = 0; k < kJointCount; ++k) {
+    world_->set_goal(k, q[static_cast<size_t>(k)]);
+  }
+}
+
+void Simulation::write_board_inputs() {
+  const BatteryState& b = battery_->state();
+  const double divider = scenario_.battery.adc_divider;
+  for (ports::host::HostBoard* board : lower_brain_boards_) {
+    for (int leg = 0; leg < kLegCount; ++leg) {
+      const auto in =
+          static_cast<hal::DigitalIn>(static_cast<int>(hal::DigitalIn::kFootContact1) + leg);
+      board->gpio.set_input(in, world_->foot_contact(leg));
+    }
+    board->adc.set_pin_volts(hal::AnalogIn::kBatteryComputeNet,
+                             static_cast<float>(b.net1_volts * divider));
+    board->adc.set_pin_volts(hal::AnalogIn::kBatteryMotorNet,
+                             static_cast<float>(b.net2_volts * divider));
+  }
+  if (samples_.imu) {
+    for (ports::host::HostBoard* board : motion_brain_boards_) {
+      board->imu.set_sample(samples_.imu_sample);
+    }
+  }
+}
+
+void Simulation::step_firmware_processors() {
+  harness_->step_processors();
+}
+
+void Simulation::step_physics() {
+  const auto t0 = Clock::now();
+  world_->step();
+  summary_.physics_wall_s += seconds_since(t0);
+}
+
+void Simulation::sample_sensors(int64_t t_us) {
+  samples_.imu = false;
+  samples_.joint_feedback = false;
+  samples_.battery = false;
+  std::fill(samples_.lidar_ranges.begin(), samples_.lidar_ranges.end(), nullptr);
   if (!options_.sensors) {
     return;
   }
@@ -107,168 +183,105 @@ void Simulation::run_sensors(int64_t t_us) {
     tau[static_cast<size_t>(k)] = world_->tau(k);
   }
   battery_->step(scenario_.world.physics.step_s, tau, leg_power_);
+  samples_.battery = t_us % kBatteryPeriod_us == 0;
   if (scenario_.imu_enabled) {
-    imu_->after_step(*world_);
+    imu_->after_step(*world_);  // the accelerometers differentiate every step
     if (t_us % imu_period_us_ == 0) {
-      const hal::ImuSample s = imu_->sample(*world_, static_cast<uint64_t>(t_us));
-      for (ports::host::HostBoard* b : imu_boards_) {
-        b->imu.set_sample(s);
-      }
-      if (options_.publish) {
-        bluefoot::lcmt_imu m;
-        m.utime = t_us;
-        for (int i = 0; i < 3; ++i) {
-          m.gyro_radps[i] = s.gyro_radps[i];
-          m.accel1_mps2[i] = s.accel1_mps2[i];
-          m.accel2_mps2[i] = s.accel2_mps2[i];
-          m.mag_T[i] = s.mag_T[i];
-        }
-        lcm_->publish("IMU", &m);
-      }
+      samples_.imu_sample = imu_->sample(*world_, static_cast<uint64_t>(t_us));
+      samples_.imu = true;
     }
   }
   for (size_t i = 0; i < lidars_.size(); ++i) {
-    LidarSensor& l = *lidars_[i];
-    if (t_us % period_us(l.config().rate_hz, step_us_) != 0) {
-      continue;
-    }
-    const std::vector<float>& r =
-        l.scan(world_->environment_space(), l.sensor_pose(world_->trunk_pose()));
-    if (options_.publish) {
-      bluefoot::lcmt_lidar_scan m;
-      m.utime = t_us;
-      m.sensor = l.config().model;
-      m.angle_min_rad = static_cast<float>(l.config().angle_min_rad);
-      m.angle_increment_rad = static_cast<float>(l.config().angle_increment_rad);
-      m.range_min_m = static_cast<float>(l.config().range_min_m);
-      m.range_max_m = static_cast<float>(l.config().range_max_m);
-      m.num_ranges = static_cast<int32_t>(r.size());
-      m.ranges_m = r;
-      lcm_->publish("LIDAR_" + l.config().model, &m);
+    if (t_us % lidar_period_us_[i] == 0) {
+      LidarSensor& l = *lidars_[i];
+      samples_.lidar_ranges[i] =
+          &l.scan(world_->environment_space(), l.sensor_pose(world_->trunk_pose()));
     }
   }
-  if (t_us % feedback_period_us_ == 0 && options_.publish) {
-    bluefoot::lcmt_joint_feedback m;
-    m.utime = t_us;
-    for (int k = 0; k < kJointCount; ++k) {
-      const int32_t steps = servo_steps_from_rad(model_.servo, world_->q(k));
-      const int16_t load = servo_load_raw(model_.servo, world_->tau(k));
-      m.position_steps[k] = static_cast<int16_t>(steps);
-      m.load_raw[k] = load;
-      m.position_rad[k] = static_cast<float>(servo_rad_from_steps(model_.servo, steps));
-      m.load_Nm[k] = static_cast<float>(servo_load_Nm_from_raw(model_.servo, load));
-    }
-    lcm_->publish("JOINT_FEEDBACK", &m);
-  }
-  if (t_us % 100000 == 0 && options_.publish) {
-    const BatteryState& b = battery_->state();
-    bluefoot::lcmt_battery m;
-    m.utime = t_us;
-    m.net1_volts = static_cast<float>(b.net1_volts);
-    m.net2_volts = static_cast<float>(b.net2_volts);
-    m.net1_current_A = static_cast<float>(b.net1_current_A);
-    m.net2_current_A = static_cast<float>(b.net2_current_A);
-    m.net1_charge_Ah = static_cast<float>(b.net1_charge_Ah);
-    m.net2_charge_Ah = static_cast<float>(b.net2_charge_Ah);
-    lcm_->publish("BATTERY", &m);
+  if (t_us % feedback_period_us_ == 0) {
+    samples_.joint_feedback_sample = sample_joint_feedback(*world_);
+    samples_.joint_feedback = true;
   }
   summary_.sensors_wall_s += seconds_since(t0);
 }
 
-void Simulation::publish_truth(int64_t t_us) {
-  if (t_us % truth_period_us_ != 0) {
-    return;
+void Simulation::publish_samples(int64_t t_us) {
+  if (samples_.imu) {
+    const bluefoot::lcmt_imu m = imu_message(t_us, samples_.imu_sample);
+    lcm_->publish("IMU", &m);
   }
-  const Pose T = world_->trunk_pose();
-  bluefoot::lcmt_sim_truth m;
-  m.utime = t_us;
-  const Eigen::Quaterniond qt(T.linear());
-  const Eigen::Vector3d rpy = rpy_from_rotation(T.linear());
-  const Eigen::Vector3d v = world_->trunk_velocity_W();
-  const Eigen::Vector3d w_B = T.linear().transpose() * world_->trunk_angular_velocity_W();
-  for (int i = 0; i < 3; ++i) {
-    m.p_WB_m[i] = T.translation()[i];
-    m.rpy_rad[i] = rpy[i];
-    m.v_WB_mps[i] = v[i];
-    m.w_WB_B_radps[i] = w_B[i];
-    m.total_contact_force_W_N[i] = static_cast<float>(world_->total_contact_force_W()[i]);
-  }
-  m.q_WB[0] = qt.w();
-  m.q_WB[1] = qt.x();
-  m.q_WB[2] = qt.y();
-  m.q_WB[3] = qt.z();
-  for (int k = 0; k < kJointCount; ++k) {
-    m.q_rad[k] = static_cast<float>(world_->q(k));
-    m.qd_radps[k] = static_cast<float>(world_->qd(k));
-    m.tau_Nm[k] = static_cast<float>(world_->tau(k));
-    m.q_ref_rad[k] = static_cast<float>(world_->q_ref(k));
-  }
-  for (int leg = 0; leg < kLegCount; ++leg) {
-    m.foot_contact[leg] = world_->foot_contact(leg);
-    const Eigen::Vector3d f = world_->foot_force_W(leg);
-    for (int i = 0; i < 3; ++i) {
-      m.foot_force_W_N[leg][i] = static_cast<float>(f[i]);
+  for (size_t i = 0; i < lidars_.size(); ++i) {
+    if (samples_.lidar_ranges[i] != nullptr) {
+      const LidarConfig& c = lidars_[i]->config();
+      const bluefoot::lcmt_lidar_scan m = lidar_message(t_us, c, *samples_.lidar_ranges[i]);
+      lcm_->publish("LIDAR_" + c.model, &m);
     }
   }
-  lcm_->publish("SIM_TRUTH", &m);
+  if (samples_.joint_feedback) {
+    const bluefoot::lcmt_joint_feedback m =
+        joint_feedback_message(t_us, model_.servo, samples_.joint_feedback_sample);
+    lcm_->publish("JOINT_FEEDBACK", &m);
+  }
+  if (samples_.battery) {
+    const bluefoot::lcmt_battery m = battery_message(t_us, battery_->state());
+    lcm_->publish("BATTERY", &m);
+  }
+  if (t_us % truth_period_us_ == 0) {
+    const bluefoot::lcmt_sim_truth m = truth_message(t_us, *world_);
+    lcm_->publish("SIM_TRUTH", &m);
+  }
 }
 
-void Simulation::step() {
-  const int64_t t_us = harness_->now_us();
-  if (!servo_bus_ && t_us % goal_period_us_ == 0) {
-    // Goal positions arrive at the servo bus rate (thesis 4.3: 50 Hz).
-    uint8_t status = 0;
-    const std::array<double, kJointCount> q = controller_->goals(world_->time_s(), &status);
-    ik_status_ = static_cast<uint8_t>(ik_status_ | status);
-    for (int k = 0; k < kJointCount; ++k) {
-      world_->set_goal(k, q[static_cast<size_t>(k)]);
-    }
-  }
-  const auto t0 = Clock::now();
-  harness_->step();
-  summary_.publish_wall_s += seconds_since(t0);
-  if (options_.publish && harness_->now_us() % 1000000 == 0) {
-    const bluefoot::lcmt_run_metrics m =
-        metrics_->message(stamp_us_, world_->time_s(), scenario_.seed);
-    lcm_->publish("RUN_METRICS", &m);
-    harness_->publish_link_stats();
-    if (servo_bus_) {
-      const bluefoot::lcmt_link_stats st = servo_bus_->stats(
-          harness_->now_us(), static_cast<int64_t>(servo_bus_master_rx_->uart().rx_overruns()));
-      lcm_->publish("LINK_STATS", &st);
-    }
-    harness_->handle_pending_messages();
-  }
-  ++k_;
-}
-
-void Simulation::wire_lower_brain(SimProcessor& p) {
-  ports::host::HostBoard* board = &p.board;
-  harness_->add_pre_step([this, board](int64_t) {
-    for (int leg = 0; leg < kLegCount; ++leg) {
-      const auto in =
-          static_cast<hal::DigitalIn>(static_cast<int>(hal::DigitalIn::kFootContact1) + leg);
-      board->gpio.set_input(in, world_->foot_contact(leg));
-    }
-    const BatteryState& b = battery_->state();
-    const double k = scenario_.battery.adc_divider;
-    board->adc.set_pin_volts(hal::AnalogIn::kBatteryComputeNet,
-                             static_cast<float>(b.net1_volts * k));
-    board->adc.set_pin_volts(hal::AnalogIn::kBatteryMotorNet, static_cast<float>(b.net2_volts * k));
-  });
-  // The power switches take effect from the next physics step.
-  harness_->add_post_step([this, board](int64_t) {
+void Simulation::read_board_outputs() {
+  for (ports::host::HostBoard* board : lower_brain_boards_) {
     for (int leg = 0; leg < kLegCount; ++leg) {
       const auto out =
           static_cast<hal::DigitalOut>(static_cast<int>(hal::DigitalOut::kLegPower1) + leg);
       leg_power_[static_cast<size_t>(leg)] = board->gpio.output_state(out);
       world_->set_leg_power(leg, leg_power_[static_cast<size_t>(leg)]);
     }
-  });
+  }
+}
+
+void Simulation::exchange_servo_bus(int64_t t_us) {
+  if (!servo_bus_) {
+    return;
+  }
+  Ax12Bus& bus = servo_bus_->bus();
+  const double volts = battery_->state().net2_volts;
+  for (int k = 0; k < kJointCount; ++k) {
+    double q = 0.0;
+    if (bus.take_goal(k, q)) {
+      world_->set_goal(k, q);
+    }
+    world_->set_joint_enabled(k, bus.torque_enabled(k));
+    bus.set_present(k, world_->q(k), world_->qd(k), world_->tau(k), volts);
+  }
+  servo_bus_->pump(t_us * 1000, (t_us + step_us_) * 1000);
+}
+
+void Simulation::publish_run_status(int64_t t_us) {
+  if (!options_.publish || t_us % kRunMetricsPeriod_us != 0) {
+    return;
+  }
+  const bluefoot::lcmt_run_metrics m =
+      metrics_->message(stamp_us_, world_->time_s(), scenario_.seed);
+  lcm_->publish("RUN_METRICS", &m);
+  harness_->publish_link_stats();
+  if (servo_bus_) {
+    const bluefoot::lcmt_link_stats st =
+        servo_bus_->stats(t_us, static_cast<int64_t>(servo_bus_master_rx_->uart().rx_overruns()));
+    lcm_->publish("LINK_STATS", &st);
+  }
+  harness_->handle_pending_messages();
+}
+
+void Simulation::wire_lower_brain(SimProcessor& p) {
+  lower_brain_boards_.push_back(&p.board);
 }
 
 void Simulation::wire_motion_brain(SimProcessor& p) {
-  imu_boards_.push_back(&p.board);
+  motion_brain_boards_.push_back(&p.board);
 }
 
 ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& config,
@@ -293,21 +306,6 @@ ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& 
   for (int k = 0; k < kJointCount; ++k) {
     world_->set_joint_enabled(k, false);  // AX-12A power-up default: Torque Enable 0
   }
-  // After the physics of each tick: goals that arrived take effect from the next step, present
-  // values follow the joints, status packets released before the next tick go on the line.
-  harness_->add_post_step([this](int64_t t_us) {
-    Ax12Bus& bus = servo_bus_->bus();
-    const double volts = battery_->state().net2_volts;
-    for (int k = 0; k < kJointCount; ++k) {
-      double q = 0.0;
-      if (bus.take_goal(k, q)) {
-        world_->set_goal(k, q);
-      }
-      world_->set_joint_enabled(k, bus.torque_enabled(k));
-      bus.set_present(k, world_->q(k), world_->qd(k), world_->tau(k), volts);
-    }
-    servo_bus_->pump(t_us * 1000, (t_us + step_us_) * 1000);
-  });
   return *servo_bus_;
 }
 
@@ -315,8 +313,8 @@ RunSummary Simulation::run() {
   const auto t0 = Clock::now();
   const int64_t steps = static_cast<int64_t>(std::llround(scenario_.duration_s * 1e6)) / step_us_;
   for (int64_t i = 0; i < steps; ++i) {
-    step();
-    if (options_.progress && harness_->now_us() % 1000000 == 0) {
+    tick();
+    if (options_.progress && harness_->now_us() % kRunMetricsPeriod_us == 0) {
       options_.progress(world_->time_s(), scenario_.duration_s);
     }
   }
@@ -327,7 +325,7 @@ RunSummary Simulation::run() {
   summary_.steps = steps;
   summary_.log_events = log_ ? log_->events() : 0;
   summary_.wall_time_s = seconds_since(t0);
-  // publish_wall_s so far covers the whole harness tick; take the physics and sensors out.
+  // publish_wall_s so far covers whole ticks; take the physics and sensors out.
   summary_.publish_wall_s -= summary_.physics_wall_s + summary_.sensors_wall_s;
   summary_.ik_status = ik_status_;
   return summary_;

@@ -15,6 +15,7 @@
 #include "harness/sil_harness.h"
 #include "run/metrics.h"
 #include "run/servo_bus_endpoint.h"
+#include "run/sim_messages.h"
 #include "scenario/scenario.h"
 #include "sensors/battery_model.h"
 #include "sensors/imu_sensor.h"
@@ -50,14 +51,21 @@ struct RunSummary {
   int64_t standing_samples = 0;  ///< metric samples while standing (0: run ended before)
 };
 
+/// One run. tick() is the whole simulation step and lists its phases in order (read it top to
+/// bottom, like MuJoCo's mj_step); docs/architecture.md shows the same list.
 class Simulation {
  public:
+  /// Periods that are not rates of the robot model: the battery message (10 Hz, the rate a
+  /// battery gauge is read at) and the run metrics and link statistics (1 Hz, for progress).
+  static constexpr int64_t kBatteryPeriod_us = 100000;
+  static constexpr int64_t kRunMetricsPeriod_us = 1000000;
+
   Simulation(const Scenario& scenario, const RunOptions& options);
   ~Simulation();
   /// Runs to the scenario's duration.
   RunSummary run();
-  /// One 1 ms step (for tests and the benchmark).
-  void step();
+  /// One physics step (1 ms) of everything: see the phases in simulation.cpp.
+  void tick();
 
   World& world() { return *world_; }
   SilHarness& harness() { return *harness_; }
@@ -66,11 +74,17 @@ class Simulation {
   RunMetrics& metrics() { return *metrics_; }
   int64_t now_us() const { return stamp_us_; }
 
-  /// Wires a simulated lower brain (TM4C) board to the robot: every tick its foot-contact inputs
-  /// follow the feet, its ADC pins read the two battery nets through the board divider, and its
-  /// leg power outputs (kLegPower1..4) switch the servo power of the legs.
+  // --- wiring simulated processors to the robot (extension points) ---
+  // A processor is added with harness().add_processor(name, period) and its application bound to
+  // its `step`; the calls below say which of the robot's signals its board sees. They only record
+  // the board: what happens when is in tick()'s phases write_board_inputs(), read_board_outputs()
+  // and exchange_servo_bus(), so the order of these calls does not matter.
+
+  /// A simulated lower brain (TM4C) board: every tick its foot-contact inputs follow the feet,
+  /// its ADC pins read the two battery nets through the board divider, and its leg power outputs
+  /// (kLegPower1..4) switch the servo power of the legs (from the next physics step).
   void wire_lower_brain(SimProcessor& p);
-  /// Wires a simulated motion brain (RM48) board: its IMU gets a new sample at the IMU rate.
+  /// A simulated motion brain (RM48) board: its IMU gets a new sample at the IMU rate.
   void wire_motion_brain(SimProcessor& p);
   /// Puts the 16 simulated AX-12A servos (ids 1..16 = joints 0..15) on `p`'s servo-bus UART at
   /// 1 Mbps (Table 2): from then on only goal positions sent over the bus move the joints (the
@@ -83,15 +97,34 @@ class Simulation {
       ServoBusTurnaround turnaround = ServoBusTurnaround::kApplication);
 
  private:
+  // The phases of tick(), in order.
+  void command_test_controller(int64_t t_us);
+  void write_board_inputs();
+  void step_firmware_processors();
+  void step_physics();
+  void sample_sensors(int64_t t_us);
+  void publish_samples(int64_t t_us);
+  void read_board_outputs();
+  void exchange_servo_bus(int64_t t_us);
+  void publish_run_status(int64_t t_us);
+
   void place_robot();
-  void run_sensors(int64_t t_us);
-  void publish_truth(int64_t t_us);
+
+  /// What sample_sensors() took in this tick, for publish_samples().
+  struct TickSamples {
+    bool imu = false;
+    hal::ImuSample imu_sample{};
+    std::vector<const std::vector<float>*> lidar_ranges;  ///< per LIDAR; nullptr: not due
+    bool joint_feedback = false;
+    JointFeedbackSample joint_feedback_sample;
+    bool battery = false;
+  };
 
   Scenario scenario_;
   RunOptions options_;
   const RobotModel& model_;
   std::unique_ptr<lcm::LCM> lcm_;
-  int64_t stamp_us_ = 0;
+  int64_t stamp_us_ = 0;  ///< time at the end of the current physics step (log stamps)
   std::unique_ptr<EventLogWriter> log_;
   std::unique_ptr<World> world_;
   std::unique_ptr<SilHarness> harness_;
@@ -105,11 +138,12 @@ class Simulation {
   int64_t imu_period_us_ = 10000;
   int64_t feedback_period_us_ = 20000;
   int64_t truth_period_us_ = 10000;
-  int64_t k_ = 0;
+  std::vector<int64_t> lidar_period_us_;
   uint8_t ik_status_ = 0;
   std::array<bool, kLegCount> leg_power_{{true, true, true, true}};
-  hal::ImuSample last_imu_{};
-  std::vector<ports::host::HostBoard*> imu_boards_;
+  TickSamples samples_;
+  std::vector<ports::host::HostBoard*> lower_brain_boards_;
+  std::vector<ports::host::HostBoard*> motion_brain_boards_;
   std::unique_ptr<ServoBusEndpoint> servo_bus_;
   LcmUartReceiver* servo_bus_master_rx_ = nullptr;
   RunSummary summary_;

@@ -84,7 +84,7 @@ TEST(Disturbance, APushMovesTheTrunkAndItRecovers) {
   Simulation sim(s, o);
   double vy_peak = 0.0;
   for (int i = 0; i < 8000; ++i) {
-    sim.step();
+    sim.tick();
     vy_peak = std::max(vy_peak, sim.world().trunk_velocity_W().y());
   }
   // 5 N for 0.1 s on 1.9 kg: up to about 0.26 m/s if the legs did not resist; clearly moving.
@@ -139,7 +139,7 @@ TEST(SilWiring, BoardsSeeTheRobotAndSwitchItsPower) {
     }
   };
   for (int i = 0; i < 3500; ++i) {
-    sim.step();
+    sim.tick();
   }
   EXPECT_EQ(contacts_at_2s, 4);
   EXPECT_NEAR(adc_motor, 12.6f * 0.25f, 0.05f);  // full pack, small sag, board divider 0.25
@@ -266,7 +266,7 @@ TEST(ServoBus, ARobotStandsOnGoalsSentOverTheSimulatedAx12Bus) {
     send_stand_period(bus, m, stand, static_cast<double>(now_us) * 1e-6, now_us == 0);
   };
   for (int i = 0; i < 3000; ++i) {
-    sim.step();
+    sim.tick();
   }
   sim.lcm().unsubscribe(sub);
   EXPECT_NEAR(sim.world().trunk_pose().translation().z(), m.standing_height_m, 0.005);
@@ -311,7 +311,7 @@ TEST(ServoBus, ARobotStandsWhenTheUartDriverTurnsTheBusAround) {
                       tm4c.steps == 0);
   };
   for (int i = 0; i < 3000; ++i) {
-    sim.step();
+    sim.tick();
   }
   EXPECT_NEAR(sim.world().trunk_pose().translation().z(), m.standing_height_m, 0.005);
   EXPECT_GT(replies.ok, 140);
@@ -347,7 +347,7 @@ TEST(ServoBus, APinLeftInTransmitLosesEveryReplyAndLinkStatsCountsThem) {
     }
   };
   for (int i = 0; i < 1000; ++i) {
-    sim.step();
+    sim.tick();
   }
   sim.lcm().unsubscribe(sub);
   bluefoot::lcmt_link_stats last{};

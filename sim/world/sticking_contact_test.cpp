@@ -49,8 +49,8 @@ Deviation compare_with_lcp_contacts(Scenario s, int steps, std::unique_ptr<Simul
   b = std::make_unique<Simulation>(s, o);
   Deviation d;
   for (int i = 0; i < steps; ++i) {
-    a->step();
-    b->step();
+    a->tick();
+    b->tick();
     const World& wa = a->world();
     const World& wb = b->world();
     d.position_m = std::max(d.position_m,
