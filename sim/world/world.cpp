@@ -68,7 +68,7 @@ Eigen::Matrix3d shifted(const Eigen::Matrix3d& I, double m, const Eigen::Vector3
 
 void set_mass(dBodyID body, double m, const Eigen::Matrix3d& I) {
   dMass mass;
-  // About the COM, which is the body origin (ODE wants it there: toolchain.md 7).
+  // About the COM, which is the body origin (ODE requires it there: dMassCheck, docs/simulator.md).
   dMassSetParameters(&mass, m, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
   dBodySetMass(body, &mass);
 }
@@ -89,7 +89,7 @@ World::World(const RobotModel& model, const WorldConfig& config) : model_(model)
   space_ = dSimpleSpaceCreate(nullptr);
   env_space_ = dSimpleSpaceCreate(nullptr);
   contact_group_ = dJointGroupCreate(0);
-  terrain_ = new Terrain(env_space_, config_.terrain, config_.obstacles);
+  terrain_ = std::make_unique<Terrain>(env_space_, config_.terrain, config_.obstacles);
   for (dGeomID g : terrain_->geoms()) {
     dGeomSetCategoryBits(g, kEnvCategory);
     dGeomSetCollideBits(g, kRobotCategory);
@@ -105,7 +105,7 @@ World::World(const RobotModel& model, const WorldConfig& config) : model_(model)
 }
 
 World::~World() {
-  delete terrain_;
+  terrain_.reset();  // its geoms go before the space that holds them
   dJointGroupDestroy(contact_group_);
   dSpaceDestroy(space_);  // destroys the robot geoms (cleanup mode on by default)
   dSpaceDestroy(env_space_);
@@ -114,10 +114,21 @@ World::~World() {
 
 void World::build_robot() {
   // Everything is created in the zero pose (T_WB = identity, q = 0) so that every hinge's zero
-  // angle is the model's joint zero (toolchain.md 7); place_robot() moves the bodies afterwards.
+  // angle is the model's joint zero (docs/simulator.md); place_robot() moves the bodies afterwards.
   const std::array<double, kJointCount> zero{};
   const LinkFrames frames = link_frames(model_, Pose::Identity(), zero);
+  build_trunk();
+  build_link_masses();
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    build_leg(leg, frames);
+  }
+  for (dGeomID g : robot_geoms_) {
+    dGeomSetCategoryBits(g, kRobotCategory);
+    dGeomSetCollideBits(g, kEnvCategory);
+  }
+}
 
+void World::build_trunk() {
   // Trunk: the body origin at the COM, the box offset from it.
   trunk_ = dBodyCreate(world_);
   trunk_com_B_ = vec3(model_.trunk.com_m);
@@ -132,70 +143,73 @@ void World::build_robot() {
   dGeomSetOffsetPosition(tg, toff.x(), toff.y(), toff.z());
   dGeomSetData(tg, &tags_[0]);
   robot_geoms_.push_back(tg);
+}
 
+void World::build_link_masses() {
   // The foot sphere is rigidly part of link 4: one body with the combined mass and COM.
   for (int j = 0; j < kJointsPerLeg; ++j) {
     link_com_L_[j] = vec3(model_.link[j].com_m);
+    link_mass_kg_[j] = model_.link[j].mass_kg;
+    link_inertia_kgm2_[j] = vec3(model_.link[j].inertia_kgm2).asDiagonal();
   }
   const int last = kJointsPerLeg - 1;
   const double ml = model_.link[last].mass_kg;
   const double mf = model_.foot.mass_kg;
   const Eigen::Vector3d foot_c = vec3(model_.foot.center_m);
   const Eigen::Vector3d c4 = (ml * link_com_L_[last] + mf * foot_c) / (ml + mf);
-  const Eigen::Matrix3d I4 =
-      shifted(vec3(model_.link[last].inertia_kgm2).asDiagonal(), ml, link_com_L_[last] - c4) +
+  link_inertia_kgm2_[last] =
+      shifted(link_inertia_kgm2_[last], ml, link_com_L_[last] - c4) +
       shifted(model_.foot.inertia_kgm2 * Eigen::Matrix3d::Identity(), mf, foot_c - c4);
   link_com_L_[last] = c4;
+  link_mass_kg_[last] = ml + mf;
+}
 
-  for (int leg = 0; leg < kLegCount; ++leg) {
-    for (int j = 0; j < kJointsPerLeg; ++j) {
-      const Pose& L = frames.T_WL[static_cast<size_t>(leg)][static_cast<size_t>(j)];
-      dBodyID b = dBodyCreate(world_);
-      links_[static_cast<size_t>(leg)][static_cast<size_t>(j)] = b;
-      bodies_.push_back(b);
-      const BoxBody& box = model_.link[j];
-      Eigen::Matrix3d I = (j == last) ? I4 : Eigen::Matrix3d(vec3(box.inertia_kgm2).asDiagonal());
-      I(2, 2) += config_.physics.armature_kgm2;
-      set_mass(b, (j == last) ? ml + mf : static_cast<double>(box.mass_kg), I);
-      set_body_pose(b, L.rotation(), L * link_com_L_[j]);
-      GeomTag& tag = tags_[static_cast<size_t>(1 + leg * kJointsPerLeg + j)];
-      tag = GeomTag{leg, j};
-      dGeomID g = dCreateBox(space_, box.size_m[0], box.size_m[1], box.size_m[2]);
-      dGeomSetBody(g, b);
-      const Eigen::Vector3d off = vec3(box.box_center_m) - link_com_L_[j];
-      dGeomSetOffsetPosition(g, off.x(), off.y(), off.z());
-      dGeomSetData(g, &tag);
-      robot_geoms_.push_back(g);
-      if (j == last) {
-        GeomTag& ft = tags_[static_cast<size_t>(1 + kJointCount + leg)];
-        ft = GeomTag{leg, kJointsPerLeg};
-        dGeomID s = dCreateSphere(space_, model_.foot.radius_m);
-        dGeomSetBody(s, b);
-        const Eigen::Vector3d so = foot_c - c4;
-        dGeomSetOffsetPosition(s, so.x(), so.y(), so.z());
-        dGeomSetData(s, &ft);
-        robot_geoms_.push_back(s);
-      }
-      // Joint j on the axis z of L_j through its origin; body 1 = the distal link, so a
-      // positive hinge angle is a positive DH joint angle.
-      const size_t k = static_cast<size_t>(leg * kJointsPerLeg + j);
-      dJointID h = dJointCreateHinge(world_, nullptr);
-      dBodyID parent =
-          (j == 0) ? trunk_ : links_[static_cast<size_t>(leg)][static_cast<size_t>(j - 1)];
-      dJointAttach(h, b, parent);
-      const Eigen::Vector3d a = L.translation();
-      const Eigen::Vector3d z = L.rotation().col(2);
-      dJointSetHingeAnchor(h, a.x(), a.y(), a.z());
-      dJointSetHingeAxis(h, z.x(), z.y(), z.z());
-      const JointLimit& lim = model_.joint_limit[j];
-      dJointSetHingeParam(h, dParamLoStop, lim.min_rad);
-      dJointSetHingeParam(h, dParamHiStop, lim.max_rad);
-      hinges_[k] = h;
+void World::build_leg(int leg, const LinkFrames& frames) {
+  const int last = kJointsPerLeg - 1;
+  const Eigen::Vector3d foot_c = vec3(model_.foot.center_m);
+  for (int j = 0; j < kJointsPerLeg; ++j) {
+    const Pose& L = frames.T_WL[static_cast<size_t>(leg)][static_cast<size_t>(j)];
+    dBodyID b = dBodyCreate(world_);
+    links_[static_cast<size_t>(leg)][static_cast<size_t>(j)] = b;
+    bodies_.push_back(b);
+    const BoxBody& box = model_.link[j];
+    Eigen::Matrix3d I = link_inertia_kgm2_[j];
+    I(2, 2) += config_.physics.armature_kgm2;
+    set_mass(b, link_mass_kg_[j], I);
+    set_body_pose(b, L.rotation(), L * link_com_L_[j]);
+    GeomTag& tag = tags_[static_cast<size_t>(1 + leg * kJointsPerLeg + j)];
+    tag = GeomTag{leg, j};
+    dGeomID g = dCreateBox(space_, box.size_m[0], box.size_m[1], box.size_m[2]);
+    dGeomSetBody(g, b);
+    const Eigen::Vector3d off = vec3(box.box_center_m) - link_com_L_[j];
+    dGeomSetOffsetPosition(g, off.x(), off.y(), off.z());
+    dGeomSetData(g, &tag);
+    robot_geoms_.push_back(g);
+    if (j == last) {
+      GeomTag& ft = tags_[static_cast<size_t>(1 + kJointCount + leg)];
+      ft = GeomTag{leg, kJointsPerLeg};
+      dGeomID s = dCreateSphere(space_, model_.foot.radius_m);
+      dGeomSetBody(s, b);
+      const Eigen::Vector3d so = foot_c - link_com_L_[last];
+      dGeomSetOffsetPosition(s, so.x(), so.y(), so.z());
+      dGeomSetData(s, &ft);
+      robot_geoms_.push_back(s);
     }
-  }
-  for (dGeomID g : robot_geoms_) {
-    dGeomSetCategoryBits(g, kRobotCategory);
-    dGeomSetCollideBits(g, kEnvCategory);
+    // Joint j on the axis z of L_j through its origin; body 1 = the distal link, so a
+    // positive hinge angle is a positive DH joint angle.
+    const size_t k = static_cast<size_t>(leg * kJointsPerLeg + j);
+    dJointID h = dJointCreateHinge(world_, nullptr);
+    dBodyID parent =
+        (j == 0) ? trunk_ : links_[static_cast<size_t>(leg)][static_cast<size_t>(j - 1)];
+    dJointAttach(h, b, parent);
+    const Eigen::Vector3d a = L.translation();
+    const Eigen::Vector3d z = L.rotation().col(2);
+    dJointSetHingeAnchor(h, a.x(), a.y(), a.z());
+    dJointSetHingeAxis(h, z.x(), z.y(), z.z());
+    const JointLimit& lim = model_.joint_limit[j];
+    dJointSetHingeParam(h, dParamLoStop, lim.min_rad);
+    dJointSetHingeParam(h, dParamHiStop, lim.max_rad);
+    hinges_[k] = h;
   }
 }
 
@@ -271,8 +285,8 @@ void World::apply_servos() {
     dJointSetHingeParam(h, dParamFMax, c.max_torque_Nm);
     dJointSetHingeParam(h, dParamCFM, c.cfm);
     dJointAddHingeTorque(h, c.friction_torque_Nm);
-    // The motor row's torque after the step is b (v* - qdot_new), clamped (see servo_model.h);
-    // stored now with the friction part, completed in gather_contacts().
+    // The friction part of the joint torque now; finish_servo_torques() adds the motor row's
+    // torque once the step has solved it.
     tau_[static_cast<size_t>(k)] = c.friction_torque_Nm;
   }
 }
@@ -410,37 +424,54 @@ void World::step() {
   dSpaceCollide2(reinterpret_cast<dGeomID>(space_), reinterpret_cast<dGeomID>(env_space_), this,
                  &World::near_callback);
   if (config_.physics.quickstep) {
-    create_contact_joints(false);
-    dWorldQuickStep(world_, config_.physics.step_s);
+    step_quick();
   } else {
-    for (int& b : stick_backoff_) {
-      b = std::max(0, b - 1);
-    }
-    // (With a contact ERP of 0 the ball's anchor offset could not carry the CFM correction.)
-    const bool enabled = config_.physics.sticking_feet && config_.physics.contact_erp > 0.0;
-    create_contact_joints(enabled);
-    bool sticking = false;
-    for (const ContactRecord& r : contacts_) {
-      sticking = sticking || r.sticking;
-    }
-    if (sticking) {
-      save_bodies(bodies_, saved_);
-    }
-    dWorldStep(world_, config_.physics.step_s);
-    if (sticking) {
-      if (check_stuck_feet()) {
-        ++sticking_steps_;
-      } else {
-        // A foot slipped or lifted off: the LCP decides, from the same state and forces.
-        restore_bodies(saved_);
-        dJointGroupEmpty(contact_group_);
-        create_contact_joints(false);
-        dWorldStep(world_, config_.physics.step_s);
-        ++redone_steps_;
-      }
-    }
+    step_exact();
   }
   gather_contacts();
+  finish_servo_torques();
+  dJointGroupEmpty(contact_group_);
+  ++steps_;
+}
+
+void World::step_quick() {
+  create_contact_joints(false);
+  dWorldQuickStep(world_, config_.physics.step_s);
+}
+
+void World::step_exact() {
+  for (int& b : stick_backoff_) {
+    b = std::max(0, b - 1);
+  }
+  // (With a contact ERP of 0 the ball's anchor offset could not carry the CFM correction.)
+  const bool enabled = config_.physics.sticking_feet && config_.physics.contact_erp > 0.0;
+  create_contact_joints(enabled);
+  bool sticking = false;
+  for (const ContactRecord& r : contacts_) {
+    sticking = sticking || r.sticking;
+  }
+  if (sticking) {
+    save_bodies(bodies_, saved_);
+  }
+  dWorldStep(world_, config_.physics.step_s);
+  if (!sticking) {
+    return;
+  }
+  if (check_stuck_feet()) {
+    ++sticking_steps_;
+    return;
+  }
+  // A foot slipped or lifted off: the LCP decides, from the same state and forces.
+  restore_bodies(saved_);
+  dJointGroupEmpty(contact_group_);
+  create_contact_joints(false);
+  dWorldStep(world_, config_.physics.step_s);
+  ++redone_steps_;
+}
+
+void World::finish_servo_torques() {
+  // The motor row's torque after the step: b (v* - qdot_new), within its force limit
+  // (servo_model.h), added to the friction torque apply_servos() stored.
   const ServoModel& s = model_.servo;
   for (int k = 0; k < kJointCount; ++k) {
     dJointID h = hinges_[static_cast<size_t>(k)];
@@ -450,8 +481,6 @@ void World::step() {
         servo_line_damping_Nms_per_rad(s) * (v - dJointGetHingeAngleRate(h)), -fmax, fmax);
     tau_[static_cast<size_t>(k)] += motor;
   }
-  dJointGroupEmpty(contact_group_);
-  ++steps_;
 }
 
 }  // namespace bluefoot::sim

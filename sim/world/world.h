@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include <ode/ode.h>
@@ -114,6 +115,12 @@ class World {
   static void near_callback(void* data, dGeomID a, dGeomID b);
   void collide_pair(dGeomID a, dGeomID b);
   void build_robot();
+  void build_trunk();
+  void build_link_masses();
+  void build_leg(int leg, const LinkFrames& frames);
+  void step_quick();            // dWorldQuickStep with LCP contacts
+  void step_exact();            // dWorldStep, sticking feet redone with LCP contacts if one slipped
+  void finish_servo_torques();  // tau_ = friction + the motor row's solved torque
   void apply_servos();
   void apply_disturbances();
   void gather_contacts();
@@ -126,17 +133,18 @@ class World {
   dSpaceID space_ = nullptr;      // the robot's geoms
   dSpaceID env_space_ = nullptr;  // terrain and obstacles
   dJointGroupID contact_group_ = nullptr;
-  Terrain* terrain_ = nullptr;
+  std::unique_ptr<Terrain> terrain_;
 
   dBodyID trunk_ = nullptr;
   std::array<std::array<dBodyID, kJointsPerLeg>, kLegCount> links_{};
   std::array<dJointID, kJointCount> hinges_{};
-  std::array<dJointFeedback, kJointCount> hinge_fb_{};
   std::vector<dGeomID> robot_geoms_;
   std::vector<dBodyID> bodies_;  // trunk and links, for saving the state before a step
   std::array<GeomTag, 1 + kJointCount + kLegCount> tags_{};
   Eigen::Vector3d trunk_com_B_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d link_com_L_[kJointsPerLeg];  // link 4's includes the foot
+  Eigen::Vector3d link_com_L_[kJointsPerLeg];         // link 4's includes the foot
+  double link_mass_kg_[kJointsPerLeg] = {};           // link 4's includes the foot
+  Eigen::Matrix3d link_inertia_kgm2_[kJointsPerLeg];  // about the COM, link frame
 
   std::array<double, kJointCount> q_ref_{};
   std::array<double, kJointCount> tau_{};
