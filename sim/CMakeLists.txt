@@ -1,10 +1,6 @@
 # The ODE simulator and the software-in-the-loop harness: see docs/simulator.md.
 add_subdirectory(lcmtypes)
 
-# bluefoot_check_failed() for host programs and tests (prints and aborts).
-add_library(bluefoot_sim_check STATIC support/check_failed.cpp)
-bluefoot_project_flags(bluefoot_sim_check)
-
 # Links, harness and logging (no physics): what a SIL node needs.
 add_library(bluefoot_sim_link STATIC
   support/rng.cpp support/event_log.cpp
@@ -19,7 +15,7 @@ bluefoot_project_flags(bluefoot_sim_link)
 bluefoot_add_gtest(bluefoot_sim_link_test
   SOURCES link/uart_line_test.cpp link/lcm_uart_test.cpp link/half_duplex_test.cpp
           link/table2_links_test.cpp
-  LIBS bluefoot_sim_link bluefoot_sim_check)
+  LIBS bluefoot_sim_link)
 
 # The ODE world: robot from the robot model, servo model, terrain, contacts, disturbances.
 add_library(bluefoot_sim_world STATIC
@@ -35,7 +31,7 @@ bluefoot_project_flags(bluefoot_sim_world)
 bluefoot_add_gtest(bluefoot_sim_world_test
   SOURCES world/servo_model_test.cpp world/world_test.cpp sensors/sensors_test.cpp
           world/ax12_bus_test.cpp
-  LIBS bluefoot_sim_world bluefoot_sim_link bluefoot_sim_check)
+  LIBS bluefoot_sim_world bluefoot_sim_link)
 
 # Scenarios, the test controller, one run, the command-line program.
 find_package(yaml-cpp REQUIRED)
@@ -49,17 +45,17 @@ target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_sim_world bluefoot_sim_li
 bluefoot_project_flags(bluefoot_sim_run)
 
 add_executable(bluefoot_sim app/bluefoot_sim_main.cpp)
-target_link_libraries(bluefoot_sim PRIVATE bluefoot_sim_run bluefoot_sim_check nlohmann_json::nlohmann_json)
+target_link_libraries(bluefoot_sim PRIVATE bluefoot_sim_run nlohmann_json::nlohmann_json)
 bluefoot_project_flags(bluefoot_sim)
 
 add_executable(bluefoot_sil_demo app/sil_demo_main.cpp)
-target_link_libraries(bluefoot_sil_demo PRIVATE bluefoot_sim_link bluefoot_sim_check)
+target_link_libraries(bluefoot_sil_demo PRIVATE bluefoot_sim_link)
 bluefoot_project_flags(bluefoot_sil_demo)
 
 bluefoot_add_gtest(bluefoot_sim_run_test
   SOURCES scenario/scenario_test.cpp run/simulation_test.cpp harness/hal_demo_test.cpp
           world/sticking_contact_test.cpp run/servo_bus_endpoint_test.cpp
-  LIBS bluefoot_sim_run bluefoot_sim_check)
+  LIBS bluefoot_sim_run)
 if(TARGET bluefoot_sim_run_test)
   target_compile_definitions(bluefoot_sim_run_test PRIVATE
     BLUEFOOT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
@@ -68,7 +64,7 @@ endif()
 add_subdirectory(tests)
 
 add_executable(bluefoot_sim_benchmark bench/sim_benchmark.cpp)
-target_link_libraries(bluefoot_sim_benchmark PRIVATE bluefoot_sim_run bluefoot_sim_check benchmark::benchmark)
+target_link_libraries(bluefoot_sim_benchmark PRIVATE bluefoot_sim_run benchmark::benchmark)
 target_compile_definitions(bluefoot_sim_benchmark PRIVATE
   BLUEFOOT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 bluefoot_project_flags(bluefoot_sim_benchmark)

@@ -8,6 +8,12 @@ using bluefoot::ports::wait_period;
 
 namespace {
 
+// A zero period is a programming error of the port: BF_CHECK stops it (the host port aborts).
+TEST(PeriodScheduleDeathTest, AZeroPeriodFailsItsCheck) {
+  PeriodSchedule s(0U);
+  EXPECT_DEATH(s.start(0U), "BF_CHECK failed: .*ticks_per_period_ > 0U");
+}
+
 TEST(PeriodSchedule, BeginsOncePerPeriod) {
   PeriodSchedule s(20);
   s.start(100);

@@ -1,9 +1,12 @@
 #include "bluefoot/ports/host/host_board.h"
 
+#include "bluefoot/common/check.h"
+
 namespace bluefoot::ports::host {
 
 void HostBoard::enable_uart(hal::UartId id, uint32_t baud_bps) {
   const int i = static_cast<int>(id);
+  BF_CHECK(i >= 0 && i < static_cast<int>(uart.size()));  // a logical UART, not kCount
   if (i < 0 || i >= static_cast<int>(uart.size())) {
     return;
   }

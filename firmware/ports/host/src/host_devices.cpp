@@ -1,5 +1,7 @@
 #include "bluefoot/ports/host/host_devices.h"
 
+#include "bluefoot/common/check.h"
+
 namespace bluefoot::ports::host {
 
 float HostAdc::read_pin_volts(hal::AnalogIn ch) {
@@ -9,6 +11,7 @@ float HostAdc::read_pin_volts(hal::AnalogIn ch) {
 
 void HostAdc::set_pin_volts(hal::AnalogIn ch, float volts) {
   const int i = static_cast<int>(ch);
+  BF_CHECK(i >= 0 && i < static_cast<int>(volts_.size()));  // a hal::AnalogIn of the board
   if (i < 0 || i >= static_cast<int>(volts_.size())) {
     return;
   }

@@ -1,5 +1,7 @@
 #include "bluefoot/ports/host/host_gpio.h"
 
+#include "bluefoot/common/check.h"
+
 namespace bluefoot::ports::host {
 
 void HostGpio::write(hal::DigitalOut pin, bool value) {
@@ -9,8 +11,9 @@ void HostGpio::write(hal::DigitalOut pin, bool value) {
 
 void HostGpio::write_at(hal::DigitalOut pin, bool value, uint64_t t_ns) {
   const int i = static_cast<int>(pin);
+  BF_CHECK(i >= 0 && i < kOut);  // a hal::DigitalOut, as on the chip (gpio_driver.cpp)
   if (i < 0 || i >= kOut) {
-    return;  // not a pin of this board: ignored, as a write to an unmapped pin on the chip
+    return;
   }
   if (out_[i] != value) {
     ++toggles_[i];

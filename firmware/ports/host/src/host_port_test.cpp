@@ -125,6 +125,15 @@ TEST(HostBoard, HalBundleHasOnlyEnabledUarts) {
   EXPECT_FALSE(h.gpio->read(hal::DigitalIn::kFootContact1));
 }
 
+// The host port's preconditions fire (host check: message, abort), as the chips' do.
+TEST(HostBoardDeathTest, PreconditionsFailTheirChecks) {
+  HostBoard board;
+  EXPECT_DEATH(board.enable_uart(hal::UartId::kCount, 9600U), "BF_CHECK failed: .*uart.size");
+  EXPECT_DEATH(board.gpio.write(static_cast<hal::DigitalOut>(99), true), "BF_CHECK failed: .*kOut");
+  EXPECT_DEATH(board.adc.set_pin_volts(static_cast<hal::AnalogIn>(7), 1.0f),
+               "BF_CHECK failed: .*volts_.size");
+}
+
 TEST(HostAdc, NeverReturnsNan) {
   HostAdc adc;
   adc.set_pin_volts(hal::AnalogIn::kBatteryMotorNet, std::nanf(""));

@@ -11,10 +11,6 @@ using bluefoot::mmio::RegisterFile;
 using namespace bluefoot::rm48;       // NOLINT
 using namespace bluefoot::rm48::reg;  // NOLINT
 
-extern "C" void bluefoot_check_failed(const char* file, int line, const char* expr) {
-  ADD_FAILURE() << file << ":" << line << " BF_CHECK(" << expr << ")";
-}
-
 namespace {
 
 TEST(SciBaud, MatchesHalcogensFormula) {

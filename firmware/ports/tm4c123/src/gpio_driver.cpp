@@ -1,5 +1,6 @@
 #include "bluefoot/tm4c123/gpio_driver.h"
 
+#include "bluefoot/common/check.h"
 #include "bluefoot/mmio/mmio.h"
 #include "bluefoot/tm4c123/regs/gpio.h"
 #include "bluefoot/tm4c123/regs/sysctl.h"
@@ -83,8 +84,9 @@ bool Tm4cGpio::init() {
 
 void Tm4cGpio::write(hal::DigitalOut pin, bool value) {
   const int i = static_cast<int>(pin);
+  BF_CHECK(i >= 0 && i < kNumOutputs);  // a hal::DigitalOut of this board
   if (i < 0 || i >= kNumOutputs) {
-    return;  // not a pin of this board: nothing to drive
+    return;  // not reached on the chip (the check enters the safe state)
   }
   gpio_pin_write(map_.outputs[i], value);
   state_[i] = value;

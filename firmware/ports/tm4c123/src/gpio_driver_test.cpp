@@ -38,6 +38,14 @@ TEST(Gpio, OutputsStartOffAreOutputsAndWriteThroughTheMaskedAlias) {
   EXPECT_FALSE(gpio.output_state(DigitalOut::kLegPower2));
 }
 
+// Writing a pin the board does not have is a programming error, no longer silently ignored.
+TEST(GpioDeathTest, WritingAPinOutsideTheBoardFailsItsCheck) {
+  RegisterFile::reset();
+  Tm4cGpio gpio(board::kGpio);
+  EXPECT_DEATH(gpio.write(static_cast<DigitalOut>(200), true),
+               "BF_CHECK failed: .*i < kNumOutputs");
+}
+
 TEST(Gpio, InputsArePulledUpAndActiveLowSwitchesReadTrueWhenGrounded) {
   RegisterFile::reset();
   RegisterFile::poke(SYSCTL_PRGPIO, 0x3F);

@@ -19,10 +19,6 @@ using bluefoot::mmio::RegisterFile;
 using namespace bluefoot::tm4c123;       // NOLINT
 using namespace bluefoot::tm4c123::reg;  // NOLINT
 
-extern "C" void bluefoot_check_failed(const char* file, int line, const char* expr) {
-  ADD_FAILURE() << file << ":" << line << " BF_CHECK(" << expr << ")";
-}
-
 namespace {
 
 /// A PL011-like model: RX FIFO popped by reads of UARTDR, TX bytes captured on writes.

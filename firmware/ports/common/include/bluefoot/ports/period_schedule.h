@@ -5,6 +5,8 @@
 
 #include <cstdint>
 
+#include "bluefoot/common/check.h"
+
 namespace bluefoot::ports {
 
 /// Start tick of the next control period. Tick differences are taken modulo 2^32, so the
@@ -16,7 +18,10 @@ class PeriodSchedule {
       : ticks_per_period_(ticks_per_period) {}
 
   /// The first period begins one period after `now_ticks`.
-  void start(uint32_t now_ticks) { next_ = now_ticks + ticks_per_period_; }
+  void start(uint32_t now_ticks) {
+    BF_CHECK(ticks_per_period_ > 0U);  // a zero period would divide by zero in skip_missed()
+    next_ = now_ticks + ticks_per_period_;
+  }
 
   /// Skips every period that has already ended by `now_ticks` (the application's step overran)
   /// and returns how many; 0 when the step fitted its period.
