@@ -2,7 +2,7 @@
 #
 # bluefoot_add_target_test(NAME n SOURCES ... [LIBS ...] [TOLERANCE rel])
 #   One test source (it defines bluefoot_target_test_run(), see
-#   firmware/ports/target_test/include/bluefoot/target_test/target_test.h), three builds:
+#   firmware/target_test/include/bluefoot/target_test/target_test.h), three builds:
 #   host preset:    a native program build/host/target_tests/<n>_native, ctest `native.<n>`;
 #   tm4c123 preset: an ELF for QEMU mps2-an386 (Cortex-M4F), ctest `qemu.<n>`;
 #   rm48 preset:    an ELF for QEMU -M none -cpu cortex-r5f (Cortex-R4F code), ctest `qemu.<n>`.
@@ -14,7 +14,7 @@
 #   Turns an executable into a chip image: linker script, map file, .bin beside the ELF, the
 #   -fstack-usage/-fcallgraph-info files the stack check reads, and the budget test
 #   `image.<target>.budgets` (size vs flash/RAM budget, no heap symbols, worst stack path per stack;
-#   the stacks of each chip are listed in tools/bluefoot_cli/commands/firmware_report.py).
+#   the stacks of each chip are listed in tools/bluefoot_cli/firmware_report.py).
 #
 # bluefoot_chip_port(<chip> DRIVERS ... TESTS ... PORT ... LINKER_SCRIPT ld)
 #   One chip port (firmware/ports/<chip>, headers in its include/). Host preset: the DRIVERS
@@ -32,7 +32,7 @@ set(BLUEFOOT_HOST_BUILD_DIR ${CMAKE_SOURCE_DIR}/build/host
     CACHE PATH "host preset build tree whose native test programs the QEMU results are compared with")
 set(BLUEFOOT_QEMU_RUNNER ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/qemu.py)
 
-set(_tt ${CMAKE_SOURCE_DIR}/firmware/ports/target_test/ld)
+set(_tt ${CMAKE_SOURCE_DIR}/firmware/target_test/ld)
 if(BLUEFOOT_TARGET STREQUAL "tm4c123")
   set(BLUEFOOT_QEMU_MACHINE m4)
   set(BLUEFOOT_TARGET_TEST_LD ${_tt}/mps2_an386.ld)
@@ -81,7 +81,7 @@ if(NOT BLUEFOOT_TARGET STREQUAL "host")
   add_compile_options($<$<COMPILE_LANGUAGE:C,CXX>:-fstack-usage> $<$<COMPILE_LANGUAGE:C,CXX>:-fcallgraph-info=su>)
 endif()
 
-set(BLUEFOOT_FIRMWARE_REPORT ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/commands/firmware_report.py)
+set(BLUEFOOT_FIRMWARE_REPORT ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/firmware_report.py)
 
 function(bluefoot_add_firmware_image target)
   cmake_parse_arguments(ARG "" "LINKER_SCRIPT" "" ${ARGN})

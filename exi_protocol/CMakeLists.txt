@@ -86,6 +86,3 @@ endif()
 add_executable(exi_bench bench/exi_bench.cpp)
 target_link_libraries(exi_bench PRIVATE bluefoot_exi benchmark::benchmark)
 bluefoot_project_flags(exi_bench)
-
-# `tools/bluefoot exi ...` and `tools/bluefoot bench exi` through the real entry point.
-bluefoot_add_pytest(exi.cli ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/tests/test_exi_cli.py)

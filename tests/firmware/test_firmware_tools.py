@@ -68,7 +68,7 @@ def test_check_run_fails_on_failed_expectations_and_on_no_checks(capsys):
     assert qemu.check_run("t", 134, ["qemu: fatal: Lockup"]) == 1
 
 
-sys.path.insert(0, os.path.join(REPO, "tools", "bluefoot_cli", "commands"))
+sys.path.insert(0, os.path.join(REPO, "tools", "bluefoot_cli"))
 import firmware_report as fr  # noqa: E402
 
 

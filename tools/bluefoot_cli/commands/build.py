@@ -55,10 +55,7 @@ def _configured(preset):
 
 def after_build_hooks(preset):
     """Reports that belong to a finished build (firmware size table), if the build provides one."""
-    try:
-        from . import firmware_report  # provided by the firmware images work
-    except ImportError:
-        return 0
+    from .. import firmware_report
     return firmware_report.report(preset)
 
 

@@ -1,6 +1,6 @@
 // Forward position kinematics, eq. 4.1-4.9: trunk pose and joint angles -> joint and foot points,
 // in the hip frame O_{i,0} of a leg or in the world frame O_0. Header templates, instantiated for
-// float in the library (src/instantiate.cpp) and for double by the host tests.
+// float in the library (src/kinematics_float.cpp) and for double by the host tests.
 #pragma once
 
 #include <cmath>

@@ -18,7 +18,7 @@ import subprocess
 import sys
 
 # Run as a script by ctest and imported by tools/bluefoot: find heap_check.py either way.
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from heap_check import HEAP_SYMBOLS  # noqa: E402  (the one list of heap symbols)
 
 TOOL_PREFIX = "arm-none-eabi-"

@@ -1,6 +1,6 @@
 // On-target unit tests: one test source runs natively on the host and under QEMU on both ISAs
 // (docs/firmware.md "On-target tests"). No gtest on the target: these few helpers count failed
-// expectations and print reported values, which tools/target_test/run_target_test.py compares
+// expectations and print reported values, which tools/bluefoot_cli/qemu.py (`compare`) checks
 // between the host run and the QEMU run (float32 tolerance).
 //
 // A test source defines bluefoot_target_test_run(); the runtime calls it, prints a summary line and

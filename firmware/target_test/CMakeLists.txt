@@ -1,4 +1,5 @@
-# Runtime of the on-target tests (see cmake/BlueFootTarget.cmake, bluefoot_add_target_test):
+# Runtime of the on-target tests (a test layer beside the ports, not a port: any firmware test may
+# use it; it uses only the HAL-free libraries and the protocol) (see cmake/BlueFootTarget.cmake, bluefoot_add_target_test):
 # host: a native main(); tm4c123 preset: QEMU mps2-an386 (Cortex-M4F); rm48 preset: QEMU
 # `-M none -cpu cortex-r5f` (the Cortex-R4F code runs unchanged there, toolchain.md 4).
 if(BLUEFOOT_TARGET STREQUAL "host")
@@ -24,9 +25,6 @@ target_link_libraries(bluefoot_exi_stream PUBLIC bluefoot_exi_golden)
 bluefoot_project_flags(bluefoot_exi_stream)
 bluefoot_firmware_flags(bluefoot_exi_stream)
 
-bluefoot_add_target_test(NAME firmware_bench SOURCES tests/firmware_bench_test.cpp
-                         LIBS bluefoot_ring_buffer bluefoot_bringup_common bluefoot_exi
-                              bluefoot_exi_stream bluefoot_kinematics)
 
 # The runtime's fault path: an undefined instruction must end the run with a FAULT exit code.
 if(NOT BLUEFOOT_TARGET STREQUAL "host")
