@@ -21,6 +21,7 @@ class FakeUart final : public bluefoot::hal::Uart {
   size_t available() const override { return rx.size(); }
   bool tx_complete() const override { return tx.empty(); }
   uint32_t rx_overruns() const override { return 0; }
+  uint32_t rx_errors() const override { return 0; }
   uint32_t baud() const override { return 223400; }
   bluefoot::ring_buffer::ByteRing<4096> rx;
   bluefoot::ring_buffer::ByteRing<4096> tx;

@@ -2,7 +2,9 @@
 # (sim/harness). No heap, no LCM here: the links and the world live in sim/.
 bluefoot_firmware_library(bluefoot_port_host
   SOURCES src/host_uart.cpp src/host_gpio.cpp src/host_devices.cpp src/host_board.cpp
-  PUBLIC_LIBS bluefoot_hal bluefoot_common bluefoot_ring_buffer)
+          src/host_port.cpp
+  PUBLIC_LIBS bluefoot_hal bluefoot_common bluefoot_ring_buffer bluefoot_port_common
+              bluefoot_robot_model)
 # The host port's bluefoot_check_failed() (prints and aborts), for every host program and test.
 add_library(bluefoot_host_check STATIC src/check_failed.cpp)
 bluefoot_project_flags(bluefoot_host_check)

@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <time.h>
+
 #include <cmath>
 
+#include "bluefoot/hal/port.h"
 #include "bluefoot/ports/host/host_board.h"
+#include "bluefoot/ports/host/host_port.h"
 
 namespace bluefoot::ports::host {
 namespace {
@@ -132,6 +136,24 @@ TEST(HostBoardDeathTest, PreconditionsFailTheirChecks) {
   EXPECT_DEATH(board.gpio.write(static_cast<hal::DigitalOut>(99), true), "BF_CHECK failed: .*kOut");
   EXPECT_DEATH(board.adc.set_pin_volts(static_cast<hal::AnalogIn>(7), 1.0f),
                "BF_CHECK failed: .*volts_.size");
+}
+
+// The port contract on the host: every Table 2 UART at its rate, and a control-period wait that
+// follows the monotonic clock and counts the periods a long step overran.
+TEST(HostPort, InitGivesEveryUartAndWaitCountsMissedPeriods) {
+  set_port_period_us(2000U);
+  const hal::Hal& h = port::port_init();
+  for (int i = 0; i < static_cast<int>(hal::UartId::kCount); ++i) {
+    ASSERT_NE(h.uart[i], nullptr) << i;
+  }
+  EXPECT_EQ(h.uart_for(hal::UartId::kServoBus)->baud(), 1000000U);
+  EXPECT_EQ(port::port_wait_period(), 0U);  // nothing ran: the first period begins on time
+  const uint64_t t0 = h.clock->now_us();
+  const timespec step{0, 9000000L};  // a 9 ms step in a 2 ms period
+  nanosleep(&step, nullptr);
+  EXPECT_GE(port::port_wait_period(), 3U);
+  EXPECT_GE(h.clock->now_us(), t0 + 9000U);
+  EXPECT_FALSE(port_board().safe_state.active());
 }
 
 TEST(HostAdc, NeverReturnsNan) {

@@ -47,7 +47,24 @@ hal::Hal g_hal{
 
 }  // namespace
 
-const hal::Hal& port_init(bool clock_ok) {
+const PortHealth& port_health() {
+  return g_health;
+}
+
+Rm48SpiBus& port_imu_bus() {
+  return g_imu_bus;
+}
+
+}  // namespace bluefoot::rm48
+
+extern "C" bool bluefoot_rm48_clock_ok;  // set by the start-up code (startup/c_start.cpp)
+
+namespace bluefoot::port {
+
+using namespace bluefoot::rm48;  // NOLINT: the port's own statics
+
+const hal::Hal& port_init() {
+  const bool clock_ok = bluefoot_rm48_clock_ok;
   g_health.clock_220mhz = clock_ok;
   g_lin.init();
   g_sci.init();
@@ -61,21 +78,13 @@ const hal::Hal& port_init(bool clock_ok) {
   return g_hal;
 }
 
-const PortHealth& port_health() {
-  return g_health;
-}
-
-Rm48SpiBus& port_imu_bus() {
-  return g_imu_bus;
-}
-
 uint32_t port_wait_period() {
   return ports::wait_period(
       g_period, kMaxWakeupsPerPeriod, [] { return g_clock.ticks(); },
       [](uint32_t) { asm volatile("wfi"); }, [] { g_safe.enter(hal::PanicReason::kWatchdog); });
 }
 
-}  // namespace bluefoot::rm48
+}  // namespace bluefoot::port
 
 extern "C" {
 

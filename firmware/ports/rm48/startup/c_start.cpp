@@ -13,7 +13,7 @@ extern void (*__init_array_end[])();
 int bluefoot_app_main() asm("main");
 [[noreturn]] void bluefoot_rm48_fault();
 
-/// Whether PLL1 locked (read by the bring-up application through rm48::port_init()).
+/// Whether PLL1 locked (read by port::port_init(), src/port.cpp).
 bool bluefoot_rm48_clock_ok = false;
 /// SYSESR at reset (0x8000 = power-on [S]; other bits watchdog, debug, software reset [U]).
 uint32_t bluefoot_rm48_reset_cause = 0;

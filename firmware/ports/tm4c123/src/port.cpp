@@ -36,6 +36,16 @@ constexpr uint32_t kMaxWakeupsPerPeriod = 1000000U;
 
 }  // namespace
 
+const PortHealth& port_health() {
+  return g_health;
+}
+
+}  // namespace bluefoot::tm4c123
+
+namespace bluefoot::port {
+
+using namespace bluefoot::tm4c123;  // NOLINT: the port's own statics
+
 const hal::Hal& port_init() {
   g_health.clock_80mhz = sysctl_clock_80mhz();
   // GPIO first: servo power is driven off before anything else can fail.
@@ -57,10 +67,6 @@ const hal::Hal& port_init() {
   return g_hal;
 }
 
-const PortHealth& port_health() {
-  return g_health;
-}
-
 uint32_t port_wait_period() {
   uint32_t last_tick = g_clock.ticks();
   return ports::wait_period(
@@ -75,20 +81,7 @@ uint32_t port_wait_period() {
       [] { g_safe.enter(hal::PanicReason::kWatchdog); });
 }
 
-uint32_t port_uart_rx_errors(int uart_index) {
-  switch (uart_index) {
-    case 0:
-      return g_uart0.rx_errors();
-    case 1:
-      return g_uart1.rx_errors();
-    case 2:
-      return g_uart2.rx_errors();
-    default:
-      return 0U;
-  }
-}
-
-}  // namespace bluefoot::tm4c123
+}  // namespace bluefoot::port
 
 // Interrupt handlers (names of the vector table in startup/startup_tm4c123.cpp).
 extern "C" {

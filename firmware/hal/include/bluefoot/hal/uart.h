@@ -31,6 +31,8 @@ class Uart {
   virtual bool tx_complete() const = 0;
   /// Bytes lost because a receive ring was full or the hardware overran (counted, never silent).
   virtual uint32_t rx_overruns() const = 0;
+  /// Frames received with a framing, parity or break error (dropped, counted, never delivered).
+  virtual uint32_t rx_errors() const = 0;
   /// Line rate in bit/s.
   virtual uint32_t baud() const = 0;
 

@@ -21,8 +21,7 @@ class RingUart : public hal::Uart {
   size_t read(uint8_t* out, size_t max_len) final { return rx_.read(out, max_len); }
   size_t available() const final { return rx_.size(); }
   uint32_t rx_overruns() const final { return overruns_; }
-  /// Frames received with a framing, parity or break error (dropped, counted).
-  uint32_t rx_errors() const { return rx_errors_; }
+  uint32_t rx_errors() const final { return rx_errors_; }
 
  protected:
   RingUart() = default;

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "bluefoot/hal/hal.h"
+#include "bluefoot/hal/port.h"
 #include "bluefoot/rm48/spi_bus.h"
 
 namespace bluefoot::rm48 {
@@ -13,12 +14,13 @@ struct PortHealth {
   bool tick;
 };
 
-/// Everything after the start-up code: SCI/LIN to the TM4C and the ODROID, the RTI tick.
-const hal::Hal& port_init(bool clock_ok);
+// port::port_init() (bluefoot/hal/port.h) here: everything after the start-up code (which set
+// the clock, bluefoot_rm48_clock_ok): SCI/LIN to the TM4C and the ODROID, the IMU bus, the RTI
+// tick. port::port_wait_period(): sleep (WFI) until the next control period.
+
+/// What port_init() found.
 const PortHealth& port_health();
 /// The IMU's SPI bus (initialised by port_init); no hal::Imu exists yet (sensor parts unknown).
 Rm48SpiBus& port_imu_bus();
-/// Sleep (WFI) until the next control period; returns the periods missed before it.
-uint32_t port_wait_period();
 
 }  // namespace bluefoot::rm48

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "bluefoot/hal/hal.h"
+#include "bluefoot/hal/port.h"
 
 namespace bluefoot::tm4c123 {
 
@@ -17,17 +18,12 @@ struct PortHealth {
   bool tick;
 };
 
-/// Clock to 80 MHz, then GPIO (servo power off), UARTs, ADC, SysTick. Any failure enters the
-/// safe state; the HAL is returned either way so the application can report it.
-const hal::Hal& port_init();
+// port::port_init() (bluefoot/hal/port.h) here: clock to 80 MHz, then GPIO (servo power off),
+// UARTs, ADC, SysTick. port::port_wait_period(): sleep (WFI) until the next control period
+// (board::kControlPeriod_us), servicing the ADC on every tick. UART receive errors are
+// hal::Uart::rx_errors().
+
+/// What port_init() found.
 const PortHealth& port_health();
-
-/// Sleep (WFI) until the next control period starts (board::kControlPeriod_us), servicing the ADC
-/// on every tick. Returns how many whole periods were missed since the previous call (0 if the
-/// application's step fitted its period).
-uint32_t port_wait_period();
-
-/// Extra counters for the bring-up application.
-uint32_t port_uart_rx_errors(int uart_index);
 
 }  // namespace bluefoot::tm4c123

@@ -26,6 +26,9 @@ class HostUart final : public hal::Uart {
   size_t available() const override { return rx_.size(); }
   bool tx_complete() const override { return tx_.empty() && !line_busy_ && !transmitting_; }
   uint32_t rx_overruns() const override { return rx_overruns_; }
+  uint32_t rx_errors() const override { return rx_errors_; }
+  /// The simulated line delivered a frame with a framing error (dropped, counted).
+  void count_rx_error() { ++rx_errors_; }
   uint32_t baud() const override { return baud_bps_; }
 
   // Simulator side (the line model in sim/link calls these between application steps).
@@ -56,6 +59,7 @@ class HostUart final : public hal::Uart {
   ring_buffer::ByteRing<kRxRingBytes> rx_;
   uint32_t baud_bps_ = 0;
   uint32_t rx_overruns_ = 0;
+  uint32_t rx_errors_ = 0;
   bool line_busy_ = false;
   HostGpio* dir_gpio_ = nullptr;
   hal::DigitalOut dir_ = hal::DigitalOut::kServoBusTxEnable;
