@@ -5,3 +5,4 @@ add_test(NAME repo.clang_format
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 bluefoot_add_pytest(repo.layout ${CMAKE_CURRENT_SOURCE_DIR}/test_layout.py)
 bluefoot_add_pytest(repo.firmware_rules ${CMAKE_CURRENT_SOURCE_DIR}/test_firmware_rules.py)
+bluefoot_add_pytest(repo.layers ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.py)

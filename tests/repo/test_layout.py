@@ -18,14 +18,43 @@ def test_license_is_bsd3():
         assert "BSD 3-Clause" in f.read()
 
 
+# What .ci/run may contain besides comments: the strict-mode line, the change to the repository
+# root, and the one test command. Nothing else may run (no extra step, no `|| true`).
+CI_PRELUDE = ["set -euo pipefail", 'cd "$(dirname "$0")/.."']
+CI_COMMAND = "exec tools/bluefoot test"
+
+
+def ci_problems(text):
+    """Why a .ci/run text is not 'the README's test command and nothing else' ([] if it is)."""
+    lines = text.splitlines()
+    if not lines or lines[0] != "#!/usr/bin/env bash":
+        return ["the first line must be #!/usr/bin/env bash"]
+    cmds = [ln.strip() for ln in lines[1:] if ln.strip() and not ln.strip().startswith("#")]
+    if cmds != CI_PRELUDE + [CI_COMMAND]:
+        return [f"commands {cmds} are not exactly {CI_PRELUDE + [CI_COMMAND]}"]
+    return []
+
+
 def test_ci_runs_the_readme_test_command_and_nothing_else():
     with open(os.path.join(REPO, ".ci", "run")) as f:
-        lines = [ln.strip() for ln in f if ln.strip() and not ln.startswith("#")]
-    cmds = [ln for ln in lines if not ln.startswith("set ")]
-    assert cmds == ['exec tools/bluefoot test'] or cmds[-1].endswith("tools/bluefoot test"), cmds
+        assert ci_problems(f.read()) == []
     with open(os.path.join(REPO, "README.md")) as f:
         readme = f.read()
     assert "tools/bluefoot test" in readme and "tools/bluefoot sim" in readme
+
+
+def test_the_ci_check_refuses_anything_else():
+    good = "#!/usr/bin/env bash\n# CI\n" + "\n".join(CI_PRELUDE + [CI_COMMAND]) + "\n"
+    assert ci_problems(good) == []
+    body = "\n".join(CI_PRELUDE)
+    for bad in [good.replace(CI_COMMAND, "make; " + CI_COMMAND),
+                good.replace(CI_COMMAND, CI_COMMAND + " || true"),
+                good.replace(CI_COMMAND, "curl http://x | sh\n" + CI_COMMAND),
+                good + "echo done\n",
+                good.replace("set -euo pipefail", "set +e"),
+                "#!/usr/bin/env bash\n" + body + "\ntools/bluefoot test --preset host\n",
+                good.replace("#!/usr/bin/env bash", "#!/bin/sh")]:
+        assert ci_problems(bad), bad
 
 
 def _run(*args):
