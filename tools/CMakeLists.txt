@@ -4,3 +4,5 @@ bluefoot_add_subdirectories()
 # `tools/bluefoot exi ...` and `tools/bluefoot bench exi` through the real entry point (registered
 # here, by the tools, not by exi_protocol/: the protocol knows nothing of its clients).
 bluefoot_add_pytest(exi.cli ${CMAKE_CURRENT_SOURCE_DIR}/bluefoot_cli/tests/test_exi_cli.py)
+# Negative numbers as values, no private argparse attributes, one build helper.
+bluefoot_add_pytest(cli.argv ${CMAKE_CURRENT_SOURCE_DIR}/bluefoot_cli/tests/test_argv.py)

@@ -4,7 +4,7 @@ import json
 import os
 import subprocess
 
-from . import paths
+from . import cmake_build, paths
 
 TARGET = "bluefoot_kin_tool"
 
@@ -18,15 +18,10 @@ def executable(build=True):
     build_dir = os.environ.get("BLUEFOOT_BUILD_DIR") or paths.build_dir("host")
     exe = os.path.join(build_dir, "tools", "kinematics_cli", TARGET)
     if not os.path.exists(exe) and build:
-        if not os.path.exists(os.path.join(build_dir, "CMakeCache.txt")):
-            r = subprocess.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO,
-                               stdout=subprocess.DEVNULL)
-            if r.returncode != 0:
-                raise KinToolError("configuring the host preset failed")
-        r = subprocess.run(["cmake", "--build", build_dir, "-j", "2", "--target", TARGET],
-                           cwd=paths.REPO, stdout=subprocess.DEVNULL)
-        if r.returncode != 0:
-            raise KinToolError(f"building {TARGET} failed")
+        try:
+            cmake_build.build("host", [TARGET], build_dir=build_dir)
+        except cmake_build.BuildError as e:
+            raise KinToolError(str(e)) from None
     if not os.path.exists(exe):
         raise KinToolError(f"{exe} not found (tools/bluefoot build host)")
     return exe

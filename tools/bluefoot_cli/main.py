@@ -10,10 +10,10 @@ import argparse
 import importlib
 import os
 import pkgutil
-import re
 import sys
 
 from . import paths
+from .argv import parse_args as argv_parse_args
 from .commands import __path__ as _commands_path
 
 
@@ -31,23 +31,6 @@ def _load_commands():
     return load_modules(_commands_path, "bluefoot_cli.commands")
 
 
-# argparse takes only "-5" and "-.5" for negative numbers; "-1e-3", "-inf" and a list such as
-# "-0.1,0.2,0" would be read as unknown options. This matcher accepts every value the commands
-# parse as numbers (float(), int(x, 0), comma-separated lists of them).
-_NUMBER = r"(?:\d+\.?\d*(?:[eE][-+]?\d+)?|\.\d+(?:[eE][-+]?\d+)?|0[xX][0-9a-fA-F]+|inf(?:inity)?|nan)"
-NEGATIVE_NUMBER = re.compile(rf"^-{_NUMBER}(?:,\s*-?{_NUMBER})*,?$", re.IGNORECASE)
-
-
-def accept_negative_numbers(parser):
-    """Makes `parser` and every sub-parser below it take any negative number as a value."""
-    parser._negative_number_matcher = NEGATIVE_NUMBER
-    for action in parser._actions:
-        if isinstance(action, argparse._SubParsersAction):
-            for child in action.choices.values():
-                accept_negative_numbers(child)
-    return parser
-
-
 def build_parser(mods):
     parser = argparse.ArgumentParser(
         prog="tools/bluefoot",
@@ -58,7 +41,7 @@ def build_parser(mods):
         p = sub.add_parser(mod.NAME, help=mod.HELP, description=mod.HELP)
         mod.add_arguments(p)
         p.set_defaults(_module=mod)
-    return accept_negative_numbers(parser)
+    return parser
 
 
 def main(argv):
@@ -67,7 +50,7 @@ def main(argv):
     if not argv:
         parser.print_help()
         return 2
-    args = parser.parse_args(argv)
+    args = argv_parse_args(parser, argv)  # negative numbers in any notation are values
     mod = getattr(args, "_module", None)
     if mod is None:
         parser.print_help()

@@ -7,7 +7,7 @@ import os
 import subprocess
 import sys
 
-from .. import paths
+from .. import cmake_build, paths
 
 NAME = "kinematics"
 HELP = "ns/call of the float32 kinematics on this host (Google Benchmark)"
@@ -20,11 +20,13 @@ def add_arguments(parser):
 def run(args):
     exe = os.path.join(paths.build_dir("host"), "firmware", "lib", "kinematics",
                        "bluefoot_kinematics_benchmark")
-    r = subprocess.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
-                        "bluefoot_kinematics_benchmark"], cwd=paths.REPO)
-    if r.returncode != 0 or not os.path.exists(exe):
-        sys.stderr.write("bench kinematics: building the benchmark failed (configure the host "
-                         "preset first: tools/bluefoot build host)\n")
+    try:
+        cmake_build.build("host", ["bluefoot_kinematics_benchmark"], quiet=False)
+    except cmake_build.BuildError as e:
+        sys.stderr.write(f"bench kinematics: {e}\n")
+        return 1
+    if not os.path.exists(exe):
+        sys.stderr.write(f"bench kinematics: {exe} was not built\n")
         return 1
     out = subprocess.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
                          capture_output=True, text=True)

@@ -9,7 +9,7 @@ import os
 import subprocess
 import sys
 
-from .. import paths
+from .. import cmake_build, paths
 from ..simtools import runner
 
 NAME = "sim"
@@ -34,10 +34,13 @@ def run(args):
         return 2
     exe = os.path.join(paths.build_dir("host"), "sim", "bluefoot_sim_benchmark")
     err = runner.ensure_built()
-    r = subprocess.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
-                        "bluefoot_sim_benchmark"], cwd=paths.REPO, stdout=subprocess.DEVNULL)
-    if err or r.returncode != 0 or not os.path.exists(exe):
-        sys.stderr.write("bench sim: building the simulator failed\n")
+    if err is None:
+        try:
+            cmake_build.build("host", ["bluefoot_sim_benchmark"])
+        except cmake_build.BuildError as e:
+            err = str(e)
+    if err or not os.path.exists(exe):
+        sys.stderr.write(f"bench sim: {err or 'building the simulator benchmark failed'}\n")
         return 1
     out = subprocess.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
                          capture_output=True, text=True)

@@ -2,10 +2,9 @@
 
 `build firmware` builds both chip presets and prints their size tables (see firmware docs).
 """
-import subprocess
 import sys
 
-from .. import paths
+from .. import cmake_build, paths
 
 NAME = "build"
 HELP = "configure and build: host, host-asan, tm4c123, rm48, firmware (both chips) or all"
@@ -37,20 +36,12 @@ def expand(names):
 
 def build_preset(preset, jobs=2):
     """Configure (if needed) and build `preset`; returns the exit code."""
-    r = subprocess.run(["cmake", "--preset", preset, "-Wno-dev"], cwd=paths.REPO,
-                       stdout=subprocess.DEVNULL if _configured(preset) else None)
-    if r.returncode != 0:
-        sys.stderr.write(f"build: configuring preset '{preset}' failed\n")
-        return r.returncode
-    r = subprocess.run(["cmake", "--build", "--preset", preset, "-j", str(jobs)], cwd=paths.REPO)
-    if r.returncode != 0:
-        sys.stderr.write(f"build: building preset '{preset}' failed\n")
-    return r.returncode
-
-
-def _configured(preset):
-    import os
-    return os.path.exists(os.path.join(paths.build_dir(preset), "CMakeCache.txt"))
+    try:
+        cmake_build.build(preset, jobs=jobs, quiet=False)
+    except cmake_build.BuildError as e:
+        sys.stderr.write(f"build: {e}\n")
+        return 1
+    return 0
 
 
 def after_build_hooks(preset):

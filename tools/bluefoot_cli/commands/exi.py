@@ -12,6 +12,7 @@ import json
 import math
 import sys
 
+from .. import argv
 from .. import exi_path  # noqa: F401  (puts exi_protocol/python on sys.path)
 
 import bluefoot_exi as exi  # noqa: E402
@@ -113,9 +114,7 @@ def _encode_parser(ptype):
         kind = (f"text, at most {f.count} bytes" if f.is_text else
                 f"{f.count} x {f.type}" if f.array else f.type)
         p.add_argument(f"--{f.name}", metavar="VALUE", help=f"[{f.unit}] ({kind}) {f.doc}")
-    from ..main import accept_negative_numbers
-
-    return accept_negative_numbers(p)
+    return p
 
 
 def run_encode(args):
@@ -135,7 +134,7 @@ def run_encode(args):
     if args.encode_help:
         parser.print_help()
         return 0
-    opts = parser.parse_args(args.fields)
+    opts = argv.parse_args(parser, args.fields)
     fields = {}
     for f in ptype.fields:
         text = getattr(opts, f.name)

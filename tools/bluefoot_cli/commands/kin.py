@@ -3,6 +3,7 @@
 Runs the firmware's float32 kinematics (bluefoot_kin_tool). Legs 1..4 = front-left, rear-left,
 rear-right, front-right; metres and radians; trunk = x y z roll pitch yaw in the world frame.
 """
+import argparse
 import sys
 
 from .. import kin_tool
@@ -12,26 +13,35 @@ HELP = "leg kinematics: fk, ik and cog of the robot model, as JSON"
 NEEDS_VENV = False
 
 
+def _shared_options():
+    """--leg and --trunk, declared once and shared by the sub-commands (argparse parents)."""
+    leg = argparse.ArgumentParser(add_help=False)
+    leg.add_argument("--leg", type=int, required=True, choices=[1, 2, 3, 4],
+                     help="1 front-left, 2 rear-left, 3 rear-right, 4 front-right")
+    trunk = argparse.ArgumentParser(add_help=False)
+    trunk.add_argument("--trunk", type=float, nargs=6, metavar="V",
+                       help="trunk pose in the world frame: x y z [m] roll pitch yaw [rad] "
+                            "(default zeros)")
+    return leg, trunk
+
+
 def add_arguments(parser):
     sub = parser.add_subparsers(dest="kin_command", metavar="fk|ik|cog", required=True)
-    trunk_help = "trunk pose in the world frame: x y z [m] roll pitch yaw [rad] (default zeros)"
-    fk = sub.add_parser("fk", help="joint and foot positions of one leg (eq. 4.1-4.9)")
-    fk.add_argument("--leg", type=int, required=True, choices=[1, 2, 3, 4])
+    leg, trunk = _shared_options()
+    fk = sub.add_parser("fk", parents=[leg, trunk],
+                        help="joint and foot positions of one leg (eq. 4.1-4.9)")
     fk.add_argument("--q", type=float, nargs=4, required=True, metavar="Q",
                     help="q1 q2 q3 q4 [rad]: hip yaw, lateral hip, knee, ankle")
-    fk.add_argument("--trunk", type=float, nargs=6, metavar="V", help=trunk_help)
-    ik = sub.add_parser("ik", help="joint angles for a foot position (eq. 4.10-4.11)")
-    ik.add_argument("--leg", type=int, required=True, choices=[1, 2, 3, 4])
+    ik = sub.add_parser("ik", parents=[leg, trunk],
+                        help="joint angles for a foot position (eq. 4.10-4.11)")
     ik.add_argument("--p", type=float, nargs=3, required=True, metavar="P",
                     help="foot position x y z [m] (world frame, or hip frame with --frame hip)")
     ik.add_argument("--gamma", type=float, required=True,
                     help="angle of link 4 in the leg plane [rad] (-pi/2: pointing down)")
-    ik.add_argument("--trunk", type=float, nargs=6, metavar="V", help=trunk_help)
     ik.add_argument("--frame", choices=["world", "hip"], default="world")
-    cog = sub.add_parser("cog", help="centre of gravity (eq. 5.11)")
+    cog = sub.add_parser("cog", parents=[trunk], help="centre of gravity (eq. 5.11)")
     cog.add_argument("--q", type=float, nargs=16, required=True, metavar="Q",
                      help="16 joint angles [rad], leg by leg (leg 1 q1..q4, leg 2 ...)")
-    cog.add_argument("--trunk", type=float, nargs=6, metavar="V", help=trunk_help)
 
 
 def _trunk(args):

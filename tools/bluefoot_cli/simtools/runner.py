@@ -5,7 +5,7 @@ import os
 import subprocess
 import sys
 
-from .. import paths
+from .. import cmake_build, paths
 
 SCENARIOS = os.path.join(paths.REPO, "sim", "scenarios")
 DEFAULT_SCENARIO = "stand_flat"
@@ -21,15 +21,12 @@ def lcmtypes_python_path():
 
 def ensure_built(quiet=True):
     """Configures the host preset if needed and builds the simulator; returns an error or None."""
-    out = subprocess.DEVNULL if quiet else None
-    if not os.path.exists(os.path.join(paths.build_dir("host"), "build.ninja")):
-        r = subprocess.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO, stdout=out)
-        if r.returncode != 0:
-            return "configuring the host preset failed"
-    r = subprocess.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
-                        "bluefoot_sim", "bluefoot_lcmtypes_gen"], cwd=paths.REPO, stdout=out)
-    if r.returncode != 0 or not os.path.exists(exe_path()):
-        return "building the simulator failed (see the compiler output above)"
+    try:
+        cmake_build.build("host", ["bluefoot_sim", "bluefoot_lcmtypes_gen"], quiet=quiet)
+    except cmake_build.BuildError as e:
+        return str(e)
+    if not os.path.exists(exe_path()):
+        return f"building the simulator did not make {exe_path()}"
     return None
 
 
