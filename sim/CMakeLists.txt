@@ -40,7 +40,7 @@ add_library(bluefoot_sim_run STATIC
   run/sim_messages.cpp
   run/servo_bus_endpoint.cpp)
 target_include_directories(bluefoot_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_sim_world bluefoot_sim_link bluefoot_kinematics
+target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_sim_world bluefoot_sim_link bluefoot_kinematics bluefoot_params
                                               yaml-cpp)
 bluefoot_project_flags(bluefoot_sim_run)
 

@@ -6,6 +6,16 @@
 
 namespace bluefoot::sim {
 
+StandControllerConfig stand_config_from(const params::StandParams& p) {
+  StandControllerConfig c{};
+  c.sit_s = static_cast<double>(p.sit_s);
+  c.rise_s = static_cast<double>(p.rise_s);
+  c.sit_height_m = static_cast<double>(p.sit_height_m);
+  c.stand_height_m = static_cast<double>(p.stand_height_m);
+  c.foot_radius_m = static_cast<double>(p.foot_radius_m);
+  return c;
+}
+
 StandController::StandController(const RobotModel& model, const StandControllerConfig& config)
     : model_(model), config_(config) {
   if (config_.stand_height_m <= 0.0) {

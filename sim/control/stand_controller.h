@@ -6,17 +6,23 @@
 
 #include <array>
 
+#include "bluefoot/params/stand_params.h"
 #include "bluefoot/robot_model/robot_model.h"
 
 namespace bluefoot::sim {
 
+/// The scenario's `controller:` map. Defaults and ranges: the parameter table's `stand` group
+/// (firmware/lib/params/schema/stand.toml, docs/parameters.md).
 struct StandControllerConfig {
-  double sit_s = 0.5;           ///< hold the sitting pose this long, s
-  double rise_s = 2.0;          ///< then rise over this long, s
-  double sit_height_m = 0.08;   ///< trunk origin above the foot contact plane, sitting, m
-  double stand_height_m = 0.0;  ///< standing; 0 = the robot model's standing height, m
-  double foot_radius_m = 0.13;  ///< foot centre from the hip-yaw axis, horizontal, m
+  double sit_s;           ///< hold the sitting pose this long, s
+  double rise_s;          ///< then rise over this long, s
+  double sit_height_m;    ///< trunk origin above the foot contact plane, sitting, m
+  double stand_height_m;  ///< standing; 0 = the robot model's standing height, m
+  double foot_radius_m;   ///< foot centre from the hip-yaw axis, horizontal, m
 };
+
+/// The configuration of a parameter set (the defaults: params::kStandDefaults).
+StandControllerConfig stand_config_from(const params::StandParams& p = params::kStandDefaults);
 
 class StandController {
  public:

@@ -244,7 +244,7 @@ TEST(ServoBus, ARobotStandsOnGoalsSentOverTheSimulatedAx12Bus) {
   hal::Uart* bus = h.uart_for(hal::UartId::kServoBus);
   ASSERT_NE(bus, nullptr);
   const RobotModel& m = bluefoot_default_model();
-  const StandController stand(m, StandControllerConfig{});
+  const StandController stand(m, stand_config_from());
   PositionReplies replies;
   int turnarounds = 0;
   StatsTap tap;
@@ -303,7 +303,7 @@ TEST(ServoBus, ARobotStandsWhenTheUartDriverTurnsTheBusAround) {
   const hal::Hal h = tm4c.board.hal();
   hal::Uart* bus = h.uart_for(hal::UartId::kServoBus);
   const RobotModel& m = bluefoot_default_model();
-  const StandController stand(m, StandControllerConfig{});
+  const StandController stand(m, stand_config_from());
   PositionReplies replies;
   tm4c.step = [&] {
     replies.drain(bus);

@@ -2,14 +2,25 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "bluefoot/params/param_table.h"
+
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string>
 
 namespace bluefoot::sim {
 
 namespace {
+
+double decimal_of(float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.7g", static_cast<double>(v));
+  return std::strtod(buf, nullptr);
+}
 
 // A YAML map being read, with its dotted path; reports unknown keys when done.
 class MapReader {
@@ -72,6 +83,17 @@ class MapReader {
       fail(key_path(key), what.str(), n);
     }
     return v;
+  }
+
+  /// A key that is a row of the parameter table (`param` = "group.field"): its range and unit.
+  double param(const std::string& key, const char* param, double def) {
+    const params::ParamInfo* row = params::param_find(param);
+    if (row == nullptr) {
+      throw ScenarioError(std::string("internal: no parameter ") + param);
+    }
+    // The float32 row's bounds as the decimal the schema wrote (0.3f is 0.30000001..., and a
+    // scenario's 0.3 must still be accepted): float32 holds 7 significant digits.
+    return number(key, def, decimal_of(row->min), decimal_of(row->max), row->unit);
   }
 
   int64_t integer(const std::string& key, int64_t def, int64_t lo, int64_t hi) {
@@ -336,11 +358,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     MapReader c = top.map("controller");
     StandControllerConfig& k = s.controller;
     s.controller_type = c.choice("type", s.controller_type, {"stand"});
-    k.sit_s = c.number("sit_s", k.sit_s, 0.0, 60.0, "s");
-    k.rise_s = c.number("rise_s", k.rise_s, 0.1, 60.0, "s");
-    k.sit_height_m = c.number("sit_height_m", k.sit_height_m, 0.02, 0.3, "m");
-    k.stand_height_m = c.number("stand_height_m", k.stand_height_m, 0.0, 0.3, "m");
-    k.foot_radius_m = c.number("foot_radius_m", k.foot_radius_m, 0.05, 0.3, "m");
+    // Ranges and units from the parameter table's `stand` group (stand.toml).
+    k.sit_s = c.param("sit_s", "stand.sit_s", k.sit_s);
+    k.rise_s = c.param("rise_s", "stand.rise_s", k.rise_s);
+    k.sit_height_m = c.param("sit_height_m", "stand.sit_height_m", k.sit_height_m);
+    k.stand_height_m = c.param("stand_height_m", "stand.stand_height_m", k.stand_height_m);
+    k.foot_radius_m = c.param("foot_radius_m", "stand.foot_radius_m", k.foot_radius_m);
     c.finish();
   }
   for (MapReader c : top.list_of_maps("commands")) {

@@ -39,7 +39,7 @@ struct Scenario {
   double start_yaw_rad = 0.0;
   WorldConfig world;
   std::string controller_type = "stand";  ///< "stand": sit, stand up through the IK, hold
-  StandControllerConfig controller;       ///< the scenario's `controller:` map
+  StandControllerConfig controller = stand_config_from();  ///< the `controller:` map
   std::vector<CommandSegment> commands;
   ImuConfig imu;
   bool imu_enabled = true;

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "bluefoot/params/param_table.h"
+
 namespace bluefoot::sim {
 namespace {
 
@@ -57,6 +59,21 @@ TEST(Scenario, OutOfRangeUnknownKeyAndBadChoiceAreErrors) {
   EXPECT_NE(error_of("terrain: [1, 2]").find("expected a mapping"), std::string::npos);
   EXPECT_NE(error_of("name: [unclosed").find("not valid YAML"), std::string::npos);
   EXPECT_NE(error_of("seed: 1.5").find("'seed'"), std::string::npos);
+}
+
+// The controller's defaults and ranges are the parameter table's `stand` rows (stand.toml).
+TEST(Scenario, ControllerKeysFollowTheParameterTable) {
+  const Scenario s = parse_scenario("name: x\n", "ok.yaml");
+  EXPECT_EQ(s.controller.rise_s, static_cast<double>(params::kStandDefaults.rise_s));
+  EXPECT_EQ(s.controller.foot_radius_m, static_cast<double>(params::kStandDefaults.foot_radius_m));
+  const params::ParamInfo* rise = params::param_find("stand.rise_s");
+  ASSERT_NE(rise, nullptr);
+  const std::string e = error_of("controller: {rise_s: 0.05}\n");
+  EXPECT_NE(e.find("'controller.rise_s'"), std::string::npos) << e;
+  EXPECT_NE(e.find("a number (s) in [0.1, 60]"), std::string::npos) << e;
+  // The schema's decimal bound itself is accepted although float32 0.3f exceeds 0.3.
+  EXPECT_EQ(parse_scenario("controller: {sit_height_m: 0.3}\n", "ok.yaml").controller.sit_height_m,
+            0.3);
 }
 
 TEST(Scenario, MissingFileIsAnError) {
