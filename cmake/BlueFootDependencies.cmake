@@ -1,5 +1,5 @@
 # Third-party libraries, all from Debian 12 packages (tools/setup/debian-packages.txt).
-# Notes from ../shared/docs/toolchain.md 1: ODE and LCM ship no CMake config files; Debian's lcm.pc
+# Notes from docs/toolchain_notes.md 1: ODE and LCM ship no CMake config files; Debian's lcm.pc
 # is broken (needs glib), so LCM is found by hand; PCL must be linked by component, not
 # ${PCL_LIBRARIES}, or VTK and Qt land on the link line.
 

@@ -18,7 +18,7 @@ function(bluefoot_firmware_flags target)
   target_compile_options(${target} PRIVATE
     $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics>
     $<$<COMPILE_LANGUAGE:C,CXX>:-fno-math-errno -ffunction-sections -fdata-sections>)
-  # Eigen must never allocate inside firmware code (toolchain.md 3: EIGEN_NO_MALLOC works).
+  # Eigen must never allocate inside firmware code (docs/toolchain_notes.md 3: EIGEN_NO_MALLOC works).
   target_compile_definitions(${target} PUBLIC EIGEN_NO_MALLOC)
 endfunction()
 

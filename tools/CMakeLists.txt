@@ -6,3 +6,4 @@ bluefoot_add_subdirectories()
 bluefoot_add_pytest(exi.cli ${CMAKE_CURRENT_SOURCE_DIR}/bluefoot_cli/tests/test_exi_cli.py)
 # Negative numbers as values, no private argparse attributes, one build helper.
 bluefoot_add_pytest(cli.argv ${CMAKE_CURRENT_SOURCE_DIR}/bluefoot_cli/tests/test_argv.py)
+bluefoot_add_pytest(cli.bench_doc ${CMAKE_CURRENT_SOURCE_DIR}/bluefoot_cli/tests/test_bench_doc.py)

@@ -1,7 +1,7 @@
 # Runtime of the on-target tests (a test layer beside the ports, not a port: any firmware test may
 # use it; it uses only the HAL-free libraries and the protocol) (see cmake/BlueFootTarget.cmake, bluefoot_add_target_test):
 # host: a native main(); tm4c123 preset: QEMU mps2-an386 (Cortex-M4F); rm48 preset: QEMU
-# `-M none -cpu cortex-r5f` (the Cortex-R4F code runs unchanged there, toolchain.md 4).
+# `-M none -cpu cortex-r5f` (the Cortex-R4F code runs unchanged there, docs/toolchain_notes.md 4).
 if(BLUEFOOT_TARGET STREQUAL "host")
   add_library(bluefoot_target_test_rt OBJECT src/target_test.cpp src/host_platform.cpp)
 elseif(BLUEFOOT_TARGET STREQUAL "tm4c123")

@@ -18,7 +18,7 @@ add_custom_command(
 add_custom_target(bluefoot_lcmtypes_gen DEPENDS ${_hpp} ${_py})
 add_library(bluefoot_lcmtypes INTERFACE)
 add_dependencies(bluefoot_lcmtypes bluefoot_lcmtypes_gen)
-# SYSTEM: lcm-gen's code warns under -Wmaybe-uninitialized (toolchain.md 1).
+# SYSTEM: lcm-gen's code warns under -Wmaybe-uninitialized (docs/toolchain_notes.md 1).
 target_include_directories(bluefoot_lcmtypes SYSTEM INTERFACE ${_gen}/cpp)
 target_link_libraries(bluefoot_lcmtypes INTERFACE bluefoot::lcm)
 # Where tools/bluefoot finds the Python modules (BLUEFOOT_BUILD_DIR/sim/lcmtypes/gen/python).

@@ -1,6 +1,6 @@
-// The TM4C's half-duplex AX-12 bus (thesis 2.3.1, hardware.md 1): one wire, driven either by the
-// TM4C's UART TX through a tristate buffer or by a servo, chosen by the direction pin (GPIO
-// kServoBusTxEnable, true = transmit). The same pin disables the buffer from the bus to the
+// The TM4C's half-duplex AX-12 bus (thesis 2.3.1, docs/hardware_facts.md 1): one wire, driven
+// either by the TM4C's UART TX through a tristate buffer or by a servo, chosen by the direction pin
+// (GPIO kServoBusTxEnable, true = transmit). The same pin disables the buffer from the bus to the
 // TM4C's RX (the "two-state" buffer of 2.3.1, as ROBOTIS's 74LS241 reference circuit), so while it
 // transmits the TM4C's receiver sees an idle line: no echo, nothing.
 //

@@ -15,7 +15,8 @@
 namespace bluefoot::sim {
 namespace {
 
-// READ of servo 1's Present Temperature and its status packet (hardware.md 1 test vectors).
+// READ of servo 1's Present Temperature and its status packet (docs/hardware_facts.md 1 test
+// vectors).
 const std::vector<uint8_t> kRead = {0xFF, 0xFF, 0x01, 0x04, 0x02, 0x2B, 0x01, 0xCC};
 const std::vector<uint8_t> kStatus = {0xFF, 0xFF, 0x01, 0x03, 0x00, 0x20, 0xDB};
 

@@ -1,7 +1,8 @@
 // Planar LIDARs by ray casting against the world's terrain and obstacles (ODE rays): the Hokuyo
-// URG-04LX (682 beams, 0.3515625 deg apart over 240 deg, 10 Hz, 0.02-4.095 m; hardware.md 6) and
-// the Piccolo/PLDS (360 beams, 1 deg, 5 Hz, 4 m). Each frame is cast at one instant (the robot
-// moves about 8 mm during a real 100 ms URG sweep at 0.08 m/s; that skew is not modelled).
+// URG-04LX (682 beams, 0.3515625 deg apart over 240 deg, 10 Hz, 0.02-4.095 m;
+// docs/hardware_facts.md 6) and the Piccolo/PLDS (360 beams, 1 deg, 5 Hz, 4 m). Each frame is cast
+// at one instant (the robot moves about 8 mm during a real 100 ms URG sweep at 0.08 m/s; that skew
+// is not modelled).
 #pragma once
 
 #include <string>

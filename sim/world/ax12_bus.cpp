@@ -8,7 +8,7 @@
 namespace bluefoot::sim {
 
 namespace {
-// Control table addresses (hardware.md 1).
+// Control table addresses (docs/hardware_facts.md 1).
 constexpr int kId = 3, kReturnDelay = 5, kStatusReturnLevel = 16, kTorqueEnable = 24;
 constexpr int kGoalPosition = 30, kTorqueLimit = 34, kPresentPosition = 36, kPresentSpeed = 38;
 constexpr int kPresentLoad = 40, kPresentVoltage = 42, kPresentTemperature = 43;

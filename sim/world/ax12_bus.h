@@ -1,8 +1,9 @@
 // The 16 Dynamixel AX-12A servos on their half-duplex bus, as the TM4C's servo UART sees them
-// (hardware.md 1, ROBOTIS Protocol 1.0): packet parsing with checksum and resync, the control
-// table (EEPROM defaults, goal position, torque enable, present position/speed/load/voltage),
-// PING, READ, WRITE, REG_WRITE/ACTION, SYNC_WRITE, and status packets released one return delay
-// time (register 5, 2 us per unit) after the request's last byte. Plain model, no LCM, no world.
+// (docs/hardware_facts.md 1, ROBOTIS Protocol 1.0): packet parsing with checksum and resync, the
+// control table (EEPROM defaults, goal position, torque enable, present
+// position/speed/load/voltage), PING, READ, WRITE, REG_WRITE/ACTION, SYNC_WRITE, and status packets
+// released one return delay time (register 5, 2 us per unit) after the request's last byte. Plain
+// model, no LCM, no world.
 #pragma once
 
 #include <array>

@@ -24,7 +24,7 @@ int64_t feed(Ax12Bus& bus, std::vector<uint8_t> bytes, int64_t t0 = 0) {
   return t;
 }
 
-// hardware.md 1 test vectors (checksums recomputed there).
+// docs/hardware_facts.md 1 test vectors (checksums recomputed there).
 TEST(Ax12Bus, PingAnswersWithAnEmptyStatusAfterTheReturnDelay) {
   Ax12Bus bus(servo());
   const int64_t end = feed(bus, {0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB});

@@ -1,4 +1,4 @@
-// The AX-12A servo model (thesis 4.2.2 eq. 4.18 and 4.3; hardware.md 1 units):
+// The AX-12A servo model (thesis 4.2.2 eq. 4.18 and 4.3; docs/hardware_facts.md 1 units):
 //   tau = k_s (q_ref - q) - b qdot,  |tau| <= stall torque,  speed limited to max_speed,
 // with b = stall torque / top speed: the torque-speed line through the holding torque at rest
 // and zero torque at the thesis's top speed of 306 deg/s (2.3.1), so both limits hold exactly.
@@ -25,8 +25,8 @@ double servo_rad_from_steps(const ServoModel& s, int32_t steps);
 /// q quantised to the nearest goal-position step (and clamped to the 0..1023 range).
 double servo_quantise_rad(const ServoModel& s, double q_rad);
 
-/// Present Load register (hardware.md 1): bits 0..9 = 0.1 % of max torque, bit 10 = direction
-/// (set for clockwise, i.e. negative torque).
+/// Present Load register (docs/hardware_facts.md 1): bits 0..9 = 0.1 % of max torque, bit 10 =
+/// direction (set for clockwise, i.e. negative torque).
 int16_t servo_load_raw(const ServoModel& s, double tau_Nm);
 double servo_load_Nm_from_raw(const ServoModel& s, int16_t raw);
 

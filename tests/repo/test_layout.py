@@ -120,3 +120,20 @@ def test_an_unwritable_output_path_is_a_message_not_a_traceback():
     r = _run("model", "urdf", "--out", "/nonexistent_dir_bluefoot/x.urdf")
     assert r.returncode != 0
     assert "Traceback" not in r.stderr and "/nonexistent_dir_bluefoot/x.urdf" in r.stderr, r.stderr
+
+
+def test_no_file_points_outside_the_repository():
+    # The repository stands alone: facts it relies on are copied into docs/ (hardware_facts.md,
+    # toolchain_notes.md, errata_resolutions.md), never cited from a sibling folder.
+    bad_words = ["../" + "shared", "/work/" + "shared"]
+    files = subprocess.run(["git", "ls-files"], cwd=REPO, capture_output=True, text=True,
+                           check=True).stdout.split()
+    bad = []
+    for f in files:
+        path = os.path.join(REPO, f)
+        if not os.path.isfile(path):
+            continue
+        with open(path, "rb") as fh:
+            text = fh.read().decode("utf-8", errors="replace")
+        bad += [f"{f}: {w}" for w in bad_words if w in text]
+    assert not bad, bad

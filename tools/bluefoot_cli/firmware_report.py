@@ -48,7 +48,7 @@ CHIPS = {
         "label": "RM48L952",
         "flash": (0x00000000, 3 * KIB * KIB), "ram": (0x08000000, 256 * KIB),
         "flash_budget": 0.25, "ram_budget": 0.50,
-        # One stack per processor mode (hardware.md 3); IRQs do not nest (IRQ mode, I bit set).
+        # One stack per processor mode (docs/hardware_facts.md 3); IRQs do not nest (IRQ mode, I bit set).
         "stacks": [
             {"name": "sys", "size_symbol": "_sys_stack_size", "roots": [r"^bluefoot_rm48_c_start$"],
              "preempt": [], "frame": 0},

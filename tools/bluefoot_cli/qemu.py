@@ -1,7 +1,7 @@
 """Run on-target test programs under QEMU 7.2 and compare them with their host build.
 
 Used by ctest (as a script: `qemu.py run|compare|native ...`, see cmake/BlueFootTarget.cmake) and
-by `tools/bluefoot bench firmware` (as a module). Machines (../shared/docs/toolchain.md 4):
+by `tools/bluefoot bench firmware` (as a module). Machines (docs/toolchain_notes.md 4):
   m4  Cortex-M4F code on `-M mps2-an386` (-kernel)
   r5  Cortex-R4F code on `-M none -cpu cortex-r5f` (generic loader device; -kernel is refused)
 Output of the test programs arrives through semihosting (stderr of QEMU); its lines are

@@ -9,7 +9,7 @@ using bluefoot::bringup::Counters;
 void bluefoot_target_test_run() {
   uint8_t ping[6];
   bluefoot::bringup::ax12_ping(1, ping);
-  // hardware.md 1: PING id 1 = FF FF 01 02 01 FB.
+  // docs/hardware_facts.md 1: PING id 1 = FF FF 01 02 01 FB.
   const uint8_t expected[6] = {0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB};
   BF_EXPECT(std::memcmp(ping, expected, 6) == 0);
 

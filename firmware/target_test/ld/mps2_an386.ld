@@ -1,5 +1,5 @@
 /* On-target tests on QEMU mps2-an386 (Cortex-M4F): ZBT SSRAM1 4 MB at 0 holds code and the
- * vector table, SSRAM2/3 4 MB at 0x20000000 is RAM (hardware.md 4). */
+ * vector table, SSRAM2/3 4 MB at 0x20000000 is RAM (docs/hardware_facts.md 4). */
 ENTRY(Reset_Handler)
 MEMORY
 {

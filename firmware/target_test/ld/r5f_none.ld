@@ -1,4 +1,4 @@
-/* On-target tests on QEMU `-M none -cpu cortex-r5f -m 16M`: RAM at 0 (toolchain.md 4); the
+/* On-target tests on QEMU `-M none -cpu cortex-r5f -m 16M`: RAM at 0 (docs/toolchain_notes.md 4); the
  * exception vectors sit at 0, every section in RAM, one stack per exception mode at the top. */
 ENTRY(_start)
 MEMORY

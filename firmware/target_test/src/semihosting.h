@@ -1,5 +1,5 @@
 // ARM semihosting (ARM "Semihosting for AArch32 and AArch64", as QEMU 7.2 implements it;
-// ../shared/docs/hardware.md 4): the trap differs per profile and instruction set.
+// docs/hardware_facts.md 4): the trap differs per profile and instruction set.
 #pragma once
 
 #include <cstdint>
@@ -28,7 +28,7 @@ inline void write0(const char* text) {
 }
 
 /// Ends the QEMU process with `code`. The block lives on the stack: QEMU reads it from memory that
-/// must already be initialised (hardware.md 4).
+/// must already be initialised (docs/hardware_facts.md 4).
 [[noreturn]] inline void exit(int code) {
   const uint32_t block[2] = {kAdpStoppedApplicationExit, static_cast<uint32_t>(code)};
   call(kSysExitExtended, block);

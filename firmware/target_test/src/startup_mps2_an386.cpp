@@ -1,5 +1,5 @@
-// Start-up of on-target test programs on QEMU's mps2-an386 (Cortex-M4F; toolchain.md 4): vector
-// table, .data copy, .bss zero, FPU on, then the test runtime. Not the TM4C image's start-up
+// Start-up of on-target test programs on QEMU's mps2-an386 (Cortex-M4F; docs/toolchain_notes.md 4):
+// vector table, .data copy, .bss zero, FPU on, then the test runtime. Not the TM4C image's start-up
 // (firmware/ports/tm4c123/startup): the memory map differs, the instruction set is the same.
 #include <cstdint>
 

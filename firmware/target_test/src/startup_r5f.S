@@ -1,6 +1,6 @@
 /* Start-up of on-target test programs on QEMU's `-M none -cpu cortex-r5f` (RAM at 0,
- * toolchain.md 4). ARM state at reset; one stack per exception mode; VFP on (CPACR, FPEXC,
- * hardware.md 3); then the Thumb C++ test runtime. The RM48 image's own start-up is in
+ * docs/toolchain_notes.md 4). ARM state at reset; one stack per exception mode; VFP on (CPACR, FPEXC,
+ * docs/hardware_facts.md 3); then the Thumb C++ test runtime. The RM48 image's own start-up is in
  * firmware/ports/rm48/startup (same instruction set, different memory map and chip set-up). */
     .syntax unified
     .arm

@@ -22,6 +22,33 @@ def add_arguments(parser):
     parser.add_argument("--min-time", type=float, default=1.0, help="seconds per benchmark")
     parser.add_argument("--duration", type=float, default=60.0,
                         help="simulated seconds of the whole default run (default 60)")
+    parser.add_argument("--update-doc", action="store_true",
+                        help="also write the tables into docs/simulator.md (Measurements)")
+
+
+DOC = os.path.join(paths.REPO, "docs", "simulator.md")
+BEGIN = "<!-- bench sim: begin (tools/bluefoot bench sim --update-doc writes this block) -->"
+END = "<!-- bench sim: end -->"
+
+
+def replace_block(text, lines, date):
+    """`text` with the block between BEGIN and END replaced by `lines` (ValueError if missing)."""
+    i, j = text.find(BEGIN), text.find(END)
+    if i < 0 or j < i:
+        raise ValueError(f"{DOC} has no '{BEGIN}' ... '{END}' block")
+    block = [BEGIN, f"Measured {date} by `tools/bluefoot bench sim` (CPU time of one core; on a "
+             "shared machine repeated runs vary by 10-30 %):", "", "```", *lines, "```", END]
+    return text[:i] + "\n".join(block) + text[j + len(END):]
+
+
+def update_doc(lines):
+    import datetime
+
+    with open(DOC, encoding="utf-8") as f:
+        text = f.read()
+    date = datetime.date.today().isoformat()
+    with open(DOC, "w", encoding="utf-8") as f:
+        f.write(replace_block(text, [ln for ln in lines if ln is not None], date))
 
 
 def _stepper(iters):
@@ -47,6 +74,12 @@ def run(args):
     if out.returncode != 0:
         sys.stderr.write(out.stderr)
         return out.returncode
+    lines = []
+
+    def say(text=""):
+        print(text)
+        lines.extend(text.split("\n"))
+
     rows = {}
     air = {}
     for b in json.loads(out.stdout)["benchmarks"]:
@@ -60,31 +93,34 @@ def run(args):
             air["lcp"] = b["cpu_time"] * scale
         else:
             rows.setdefault(value, {})[name] = b["cpu_time"] * scale
-    print("Standing scenario (sim/scenarios/stand_flat.yaml), one 1 ms step, one core, CPU time:")
-    print(f"  {'stepper':28s} {'physics us':>11s} {'everything us':>14s} {'real-time x':>12s}")
+    say("Standing scenario (sim/scenarios/stand_flat.yaml), one 1 ms step, one core, CPU time:")
+    say(f"  {'stepper':28s} {'physics us':>11s} {'everything us':>14s} {'real-time x':>12s}")
     for iters in sorted(rows, key=lambda i: (i != 0, -i)):
         p = rows[iters].get("BM_PhysicsStep", float("nan"))
         f = rows[iters].get("BM_FullStep", float("nan"))
-        print(f"  {_stepper(iters):28s} {p:11.1f} {f:14.1f} {1000.0 / f:12.1f}")
-    print(f"  goal: at most {GOAL_US:.0f} us per step, everything included (40x real time)")
+        say(f"  {_stepper(iters):28s} {p:11.1f} {f:14.1f} {1000.0 / f:12.1f}")
+    say(f"  goal: at most {GOAL_US:.0f} us per step, everything included (40x real time)")
     if air:
-        print("Exact step (dWorldStep) by constraint rows, CPU time:")
-        print(f"  {'in the air, 16 hinges x 5 rows (servos limp)':56s} {air.get(0, float('nan')):8.1f} us")
-        print(f"  {'in the air, + 16 servo rows (96 rows)':56s} {air.get(1, float('nan')):8.1f} us")
+        say("Exact step (dWorldStep) by constraint rows, CPU time:")
+        say(f"  {'in the air, 16 hinges x 5 rows (servos limp)':56s} {air.get(0, float('nan')):8.1f} us")
+        say(f"  {'in the air, + 16 servo rows (96 rows)':56s} {air.get(1, float('nan')):8.1f} us")
         standing_exact = rows.get(0, {}).get("BM_PhysicsStep", float("nan"))
         lcp = air.get("lcp", float("nan"))
-        print(f"  {'standing, + 4 foot contacts as 12 bounded LCP rows':56s} {lcp:8.1f} us")
-        print(f"  {'standing, sticking feet as 12 unbounded rows (default)':56s} {standing_exact:8.1f} us")
+        say(f"  {'standing, + 4 foot contacts as 12 bounded LCP rows':56s} {lcp:8.1f} us")
+        say(f"  {'standing, sticking feet as 12 unbounded rows (default)':56s} {standing_exact:8.1f} us")
     scenario = runner.resolve_scenario(None)
     rc, s, err_text = runner.run_sim(scenario, "/dev/null", ["--duration", str(args.duration)])
     if rc != 0 or s is None:
         sys.stderr.write(err_text)
         return rc or 1
-    print(f"\nWhole default run, {s['sim_time_s']:.0f} s simulated ({s['stepper']}): "
+    say(f"\nWhole default run, {s['sim_time_s']:.0f} s simulated ({s['stepper']}): "
           f"{s['wall_time_s']:.2f} s wall, {s['real_time_factor']:.1f}x real time, "
           f"{s['us_per_step']:.1f} us per step:")
     for key, label in (("physics_us_per_step", "physics (World::step)"),
                        ("sensors_us_per_step", "sensors (IMU, LIDAR, battery, feedback)"),
                        ("harness_log_us_per_step", "harness, LCM and the log")):
-        print(f"  {label:42s} {s[key]:8.2f} us")
+        say(f"  {label:42s} {s[key]:8.2f} us")
+    if args.update_doc:
+        update_doc(lines)
+        print(f"\nbench sim: wrote the measurements into {DOC}")
     return 0

@@ -43,7 +43,7 @@ def _as_root(cmd):
 
 
 def _apt(missing, log):
-    # With recommends, as the packages were installed when the suite was measured (toolchain.md 6):
+    # With recommends, as the packages were installed when the suite was measured (docs/toolchain_notes.md 6):
     # a leaner install could pass here and fail on a fresh machine.
     env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
     log(f"setup: installing {len(missing)} Debian package(s): {' '.join(missing)}")

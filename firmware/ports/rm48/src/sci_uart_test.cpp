@@ -14,7 +14,7 @@ using namespace bluefoot::rm48::reg;  // NOLINT
 namespace {
 
 TEST(SciBaud, MatchesHalcogensFormula) {
-  EXPECT_EQ(sci_baud_value(80000000, 9600), 520U);  // hardware.md 3 example
+  EXPECT_EQ(sci_baud_value(80000000, 9600), 520U);  // docs/hardware_facts.md 3 example
   // 110 MHz / (16 * 223400) = 30.77 -> 31 - 1 = 30 (actual 221 774 bit/s, -0.73 %).
   EXPECT_EQ(sci_baud_value(110000000, 223400), 30U);
   EXPECT_EQ(sci_baud_value(110000000, 115200), 59U);

@@ -1,5 +1,5 @@
 /* RM48L952 (little-endian): flash 3 MB at 0 (bank 0 0x0-0x17FFFF, bank 1 0x180000-0x2FFFFF),
- * RAM 256 KB at 0x08000000 (hardware.md 3). The HALCoGen convention: exception vectors at 0,
+ * RAM 256 KB at 0x08000000 (docs/hardware_facts.md 3). The HALCoGen convention: exception vectors at 0,
  * stacks at the start of RAM (an overflow runs off the start of RAM into an abort). No heap. */
 ENTRY(_reset)
 MEMORY

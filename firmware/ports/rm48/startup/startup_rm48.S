@@ -1,4 +1,4 @@
-/* RM48L952 start-up, assembler half (HALCoGen _c_int00 order, hardware.md 3):
+/* RM48L952 start-up, assembler half (HALCoGen _c_int00 order, docs/hardware_facts.md 3):
  *  1. zero every banked core register and the VFP registers: the lock-step CPUs' compare
  *     module (CCM) flags uninitialised registers as a mismatch;
  *  2. one stack per mode (FIQ, IRQ, SVC, abort, undefined, system);

@@ -22,7 +22,8 @@ bool enable_port(uint32_t base) {
 
 }  // namespace
 
-/// PD7 and PF0 are locked (NMI / JTAG-safe pins): GPIOLOCK key, then GPIOCR (hardware.md 2).
+/// PD7 and PF0 are locked (NMI / JTAG-safe pins): GPIOLOCK key, then GPIOCR (docs/hardware_facts.md
+/// 2).
 void gpio_pin_unlock_if_needed(uint32_t port_base, uint8_t pin) {
   const bool locked =
       (port_base == GPIO_PORTD_BASE && pin == 7U) || (port_base == GPIO_PORTF_BASE && pin == 0U);

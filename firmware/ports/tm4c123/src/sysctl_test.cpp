@@ -1,4 +1,4 @@
-// The 80 MHz clock sequence (hardware.md 2, RCC2 steps 1-9) against the register file.
+// The 80 MHz clock sequence (docs/hardware_facts.md 2, RCC2 steps 1-9) against the register file.
 #include "bluefoot/tm4c123/sysctl.h"
 
 #include <gtest/gtest.h>

@@ -44,7 +44,8 @@ bool Tm4cUart::init() {
     set_direction_tx(false);  // listen until there is something to send
   }
   // UART set-up (datasheet 14.4): disable, divisors, then LCRH (which latches the divisors
-  // [U: "write LCRH after IBRD/FBRD", hardware.md 2]), clock source, FIFO levels, interrupts.
+  // [U: "write LCRH after IBRD/FBRD", docs/hardware_facts.md 2]), clock source, FIFO levels,
+  // interrupts.
   const uint32_t u = cfg_.base;
   BF_MMIO32(u + UARTCTL) &= ~UARTCTL_UARTEN;
   const BaudDivisor div = uart_baud_divisor(clock_hz_, cfg_.baud);

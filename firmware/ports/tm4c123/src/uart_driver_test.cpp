@@ -81,7 +81,7 @@ class UartTest : public ::testing::Test {
 };
 
 TEST(UartBaudDivisor, MatchesTheDatasheetFormulaForEveryBoardRate) {
-  // BRD = 80 MHz / (16 baud); FBRD = round(frac * 64) (hardware.md 2).
+  // BRD = 80 MHz / (16 baud); FBRD = round(frac * 64) (docs/hardware_facts.md 2).
   EXPECT_EQ(uart_baud_divisor(80000000, 1000000).ibrd, 5U);
   EXPECT_EQ(uart_baud_divisor(80000000, 1000000).fbrd, 0U);
   EXPECT_EQ(uart_baud_divisor(80000000, 57600).ibrd, 86U);

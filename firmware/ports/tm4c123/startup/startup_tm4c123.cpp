@@ -1,9 +1,9 @@
 // TM4C123GH6PM start-up: the vector table (155 entries: 16 system + 139 IRQ slots, TivaWare
-// hw_ints.h, hardware.md 2) with weak handlers an application or the port overrides, then the
-// reset sequence: FPU on, .data copy, .bss zero, static constructors, main().
+// hw_ints.h, docs/hardware_facts.md 2) with weak handlers an application or the port overrides,
+// then the reset sequence: FPU on, .data copy, .bss zero, static constructors, main().
 //
-// Generated once from the vector numbers of hardware.md 2; entries without a name there use
-// Default_Handler (which, like every fault, enters the safe state).
+// Generated once from the vector numbers of docs/hardware_facts.md 2; entries without a name there
+// use Default_Handler (which, like every fault, enters the safe state).
 #include <cstdint>
 
 extern "C" {

@@ -1,4 +1,4 @@
-/* TM4C123GH6PM: flash 256 KB at 0, SRAM 32 KB at 0x20000000 (TivaWare uart_echo.ld; hardware.md 2).
+/* TM4C123GH6PM: flash 256 KB at 0, SRAM 32 KB at 0x20000000 (TivaWare uart_echo.ld; docs/hardware_facts.md 2).
  * The main stack sits at the bottom of SRAM so an overflow runs off the start of SRAM into a
  * bus fault (and the safe state) instead of silently into .data. No heap: nothing defines `end`,
  * so anything that pulls in _sbrk fails to link. */

@@ -61,7 +61,7 @@ class Bringup {
 size_t format_status(const Counters& c, uint32_t inputs_mask, const uint32_t adc_mv[2], char* out,
                      size_t cap);
 
-/// AX-12A PING of servo `id` (hardware.md 1: FF FF ID 02 01 CHK), into `out` (6 bytes).
+/// AX-12A PING of servo `id` (docs/hardware_facts.md 1: FF FF ID 02 01 CHK), into `out` (6 bytes).
 void ax12_ping(uint8_t id, uint8_t out[6]);
 
 }  // namespace bluefoot::bringup

@@ -1,7 +1,7 @@
-// The two check macros of the firmware (style.md 11): BF_CHECK stays on in release builds,
-// BF_DCHECK only in debug builds. A failed check calls bluefoot_check_failed(), which each port
-// defines: the chips enter their safe state, the host makes the test or the simulated processor
-// fail loudly. No exceptions anywhere.
+// The two check macros of the firmware (docs/firmware.md, "Checks"): BF_CHECK stays on in release
+// builds, BF_DCHECK only in debug builds. A failed check calls bluefoot_check_failed(), which each
+// port defines: the chips enter their safe state, the host makes the test or the simulated
+// processor fail loudly. No exceptions anywhere.
 #pragma once
 
 extern "C" void bluefoot_check_failed(const char* file, int line, const char* expr);

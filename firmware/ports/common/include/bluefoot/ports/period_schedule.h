@@ -1,6 +1,7 @@
 // The control-period wait of a chip port (port_wait_period()): when the next period begins, in
 // ticks of a free-running 32-bit tick counter that wraps, how many periods were missed, and a
-// bounded sleep until the period begins (style.md 4: waiting belongs to the port).
+// bounded sleep until the period begins (docs/architecture.md: waiting belongs to the port, never
+// to the app).
 #pragma once
 
 #include <cstdint>

@@ -20,7 +20,7 @@ class Rm48Sci final : public ports::RingUart<1024> {
   Rm48Sci(const SciConfig& config, uint32_t vclk_hz) : cfg_(config), vclk_hz_(vclk_hz) {}
 
   /// Out of reset, software reset held, async 8N1 internal clock, BAUD, pin functions, RX
-  /// interrupt; SWnRST released last (hardware.md 3).
+  /// interrupt; SWnRST released last (docs/hardware_facts.md 3).
   void init();
   void isr();
   /// Safe state: stop sending (already queued bytes are dropped, counted as not accepted).

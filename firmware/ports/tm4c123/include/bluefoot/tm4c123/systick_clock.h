@@ -9,8 +9,8 @@ namespace bluefoot::tm4c123 {
 
 class SysTickClock final : public hal::Clock {
  public:
-  /// RELOAD = clock_hz / tick_hz - 1 (80 MHz, 1 kHz: 79 999; hardware.md 2), system clock
-  /// source, interrupt on, enable last. False if the reload does not fit 24 bits.
+  /// RELOAD = clock_hz / tick_hz - 1 (80 MHz, 1 kHz: 79 999; docs/hardware_facts.md 2), system
+  /// clock source, interrupt on, enable last. False if the reload does not fit 24 bits.
   bool init(uint32_t clock_hz, uint32_t tick_hz);
   /// SysTick_Handler calls this.
   void isr() { ticks_ = ticks_ + 1U; }

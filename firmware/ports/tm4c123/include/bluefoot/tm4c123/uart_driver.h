@@ -1,6 +1,6 @@
 // TM4C123 UART behind hal::Uart: interrupt-driven receive into a ring, transmit from a ring, and
 // for the AX-12 bus the half-duplex direction pin, switched back to receive only once UARTFR.BUSY
-// is clear (the last stop bit has left; hardware.md 1 "Half-duplex on TM4C").
+// is clear (the last stop bit has left; docs/hardware_facts.md 1 "Half-duplex on TM4C").
 #pragma once
 
 #include <cstdint>

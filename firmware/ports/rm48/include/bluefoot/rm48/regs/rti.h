@@ -1,4 +1,4 @@
-// RM48 real-time interrupt module (TRM SPNU503 "RTI"; hardware.md 3). RTICLK = VCLK and
+// RM48 real-time interrupt module (TRM SPNU503 "RTI"; docs/hardware_facts.md 3). RTICLK = VCLK and
 // "FRC0 counts RTICLK / (CPUC0 + 1)" are [U].
 #pragma once
 

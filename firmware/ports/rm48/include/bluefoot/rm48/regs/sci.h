@@ -1,4 +1,5 @@
-// RM48 SCI and LIN-in-SCI-mode (TRM SPNU503 ch. "SCI/LIN"; HALCoGen reg_sci.h; hardware.md 3).
+// RM48 SCI and LIN-in-SCI-mode (TRM SPNU503 ch. "SCI/LIN"; HALCoGen reg_sci.h;
+// docs/hardware_facts.md 3).
 #pragma once
 
 #include <cstdint>
@@ -48,7 +49,7 @@ constexpr uint32_t SCIINT_ERRORS = SCIFLR_PE | SCIFLR_OE | SCIFLR_FE;
 constexpr uint32_t SCIPIO0_RX_FUNC = 0x2U;
 constexpr uint32_t SCIPIO0_TX_FUNC = 0x4U;
 
-/// BAUD = round(VCLK / (16 baud)) - 1 (HALCoGen sciSetBaudrate; hardware.md 3).
+/// BAUD = round(VCLK / (16 baud)) - 1 (HALCoGen sciSetBaudrate; docs/hardware_facts.md 3).
 constexpr uint32_t sci_baud_value(uint32_t vclk_hz, uint32_t baud) {
   return (vclk_hz + 8U * baud) / (16U * baud) - 1U;
 }

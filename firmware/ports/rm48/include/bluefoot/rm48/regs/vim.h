@@ -1,5 +1,5 @@
-// RM48 vectored interrupt manager (TRM SPNU503 "VIM"). Base [S: hardware.md 3]; offsets and
-// channel numbers [U: HALCoGen reg_vim.h and the RM48 default channel map, from memory].
+// RM48 vectored interrupt manager (TRM SPNU503 "VIM"). Base [S: docs/hardware_facts.md 3]; offsets
+// and channel numbers [U: HALCoGen reg_vim.h and the RM48 default channel map, from memory].
 #pragma once
 
 #include <cstdint>

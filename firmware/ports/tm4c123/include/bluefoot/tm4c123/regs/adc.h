@@ -1,4 +1,4 @@
-// TM4C123GH6PM ADC (datasheet ch. 13; TivaWare inc/hw_adc.h; hardware.md 2). Sequencer 3
+// TM4C123GH6PM ADC (datasheet ch. 13; TivaWare inc/hw_adc.h; docs/hardware_facts.md 2). Sequencer 3
 // (one sample per trigger) is used, started by the processor (PSSI). FIFO depths [U].
 #pragma once
 

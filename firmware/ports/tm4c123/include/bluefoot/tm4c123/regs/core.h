@@ -1,5 +1,5 @@
-// Cortex-M4F core peripherals the TM4C port uses (ARMv7-M ARM B3; hardware.md 2): SysTick, NVIC,
-// SCB (VTOR, CPACR).
+// Cortex-M4F core peripherals the TM4C port uses (ARMv7-M ARM B3; docs/hardware_facts.md 2):
+// SysTick, NVIC, SCB (VTOR, CPACR).
 #pragma once
 
 #include <cstdint>
@@ -21,7 +21,7 @@ constexpr uint32_t NVIC_VTABLE = 0xE000ED08U;
 constexpr uint32_t NVIC_CPAC = 0xE000ED88U;
 constexpr uint32_t NVIC_CPAC_CP10_CP11_FULL = 0x00F00000U;
 
-/// Vector numbers (hardware.md 2, TivaWare hw_ints.h); IRQ number = vector - 16.
+/// Vector numbers (docs/hardware_facts.md 2, TivaWare hw_ints.h); IRQ number = vector - 16.
 constexpr uint32_t INT_UART0 = 21U;
 constexpr uint32_t INT_UART1 = 22U;
 constexpr uint32_t INT_UART2 = 49U;

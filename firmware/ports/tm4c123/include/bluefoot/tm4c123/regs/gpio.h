@@ -1,4 +1,5 @@
-// TM4C123GH6PM GPIO (datasheet ch. 10; TivaWare inc/hw_gpio.h; hardware.md 2). APB apertures.
+// TM4C123GH6PM GPIO (datasheet ch. 10; TivaWare inc/hw_gpio.h; docs/hardware_facts.md 2). APB
+// apertures.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // TM4C123GH6PM System Control (datasheet SPMS376E ch. 5; TivaWare inc/hw_sysctl.h names;
-// ../shared/docs/hardware.md 2). Addresses and bits marked [S] there unless noted [U].
+// docs/hardware_facts.md 2). Addresses and bits marked [S] there unless noted [U].
 #pragma once
 
 #include <cstdint>

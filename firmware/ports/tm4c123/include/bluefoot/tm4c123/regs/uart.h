@@ -1,5 +1,6 @@
-// TM4C123GH6PM UART (datasheet ch. 14; TivaWare inc/hw_uart.h; hardware.md 2). PL011-compatible:
-// QEMU's pl011_luminary has the same offsets and bits except CTL.EOT/HSE, 9BIT, PP, CC.
+// TM4C123GH6PM UART (datasheet ch. 14; TivaWare inc/hw_uart.h; docs/hardware_facts.md 2).
+// PL011-compatible: QEMU's pl011_luminary has the same offsets and bits except CTL.EOT/HSE, 9BIT,
+// PP, CC.
 #pragma once
 
 #include <cstdint>
