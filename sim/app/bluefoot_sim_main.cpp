@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
     sc.duration_s = duration;
   }
   for (const auto& p : param_overrides) {
-    sc.controller.params.push_back(p);
+    sc.firmware_params.push_back(p);
   }
   if (have_seed) {
     sc.seed = seed;
@@ -241,13 +241,9 @@ int main(int argc, char** argv) {
   nlohmann::ordered_json firmware;
   {
     Simulation sim(sc, opt);
-    // The motion brain in SIL (scenario controller `type: firmware`).
-    std::unique_ptr<FirmwareRig> rig;
-    if (sc.controller.type == "firmware") {
-      rig = std::make_unique<FirmwareRig>(sim);
-    }
     r = sim.run();
-    if (rig) {
+    // The motion brain in SIL (scenario controller `type: firmware`).
+    if (FirmwareRig* rig = sim.firmware()) {
       gf = rig->gait_figures();
       firmware = firmware_json(*rig);
     }
@@ -286,7 +282,7 @@ int main(int argc, char** argv) {
       r.steps > 0 ? 1e6 * r.sensors_wall_s / static_cast<double>(r.steps) : 0.0;
   j["harness_log_us_per_step"] =
       r.steps > 0 ? 1e6 * r.publish_wall_s / static_cast<double>(r.steps) : 0.0;
-  j["controller"] = sc.controller.type;
+  j["controller"] = sc.controller_type;
   j["ik_status"] = r.ik_status;
   j["friction"] = sc.world.physics.friction;
   j["terrain"] = terrain_type_name(sc.world.terrain.type);

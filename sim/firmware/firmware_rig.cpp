@@ -25,20 +25,20 @@ FirmwareRig::FirmwareRig(Simulation& sim)
   // The stand-in runs the TM4C's end of the link at the link's packet rate (Tm4cToRm48, 100 Hz).
   tm4c_p_ = &h.add_processor("tm4c", period(model.rates.rm48_hz));
   // Table 2: TM4C UART1 <-> RM48 LIN/SCI, 223.4 kbaud, both directions.
-  const Table2Link& l = kTable2Links[2];
+  const Table2Link& l = table2_link(hal::UartId::kLowerBrain);
   LineConfig a{l.baud_bps, l.latency_ns, {}, derive_seed(sim_.scenario().seed, l.a_to_b)};
   LineConfig b{l.baud_bps, l.latency_ns, {}, derive_seed(sim_.scenario().seed, l.b_to_a)};
   h.connect(l.a_to_b, l.a, l.a_uart, l.b, l.b_uart, a);
   h.connect(l.b_to_a, l.b, l.b_uart, l.a, l.a_uart, b);
   // Table 2: RM48 SCI2 -> ODROID over USB-serial (no upper brain runs yet: its end is silent).
-  const Table2Link& o = kTable2Links[3];
+  const Table2Link& o = table2_link(hal::UartId::kUpperBrain);
   h.connect_device(
       o.a_to_b, o.b_to_a, *rm48_, o.a_uart,
       LineConfig{o.baud_bps, o.latency_ns, {}, derive_seed(sim_.scenario().seed, o.a_to_b)});
   sim_.wire_motion_brain(*rm48_);
   // The parameter table with the scenario's values (checked when the scenario was read).
   params_ = params::kParamDefaults;
-  for (const auto& [name, value] : sim_.scenario().controller.params) {
+  for (const auto& [name, value] : sim_.scenario().firmware_params) {
     const params::ParamInfo* info = params::param_find(name.c_str());
     if (info != nullptr) {
       params::param_set(params_, info->id, static_cast<float>(value));

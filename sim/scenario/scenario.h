@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "control/stand_controller.h"
 #include "link/uart_line.h"
 #include "sensors/battery_model.h"
 #include "sensors/imu_sensor.h"
@@ -33,19 +34,6 @@ struct CommandSegment {
   std::string script;
 };
 
-struct ControllerConfig {
-  /// "firmware": the motion brain application in SIL with the commands as EXI scripts;
-  /// "stand": the test controller (sit, stand up through the IK, hold) for physics tests.
-  std::string type = "firmware";
-  double sit_s = 0.5;           ///< time held in the sitting pose before rising
-  double rise_s = 2.0;          ///< time to rise from sitting to standing
-  double sit_height_m = 0.08;   ///< trunk origin above the feet's contact plane when sitting
-  double stand_height_m = 0.0;  ///< 0: the robot model's standing height
-  double foot_radius_m = 0.13;  ///< foot distance from the hip axis, horizontal (hip frame)
-  /// Firmware parameters to set before the run: full table names and values (range-checked).
-  std::vector<std::pair<std::string, double>> params;
-};
-
 struct Scenario {
   std::string name;
   std::string source;  ///< the file it came from
@@ -54,7 +42,13 @@ struct Scenario {
   Eigen::Vector3d start_xyz_m = Eigen::Vector3d::Zero();  ///< trunk start over the ground, m
   double start_yaw_rad = 0.0;
   WorldConfig world;
-  ControllerConfig controller;
+  /// "firmware" (default): the motion brain application in SIL, the commands reaching it as EXI
+  /// scripts; "stand": the test controller (sit, stand up through the IK, hold) for physics tests.
+  std::string controller_type = "firmware";
+  StandControllerConfig controller = stand_config_from();  ///< the `controller:` map
+  /// `controller.params`: firmware parameters to set before the run (full table names, values
+  /// range-checked when read).
+  std::vector<std::pair<std::string, double>> firmware_params;
   std::vector<CommandSegment> commands;
   ImuConfig imu;
   bool imu_enabled = true;

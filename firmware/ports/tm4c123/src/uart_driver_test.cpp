@@ -19,10 +19,6 @@ using bluefoot::mmio::RegisterFile;
 using namespace bluefoot::tm4c123;       // NOLINT
 using namespace bluefoot::tm4c123::reg;  // NOLINT
 
-extern "C" void bluefoot_check_failed(const char* file, int line, const char* expr) {
-  ADD_FAILURE() << file << ":" << line << " BF_CHECK(" << expr << ")";
-}
-
 namespace {
 
 /// A PL011-like model: RX FIFO popped by reads of UARTDR, TX bytes captured on writes.
@@ -85,7 +81,7 @@ class UartTest : public ::testing::Test {
 };
 
 TEST(UartBaudDivisor, MatchesTheDatasheetFormulaForEveryBoardRate) {
-  // BRD = 80 MHz / (16 baud); FBRD = round(frac * 64) (hardware.md 2).
+  // BRD = 80 MHz / (16 baud); FBRD = round(frac * 64) (docs/hardware_facts.md 2).
   EXPECT_EQ(uart_baud_divisor(80000000, 1000000).ibrd, 5U);
   EXPECT_EQ(uart_baud_divisor(80000000, 1000000).fbrd, 0U);
   EXPECT_EQ(uart_baud_divisor(80000000, 57600).ibrd, 86U);
