@@ -117,8 +117,8 @@ void Simulation::tick() {
     publish_samples(stamp_us_);
   }
   // Attitude and height count once the robot stands: the motion brain says when it does.
-  metrics_->sample(*world_, firmware_ ? firmware_->standing()
-                                      : controller_->standing(world_->time_s()));
+  metrics_->sample(*world_,
+                   firmware_ ? firmware_->standing() : controller_->standing(world_->time_s()));
   // 9. The boards' outputs reach the robot: leg power switches take effect from the next step.
   read_board_outputs();
   // 10. The servo bus: goals that arrived take effect from the next step, present values

@@ -12,7 +12,7 @@ import resource
 import subprocess
 import sys
 
-from .. import paths
+from .. import cmake_build, paths
 from .. import qemu
 from .firmware import BUDGET, CHIPS
 
@@ -27,9 +27,12 @@ def add_arguments(parser):
 
 
 def _build(preset, targets):
-    r = subprocess.run(["cmake", "--build", "--preset", preset, "-j", "2", "--target", *targets],
-                       cwd=paths.REPO)
-    return r.returncode == 0
+    try:
+        cmake_build.build(preset, targets, quiet=False)
+    except cmake_build.BuildError as e:
+        sys.stderr.write(f"bench gait: {e}\n")
+        return False
+    return True
 
 
 def run(args):

@@ -28,6 +28,7 @@ class MemUart final : public hal::Uart {
   size_t available() const override { return rx.size(); }
   bool tx_complete() const override { return tx.empty(); }
   uint32_t rx_overruns() const override { return 0; }
+  uint32_t rx_errors() const override { return 0; }
   uint32_t baud() const override { return 223400; }
   ring_buffer::ByteRing<512> rx, tx;
 };
