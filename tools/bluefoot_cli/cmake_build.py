@@ -32,3 +32,15 @@ def build(preset="host", targets=(), jobs=2, quiet=True, build_dir=None):
     if r.returncode != 0:
         what = ", ".join(targets) if targets else f"the {preset} preset"
         raise BuildError(f"building {what} failed (see the compiler output above)")
+
+
+def host_executable(subdir, target, build_if_missing=True):
+    """Path of the host program `target` in `subdir` of the host build tree (BLUEFOOT_BUILD_DIR
+    overrides the tree), built first if it is missing. Raises BuildError when it cannot be had."""
+    build_dir = os.environ.get("BLUEFOOT_BUILD_DIR") or paths.build_dir("host")
+    exe = os.path.join(build_dir, subdir, target)
+    if not os.path.exists(exe) and build_if_missing:
+        build("host", [target], build_dir=build_dir)
+    if not os.path.exists(exe):
+        raise BuildError(f"{exe} not found (tools/bluefoot build host)")
+    return exe

@@ -13,7 +13,7 @@ import os
 import subprocess
 import sys
 
-from .. import paths
+from .. import cmake_build
 
 NAME = "cpg"
 HELP = "run the CPG alone from a seeded random start: phase offsets, lock time, amplitude, period"
@@ -36,17 +36,11 @@ def add_arguments(parser):
 
 def executable(build=True):
     """The tool in the host build tree (BLUEFOOT_BUILD_DIR overrides); built if missing."""
-    build_dir = os.environ.get("BLUEFOOT_BUILD_DIR") or paths.build_dir("host")
-    exe = os.path.join(build_dir, "tools", "cpg_cli", TARGET)
-    if not os.path.exists(exe) and build:
-        if not os.path.exists(os.path.join(build_dir, "CMakeCache.txt")):
-            subprocess.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO,
-                           stdout=subprocess.DEVNULL, check=False)
-        subprocess.run(["cmake", "--build", build_dir, "-j", "2", "--target", TARGET],
-                       cwd=paths.REPO, stdout=subprocess.DEVNULL, check=False)
-    if not os.path.exists(exe):
-        raise FileNotFoundError(f"{exe} not found (tools/bluefoot build host)")
-    return exe
+    try:
+        return cmake_build.host_executable(os.path.join("tools", "cpg_cli"), TARGET,
+                                            build_if_missing=build)
+    except cmake_build.BuildError as e:
+        raise FileNotFoundError(str(e)) from None
 
 
 def _error(msg):
