@@ -1,5 +1,6 @@
 # The ODE simulator and the software-in-the-loop harness: see docs/simulator.md.
 add_subdirectory(lcmtypes)
+add_subdirectory(sensors/lidar_wire)  # LIDAR serial emulators (no ODE), also used by upper_brain tests
 
 # bluefoot_check_failed() for host programs and tests (prints and aborts).
 add_library(bluefoot_sim_check STATIC support/check_failed.cpp)
