@@ -1,0 +1,39 @@
+// The narrow serial interface the upper brain's drivers talk through: a real port on the ODROID
+// (termios_port.h), a pseudo-terminal in the tests, the simulated USB-serial link in SIL.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace bluefoot::upper {
+
+class SerialPort {
+ public:
+  virtual ~SerialPort() = default;
+  /// Opens (or re-opens) the device; false if it is not there (yet).
+  virtual bool open() = 0;
+  virtual void close() = 0;
+  virtual bool is_open() const = 0;
+  /// Waits at most `timeout_ms` for bytes. Returns the count read (> 0), 0 on timeout, -1 when
+  /// the device went away (the port is then closed).
+  virtual long read(uint8_t* buf, size_t cap, int timeout_ms) = 0;
+  /// Writes all of `data` within `timeout_ms`; false (and the port closed) on failure.
+  virtual bool write(const uint8_t* data, size_t n, int timeout_ms) = 0;
+  /// Drops bytes received but not yet read.
+  virtual void flush_input() = 0;
+};
+
+/// Monotonic time in seconds: the steady clock on the robot, simulated time in SIL.
+class Clock {
+ public:
+  virtual ~Clock() = default;
+  virtual double now_s() const = 0;
+};
+
+/// std::chrono::steady_clock.
+class SteadyClock : public Clock {
+ public:
+  double now_s() const override;
+};
+
+}  // namespace bluefoot::upper
