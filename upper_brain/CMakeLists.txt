@@ -22,3 +22,21 @@ bluefoot_add_gtest(upper_drivers_test
 add_executable(upper_lidar_fuzz drivers/lidar_fuzz_main.cpp)
 target_link_libraries(upper_lidar_fuzz PRIVATE bluefoot_upper_testing)
 bluefoot_project_flags(upper_lidar_fuzz)
+
+# Terrain: scans to points (pose per beam), the moving elevation map, PCL filters and planes.
+# No bluefoot_exi here: it carries EIGEN_NO_MALLOC (firmware rule), which PCL's Eigen use breaks.
+# PCL linked by component (docs: toolchain notes; ${PCL_LIBRARIES} drags VTK and Qt in).
+find_package(PCL 1.10 REQUIRED COMPONENTS common filters sample_consensus segmentation search kdtree)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs video)
+add_library(bluefoot_upper_terrain STATIC
+  terrain/pose_history.cpp terrain/scan_projection.cpp terrain/elevation_map.cpp
+  terrain/pcl_terrain.cpp terrain/terrain_mapper.cpp)
+target_include_directories(bluefoot_upper_terrain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(bluefoot_upper_terrain SYSTEM PUBLIC ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(bluefoot_upper_terrain PUBLIC bluefoot::eigen bluefoot_lcmtypes
+  ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
+  ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
+  opencv_core opencv_imgproc opencv_imgcodecs)
+bluefoot_project_flags(bluefoot_upper_terrain)
+
+bluefoot_add_gtest(upper_terrain_test SOURCES terrain/terrain_test.cpp LIBS bluefoot_upper_terrain)
