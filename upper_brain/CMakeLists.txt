@@ -40,3 +40,9 @@ target_link_libraries(bluefoot_upper_terrain PUBLIC bluefoot::eigen bluefoot_lcm
 bluefoot_project_flags(bluefoot_upper_terrain)
 
 bluefoot_add_gtest(upper_terrain_test SOURCES terrain/terrain_test.cpp LIBS bluefoot_upper_terrain)
+
+# Footholds on the map and potential-field navigation.
+add_library(bluefoot_upper_nav STATIC nav/foothold_cost.cpp nav/potential_field.cpp)
+target_link_libraries(bluefoot_upper_nav PUBLIC bluefoot_upper_terrain)
+bluefoot_project_flags(bluefoot_upper_nav)
+bluefoot_add_gtest(upper_nav_test SOURCES nav/nav_test.cpp LIBS bluefoot_upper_nav)

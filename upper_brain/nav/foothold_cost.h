@@ -1,0 +1,47 @@
+// Foothold cost on the elevation map (thesis 6.3, "rough terrain foot-placement planning"): a
+// foot-sized window is fitted with a plane; its slope, the roughness (RMS residual), the step
+// height from the reference and the distance to the nearest edge or unseen cell make the cost. A
+// foothold on a cell that was never seen or is unknown is not valid: nothing is guessed.
+#pragma once
+
+#include "terrain/elevation_map.h"
+
+namespace bluefoot::upper {
+
+struct FootholdModel {
+  double foot_radius_m = 0.012;  ///< contact patch (window half size)
+  double max_slope_rad = 0.35;   ///< 20 deg: beyond, the foot slips (friction ~0.4)
+  double max_roughness_m = 0.006;
+  double max_step_m = 0.06;        ///< the leg's reach above/below the reference
+  double edge_threshold_m = 0.01;  ///< a height jump this large is an edge
+  double edge_safe_m = 0.04;       ///< farther than this from an edge costs nothing
+  double search_radius_m = 0.04;   ///< best_foothold: around the nominal point
+  double w_slope = 1.0, w_roughness = 1.0, w_step = 0.5, w_edge = 2.0, w_shift = 0.5;
+};
+
+struct FootholdCost {
+  bool valid = false;
+  double cost = 0.0;      ///< 0 ideal; only meaningful when valid
+  double height_m = 0.0;  ///< plane height at the foothold
+  double slope_rad = 0.0;
+  double roughness_m = 0.0;
+  double step_m = 0.0;           ///< |height - reference|
+  double edge_distance_m = 0.0;  ///< to the nearest edge or non-observed cell
+};
+
+/// The cost of placing a foot at world (x, y) when the reference height is `ref_height_m`.
+FootholdCost foothold_cost(const ElevationMap& map, const FootholdModel& model, double x_m,
+                           double y_m, double ref_height_m);
+
+struct Foothold {
+  bool found = false;
+  double x_m = 0.0, y_m = 0.0, z_m = 0.0;
+  FootholdCost cost;
+};
+
+/// The cheapest valid foothold within search_radius of the nominal (x, y), one cell apart, with
+/// w_shift per metre of distance from the nominal point added.
+Foothold best_foothold(const ElevationMap& map, const FootholdModel& model, double x_m, double y_m,
+                       double ref_height_m);
+
+}  // namespace bluefoot::upper
