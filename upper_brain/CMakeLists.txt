@@ -46,3 +46,12 @@ add_library(bluefoot_upper_nav STATIC nav/foothold_cost.cpp nav/potential_field.
 target_link_libraries(bluefoot_upper_nav PUBLIC bluefoot_upper_terrain)
 bluefoot_project_flags(bluefoot_upper_nav)
 bluefoot_add_gtest(upper_nav_test SOURCES nav/nav_test.cpp LIBS bluefoot_upper_nav)
+
+# Goal tracking (OpenCV) and the ray-cast camera renderer of the scene.
+add_library(bluefoot_upper_vision STATIC vision/scene_renderer.cpp vision/goal_tracker.cpp)
+target_include_directories(bluefoot_upper_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(bluefoot_upper_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(bluefoot_upper_vision PUBLIC bluefoot::eigen opencv_core opencv_imgproc
+                                                   opencv_video)
+bluefoot_project_flags(bluefoot_upper_vision)
+bluefoot_add_gtest(upper_vision_test SOURCES vision/vision_test.cpp LIBS bluefoot_upper_vision)
