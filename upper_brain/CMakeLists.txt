@@ -41,6 +41,13 @@ bluefoot_project_flags(bluefoot_upper_terrain)
 
 bluefoot_add_gtest(upper_terrain_test SOURCES terrain/terrain_test.cpp LIBS bluefoot_upper_terrain)
 
+# The RM48 link (EXI Tables 7-8). bluefoot_exi is PRIVATE: its EIGEN_NO_MALLOC stays in here.
+add_library(bluefoot_upper_link STATIC link/rm48_link.cpp)
+target_include_directories(bluefoot_upper_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bluefoot_upper_link PRIVATE bluefoot_exi)
+bluefoot_project_flags(bluefoot_upper_link)
+bluefoot_add_gtest(upper_link_test SOURCES link/rm48_link_test.cpp LIBS bluefoot_upper_link)
+
 # Footholds on the map and potential-field navigation.
 add_library(bluefoot_upper_nav STATIC nav/foothold_cost.cpp nav/potential_field.cpp)
 target_link_libraries(bluefoot_upper_nav PUBLIC bluefoot_upper_terrain)
@@ -62,3 +69,8 @@ target_link_libraries(upper_benchmark PRIVATE bluefoot_upper_nav bluefoot_upper_
                                               bluefoot_upper_drivers bluefoot_lidar_wire
                                               benchmark::benchmark)
 bluefoot_project_flags(upper_benchmark)
+
+# The terrain pipeline on the simulator's stairs (ray-cast URG model -> SCIP bytes -> map).
+bluefoot_add_gtest(upper_stairs_sil_test SOURCES sil/stairs_terrain_test.cpp
+  LIBS bluefoot_upper_terrain bluefoot_upper_link bluefoot_upper_drivers bluefoot_lidar_wire
+       bluefoot_sim_world bluefoot_sim_link)

@@ -126,7 +126,8 @@ std::vector<StepPlane> segment_planes(const ElevationMap& map, size_t max_planes
   seg.setOptimizeCoefficients(true);
   seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
   seg.setAxis(Eigen::Vector3f::UnitZ());
-  seg.setEpsAngle(5.0 * M_PI / 180.0);
+  // 1 deg: a plane tilted by more would run across several treads (tan 1 deg x 15 cm = 2.6 mm).
+  seg.setEpsAngle(1.0 * M_PI / 180.0);
   seg.setMethodType(pcl::SAC_RANSAC);
   seg.setDistanceThreshold(0.004);
   seg.setMaxIterations(200);

@@ -34,7 +34,7 @@ struct StepPlane {
   double x_min_m = 0.0, x_max_m = 0.0;  ///< extent of its inliers along world x
 };
 
-/// RANSAC (pcl::SACSegmentation, plane perpendicular to z within 5 deg, 4 mm threshold) on the
+/// RANSAC (pcl::SACSegmentation, plane perpendicular to z within 1 deg, 4 mm threshold) on the
 /// observed cells, plane after plane, up to `max_planes` with at least `min_inliers` cells each;
 /// sorted by height.
 std::vector<StepPlane> segment_planes(const ElevationMap& map, size_t max_planes = 6,

@@ -14,6 +14,8 @@ TerrainMapper::TerrainMapper(const ProjectionModel& projection, const ElevationM
   kept_.reserve(2048);
 }
 
+TerrainMapper::~TerrainMapper() = default;
+
 void TerrainMapper::add_scan(const PoseHistory& poses, const ScanView& scan) {
   const ProjectionStats ps = project_scan(projection_, poses, scan, &points_);
   remove_scan_outliers(points_, &kept_, &scratch_);

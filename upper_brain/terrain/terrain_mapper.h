@@ -22,6 +22,7 @@ struct TerrainStats {
 class TerrainMapper {
  public:
   TerrainMapper(const ProjectionModel& projection, const ElevationMapConfig& map);
+  ~TerrainMapper();  ///< out of line: PCL members are destroyed where PCL was compiled
   /// Fuses one scan; `poses` must cover its beams' times.
   void add_scan(const PoseHistory& poses, const ScanView& scan);
   const ElevationMap& map() const { return map_; }
