@@ -28,8 +28,12 @@ UrgDriver::UrgDriver(SerialPort& port, const Clock& clock, const UrgDriverConfig
       clock_(clock),
       config_(config),
       sync_([&] {
+        // The stamp marks the first step of the sweep; the reply cannot leave before the mirror
+        // has passed the last one (682 of 1024 steps of a 100 ms turn later).
         TimeSyncConfig c;
-        c.min_latency_s = config.min_latency_s;
+        c.min_latency_s = config.min_latency_s + config.scan_period_s *
+                                                     (config.last_step - config.first_step + 1) /
+                                                     config.steps_per_turn;
         return c;
       }()),
       buf_(4096) {}

@@ -33,13 +33,15 @@ struct UrgModel {
     if (now >= next_sweep) {
       next_sweep += 0.1;
       if (!mute) {
+        // The sweep just ended: its stamp is that of its first step, 682/1024 of 100 ms ago.
+        const double stamp = now - 0.1 * 682.0 / 1024.0;
         const uint32_t ms =
-            static_cast<uint32_t>((now - t0) * (1.0 + 200e-6) * 1000.0 + 16770000.0) & 0xFFFFFF;
+            static_cast<uint32_t>((stamp - t0) * (1.0 + 200e-6) * 1000.0 + 16770000.0) & 0xFFFFFF;
         std::vector<float> r(682);
         for (size_t i = 0; i < r.size(); ++i)
           r[i] = 0.5f + 0.001f * static_cast<float>(i);
         emu.sweep(r.data(), r.size(), ms);
-        truth[ms] = now;
+        truth[ms] = stamp;
       }
     }
     uint8_t b[4096];

@@ -39,12 +39,29 @@ struct LinkCounters {
   uint64_t commands_refused = 0;  ///< a NaN or infinite field: never sent
 };
 
+/// The RM48's side, for the simulated peer and the tests: decodes the commands the upper brain
+/// sent.
+class Rm48Peer {
+ public:
+  Rm48Peer();
+  ~Rm48Peer();
+  void receive(const uint8_t* data, size_t n, std::vector<UpperCommand>* out);
+  uint64_t rejected() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 class Rm48Link {
  public:
   Rm48Link();
   ~Rm48Link();
-  /// Bytes from the RM48, received at robot time `t_s`; complete states are appended to `out`.
-  void receive(const uint8_t* data, size_t n, double t_s, std::vector<StateSample>* out);
+  /// Bytes from the RM48, received at robot time `t_s`; complete states are appended to `out`,
+  /// stamped `state_period_s` apart back from t_s when one read held several (the RM48 sends at
+  /// its 100 Hz control rate, thesis 3.1.1).
+  void receive(const uint8_t* data, size_t n, double t_s, std::vector<StateSample>* out,
+               double state_period_s = 0.01);
   /// The frame for `cmd` in `out` (cleared first); false (nothing written) for a non-finite field.
   bool encode(const UpperCommand& cmd, std::vector<uint8_t>* out);
   /// A state as the RM48 would send it (for the simulated peer and the tests).
@@ -55,6 +72,7 @@ class Rm48Link {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   LinkCounters counters_;
+  double last_t_ = -1e300;
 };
 
 }  // namespace bluefoot::upper

@@ -36,6 +36,11 @@ TEST(Rm48Link, NonFiniteCommandsAreNeverSent) {
   c.forward_velocity_mps = 0.05f;
   EXPECT_TRUE(link.encode(c, &bytes));
   EXPECT_EQ(bytes.size(), 12u + 87u);  // frame overhead + Table 8 payload
+  Rm48Peer peer;
+  std::vector<UpperCommand> got;
+  peer.receive(bytes.data(), bytes.size(), &got);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].forward_velocity_mps, 0.05f);
   c.foothold_m[4] = NAN;
   EXPECT_FALSE(link.encode(c, &bytes));
   EXPECT_TRUE(bytes.empty());

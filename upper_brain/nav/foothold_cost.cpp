@@ -44,14 +44,18 @@ FootholdCost cost_at(const Patch& patch, double res, const FootholdModel& m, int
                      double ref) {
   FootholdCost c;
   const int w = std::max(1, static_cast<int>(std::lround(m.foot_radius_m / res)));
-  // Least-squares plane z = a dx + b dy + h over the foot window (dx, dy from the centre cell).
+  // Least-squares plane z = a dx + b dy + h over the observed cells of the foot window. A window
+  // with more than a third of its cells unseen is refused: the foot would stand on the unknown.
+  // (A lone unseen cell between observed ones is a gap in the scan pattern, not a hole in the
+  // ground; the map itself never fills it in.)
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-  int n = 0;
+  int n = 0, total = 0;
   for (int i = ci - w; i <= ci + w; ++i) {
     for (int j = cj - w; j <= cj + w; ++j) {
+      ++total;
       if (!patch.observed(i, j)) {
-        return c;  // part of the foot would stand on something not seen
+        continue;
       }
       const Eigen::Vector3d r((i - ci) * res, (j - cj) * res, 1.0);
       A += r * r.transpose();
@@ -59,10 +63,15 @@ FootholdCost cost_at(const Patch& patch, double res, const FootholdModel& m, int
       ++n;
     }
   }
+  if (3 * n < 2 * total || n < 3) {
+    return c;
+  }
   const Eigen::Vector3d p = A.ldlt().solve(rhs);
   double ss = 0.0;
   for (int i = ci - w; i <= ci + w; ++i) {
     for (int j = cj - w; j <= cj + w; ++j) {
+      if (!patch.observed(i, j))
+        continue;
       const double e =
           patch.height(i, j) - (p.x() * (i - ci) * res + p.y() * (j - cj) * res + p.z());
       ss += e * e;
@@ -72,8 +81,9 @@ FootholdCost cost_at(const Patch& patch, double res, const FootholdModel& m, int
   c.slope_rad = std::atan(std::hypot(p.x(), p.y()));
   c.roughness_m = std::sqrt(ss / n);
   c.step_m = std::abs(p.z() - ref);
-  // Nearest edge: a cell within edge_safe whose height leaves the plane by edge_threshold, or
-  // that is not observed (a hole in what we know is treated as an edge).
+  // Nearest edge: an observed cell within edge_safe whose height leaves the plane by
+  // edge_threshold, or an unseen cell most of whose neighbours are unseen too (a region we know
+  // nothing about is treated as an edge; a lone sampling gap is not).
   const int e = static_cast<int>(std::ceil(m.edge_safe_m / res));
   double best2 = m.edge_safe_m * m.edge_safe_m;
   for (int i = ci - e; i <= ci + e; ++i) {
@@ -83,8 +93,18 @@ FootholdCost cost_at(const Patch& patch, double res, const FootholdModel& m, int
       if (d2 >= best2) {
         continue;
       }
-      if (!patch.observed(i, j) ||
-          std::abs(patch.height(i, j) - (p.x() * dx + p.y() * dy + p.z())) > m.edge_threshold_m) {
+      bool edge;
+      if (patch.observed(i, j)) {
+        edge =
+            std::abs(patch.height(i, j) - (p.x() * dx + p.y() * dy + p.z())) > m.edge_threshold_m;
+      } else {
+        int seen = 0;
+        for (int a = -1; a <= 1; ++a)
+          for (int b = -1; b <= 1; ++b)
+            seen += (a || b) && patch.observed(i + a, j + b);
+        edge = seen < 4;
+      }
+      if (edge) {
         best2 = d2;
       }
     }
@@ -100,7 +120,7 @@ FootholdCost cost_at(const Patch& patch, double res, const FootholdModel& m, int
 
 int reach_cells(const FootholdModel& m, double res) {
   return std::max(1, static_cast<int>(std::lround(m.foot_radius_m / res))) +
-         static_cast<int>(std::ceil(m.edge_safe_m / res)) + 1;
+         static_cast<int>(std::ceil(m.edge_safe_m / res)) + 2;
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Foothold cost on the elevation map (thesis 6.3, "rough terrain foot-placement planning"): a
 // foot-sized window is fitted with a plane; its slope, the roughness (RMS residual), the step
-// height from the reference and the distance to the nearest edge or unseen cell make the cost. A
-// foothold on a cell that was never seen or is unknown is not valid: nothing is guessed.
+// height from the reference and the distance to the nearest edge or unseen region make the cost. A
+// foot window more than a third unseen (never seen or unknown) is not valid: nothing is guessed.
 #pragma once
 
 #include "terrain/elevation_map.h"

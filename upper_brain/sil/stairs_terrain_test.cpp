@@ -2,64 +2,34 @@
 // simulator's ray-cast URG model (sim/sensors/lidar_sensor) measures each beam at its own instant
 // of the sweep from a trunk that walks, bobs and pitches; the URG emulator turns each sweep into
 // SCIP 2.0 bytes, the upper brain's parser reads them back; the trunk pose reaches the mapper as
-// EXI Rm48ToOdroid packets (with attitude noise) through Rm48Link. The map must give the step
-// heights within 5 mm and the edges within one cell (issue 12). The walking gait itself is not in
-// this test (no walking controller yet): the trunk follows a scripted walking-like motion.
+// EXI Rm48ToOdroid packets (with attitude noise) through Rm48Link (sil/sil_world.h). The map must
+// give the step heights within 5 mm and the edges within one cell (issue 12). The walking gait
+// itself is not in this test (no walking controller yet): the trunk follows a scripted walking-like
+// motion.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <random>
 #include <vector>
 
-#include "bluefoot/robot_model/robot_model.h"
 #include "drivers/scip_parser.h"
 #include "lidar_wire/urg_emulator.h"
 #include "link/rm48_link.h"
-#include "sensors/lidar_sensor.h"
+#include "sil/sil_world.h"
 #include "terrain/terrain_mapper.h"
-#include "world/world.h"
 
 namespace bluefoot::upper {
 namespace {
 
 constexpr double kStepRad = 2.0 * M_PI / 1024;
-constexpr double kRise = 0.02, kRun = 0.15, kStart = 0.3;
-
-// The scripted trunk: 0.08 m/s forward, 1.5 Hz bob of 4 mm and pitch of 1.7 deg, climbing with
-// the stairs under it.
-Eigen::Isometry3d trunk(double t) {
-  const double x = -0.35 + 0.08 * t;
-  const double ground =
-      x < kStart ? 0.0 : std::min(3.0, 1.0 + std::floor((x - kStart) / kRun)) * kRise;
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translate(Eigen::Vector3d(x, 0.0, ground + 0.12 + 0.004 * std::sin(2 * M_PI * 1.5 * t)));
-  T.rotate(Eigen::AngleAxisd(0.03 * std::sin(2 * M_PI * 1.5 * t + 0.5), Eigen::Vector3d::UnitY()));
-  T.rotate(Eigen::AngleAxisd(0.02 * std::sin(2 * M_PI * 0.75 * t), Eigen::Vector3d::UnitX()));
-  return T;
-}
+constexpr double kRise = 0.02, kRun = 0.15, kStart = 0.3;  // sil_world.cpp's stairs
 
 TEST(StairsTerrainSil, StepHeightsWithin5mmAndEdgesWithinOneCell) {
-  sim::WorldConfig wc;
-  wc.terrain.type = sim::TerrainConfig::Type::kStairs;
-  wc.terrain.step_distance_m = kStart;
-  wc.terrain.stairs_count = 3;
-  wc.terrain.stairs_rise_m = kRise;
-  wc.terrain.stairs_run_m = kRun;
-  sim::World world(bluefoot_default_model(), wc);
-
   ProjectionModel pm;  // the upper brain's idea of the mount: the same as the simulated one
-  const Eigen::Isometry3d T_BS = pm.T_BS();
-  // One single-beam sensor per URG step, so each beam is cast from the pose of its own instant.
-  std::vector<std::unique_ptr<sim::LidarSensor>> beams;
-  for (int i = 0; i < 682; ++i) {
-    sim::LidarConfig c = sim::urg04lx_config();
-    c.beams = 1;
-    c.angle_min_rad = (44 + i - 384) * kStepRad;
-    c.noise_std_m = 0.003;
-    beams.push_back(std::make_unique<sim::LidarSensor>(c, 100 + static_cast<uint64_t>(i)));
-  }
+  SilWorldConfig wc;
+  wc.T_BS = pm.T_BS();
+  SilWorld world(wc);
   lidar_wire::UrgEmulator urg(lidar_wire::UrgGeometry{}, false);
   const std::string md = "MD0044072501000\n";
   urg.receive(reinterpret_cast<const uint8_t*>(md.data()), md.size());
@@ -69,8 +39,6 @@ TEST(StairsTerrainSil, StepHeightsWithin5mmAndEdgesWithinOneCell) {
   Rm48Link link;
   PoseHistory poses;
   TerrainMapper mapper(pm, ElevationMapConfig{});
-  std::mt19937_64 rng(5);
-  std::normal_distribution<double> att_noise(0.0, 0.002);  // EKF attitude jitter, rad
   std::vector<StateSample> states;
   std::vector<float> ranges(682);
   uint8_t seq = 0;
@@ -80,14 +48,7 @@ TEST(StairsTerrainSil, StepHeightsWithin5mmAndEdgesWithinOneCell) {
     // The RM48's state packets at 100 Hz over the sweep.
     for (int j = 0; j < 10; ++j) {
       const double t = t0 + 0.01 * j;
-      const Eigen::Isometry3d T = trunk(t);
-      const Eigen::Vector3d rpy = T.linear().eulerAngles(2, 1, 0).reverse();
-      StateSample s;
-      for (int a = 0; a < 3; ++a) {
-        s.orientation_rad[static_cast<size_t>(a)] =
-            static_cast<float>(rpy[a] + (a < 2 ? att_noise(rng) : 0.0));
-        s.trunk_position_m[static_cast<size_t>(a)] = static_cast<float>(T.translation()[a]);
-      }
+      const StateSample s = world.state(t);
       uint8_t frame[256];
       const size_t n = Rm48Link::encode_state(s, seq++, frame, sizeof frame);
       states.clear();
@@ -98,11 +59,7 @@ TEST(StairsTerrainSil, StepHeightsWithin5mmAndEdgesWithinOneCell) {
       }
     }
     // The sweep: beam i at t0 + i * 0.1 / 1024 s (the URG's mirror turns at 600 rpm).
-    for (int i = 0; i < 682; ++i) {
-      const Eigen::Isometry3d T_WS = trunk(t0 + i * sweep_s) * T_BS;
-      ranges[static_cast<size_t>(i)] =
-          beams[static_cast<size_t>(i)]->scan(world.environment_space(), T_WS)[0];
-    }
+    world.sweep(t0, &ranges);
     urg.sweep(ranges.data(), ranges.size(), static_cast<uint32_t>(1000 * t0));
     const size_t nb = urg.transmit(bytes.data(), bytes.size());
     for (size_t b = 0; b < nb; ++b) {

@@ -1,0 +1,140 @@
+#include "app/upper_node.h"
+
+#include <ctime>
+
+#include <cmath>
+
+namespace bluefoot::upper {
+
+namespace {
+double cpu_s() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
+
+UpperNode::UpperNode(const UpperNodeConfig& config)
+    : config_(config),
+      mapper_(config.projection, config.map),
+      nav_(config.nav),
+      tracker_(config.tracker) {}
+
+void UpperNode::on_state(const StateSample& s) {
+  if (poses_.add(trunk_pose_from_rpy(s.orientation_rad.data(), s.trunk_position_m.data(), s.t_s))) {
+    last_state_ = s;
+    ++stats_.states;
+  }
+}
+
+void UpperNode::on_scan(const ScanView& scan) {
+  const double t0 = cpu_s();
+  mapper_.add_scan(poses_, scan);
+  stats_.fuse_s += cpu_s() - t0;
+  ++stats_.scans;
+}
+
+void UpperNode::on_frame(const cv::Mat& bgr) {
+  const double t0 = cpu_s();
+  const Detection d = detect_goal(bgr, config_.colour, &hsv_, &mask_);
+  track_ = tracker_.update(d);
+  stats_.vision_s += cpu_s() - t0;
+  ++stats_.frames;
+  stats_.detections += d.found;
+  if (d.found) {
+    goal_area_px_ = d.area_px;
+  }
+}
+
+std::optional<Eigen::Vector2d> UpperNode::goal_in_body() const {
+  if (track_.tracking) {
+    // Bearing from the column, range from the apparent radius (pinhole: r_px = f R / range).
+    const CameraModel& cam = config_.camera;
+    const double f = 0.5 * cam.width / std::tan(0.5 * cam.hfov_rad);
+    const double bearing = cam.bearing_of(track_.u);
+    const double r_px = std::max(2.0, std::sqrt(std::max(1.0, goal_area_px_) / M_PI));
+    const double range = f * config_.goal_radius_m / r_px;
+    return Eigen::Vector2d(range * std::cos(bearing), range * std::sin(bearing)) +
+           cam.p_BC_m.head<2>();
+  }
+  if (config_.goal_W && poses_.size() > 0) {
+    const TrunkPose& p = poses_.latest();
+    const double yaw = std::atan2(2.0 * (p.q_WB.w() * p.q_WB.z() + p.q_WB.x() * p.q_WB.y()),
+                                  1.0 - 2.0 * (p.q_WB.y() * p.q_WB.y() + p.q_WB.z() * p.q_WB.z()));
+    const Eigen::Vector2d d = *config_.goal_W - p.p_WB_m.head<2>();
+    return Eigen::Rotation2Dd(-yaw) * d;
+  }
+  return std::nullopt;
+}
+
+std::vector<Eigen::Vector2d> UpperNode::obstacles_in_body() const {
+  std::vector<Eigen::Vector2d> out;
+  if (poses_.size() == 0) {
+    return out;
+  }
+  const TrunkPose& p = poses_.latest();
+  const double yaw = std::atan2(2.0 * (p.q_WB.w() * p.q_WB.z() + p.q_WB.x() * p.q_WB.y()),
+                                1.0 - 2.0 * (p.q_WB.y() * p.q_WB.y() + p.q_WB.z() * p.q_WB.z()));
+  const Eigen::Rotation2Dd R(-yaw);
+  const double ground = p.p_WB_m.z() - config_.standing_height_m;
+  const ElevationMap& map = mapper_.map();
+  // Map cells higher than a step above the ground under the robot, every other cell.
+  for (int i = 0; i < map.cells(); i += 2) {
+    for (int j = 0; j < map.cells(); j += 2) {
+      if (map.state(i, j) == CellState::kObserved &&
+          static_cast<double>(map.cell(i, j).height_m) > ground + config_.obstacle_height_m) {
+        const Eigen::Vector2d w(map.origin_x_m() + (i + 0.5) * map.resolution_m(),
+                                map.origin_y_m() + (j + 0.5) * map.resolution_m());
+        out.push_back(R * (w - p.p_WB_m.head<2>()));
+      }
+    }
+  }
+  return out;
+}
+
+UpperCommand UpperNode::command(double dt) {
+  UpperCommand c;
+  ++stats_.commands;
+  if (poses_.size() == 0) {
+    return c;  // no state from the RM48 yet: stand still
+  }
+  const TrunkPose& p = poses_.latest();
+  for (int k = 0; k < 3; ++k)
+    c.trunk_position_m[static_cast<size_t>(k)] = static_cast<float>(p.p_WB_m[k]);
+  const std::optional<Eigen::Vector2d> goal = goal_in_body();
+  if (goal) {
+    const NavCommand n = nav_.update(*goal, obstacles_in_body(), dt);
+    c.forward_velocity_mps = static_cast<float>(n.forward_mps);
+    c.turning_rate_radps = static_cast<float>(n.turn_radps);
+  }
+  // Footholds: each foot's position half a step ahead, moved to the cheapest place near it.
+  Eigen::Isometry3d T_WB = Eigen::Isometry3d::Identity();
+  T_WB.translate(p.p_WB_m);
+  T_WB.rotate(p.q_WB);
+  const double ahead = static_cast<double>(c.forward_velocity_mps) * config_.step_period_s;
+  bool all = true;
+  std::array<float, 12> fh{};
+  for (size_t leg = 0; leg < 4; ++leg) {
+    const Eigen::Vector3d f_B(static_cast<double>(last_state_.foot_position_m[3 * leg]) + ahead,
+                              last_state_.foot_position_m[3 * leg + 1],
+                              last_state_.foot_position_m[3 * leg + 2]);
+    const Eigen::Vector3d f_W = T_WB * f_B;
+    const Foothold h = best_foothold(mapper_.map(), config_.foothold, f_W.x(), f_W.y(),
+                                     p.p_WB_m.z() - config_.standing_height_m);
+    if (!h.found) {
+      all = false;
+      break;
+    }
+    fh[3 * leg] = static_cast<float>(h.x_m);
+    fh[3 * leg + 1] = static_cast<float>(h.y_m);
+    fh[3 * leg + 2] = static_cast<float>(h.z_m);
+  }
+  // All four or none (zeros): the RM48's foothold controller keeps its own plan otherwise.
+  if (all) {
+    c.foothold_m = fh;
+    ++stats_.footholds;
+  }
+  return c;
+}
+
+}  // namespace bluefoot::upper
