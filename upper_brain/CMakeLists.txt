@@ -87,3 +87,4 @@ target_link_libraries(bluefoot_upper PRIVATE bluefoot_upper_nav bluefoot_upper_v
   bluefoot_upper_link bluefoot_upper_testing bluefoot_upper_sil opencv_videoio)
 target_include_directories(bluefoot_upper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bluefoot_project_flags(bluefoot_upper)
+bluefoot_add_pytest(upper.cli ${CMAKE_CURRENT_SOURCE_DIR}/tests)

@@ -1,0 +1,95 @@
+"""`tools/bluefoot bench upper`: per-call costs of the upper brain and its CPU share in SIL.
+
+From the Google Benchmark program upper_benchmark (CPU time of the benchmark thread: on a shared
+machine wall time also counts the others), against the issue's budgets; then one SIL run of
+bluefoot_upper (the trunk walking over the stairs, 10 Hz URG, 30 fps camera) with the CPU the
+upper brain's own work took and what the whole process took (the latter includes the simulated
+devices: ray casting the LIDAR and the camera, which the robot does not do).
+"""
+import json
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+
+from .. import paths
+from ..commands import upper as upper_cmd
+
+NAME = "upper"
+HELP = "per-call costs of LIDAR parsing, map fusion, foothold query, goal tracking; SIL CPU share"
+
+ROWS = [  # benchmark, what, budget (us per call) or None
+    ("BM_ScipParseFullScan", "SCIP parse of one full URG scan (2.2 kB)", None),
+    ("BM_ScanProjection", "scan -> 3D points, pose per beam (682 beams)", None),
+    ("BM_FuseUrgScan", "one URG scan fused into the map (projection, PCL outliers, fusion)", 2000.0),
+    ("BM_FootholdCost", "one foothold cost", None),
+    ("BM_BestFoothold", "foothold query (best within 4 cm)", 1000.0),
+    ("BM_MapMessage", "lcmt_elevation_map built and encoded (202 kB)", None),
+    ("BM_DetectAndTrack640x480", "goal detection + Kalman, one 640x480 frame", 1e6 / 30.0),
+    ("BM_RenderFrame", "SIL camera: ray-cast render of one frame (not on the robot)", None),
+]
+
+
+def add_arguments(parser):
+    parser.add_argument("--min-time", type=float, default=0.5, help="seconds per benchmark")
+    parser.add_argument("--sil-seconds", type=float, default=10.0,
+                        help="length of the SIL run for the CPU share (0: skip)")
+
+
+def run(args):
+    if not args.min_time > 0 or not args.sil_seconds >= 0:
+        sys.stderr.write("bench upper: --min-time must be > 0 and --sil-seconds >= 0\n")
+        return 2
+    exe = os.path.join(paths.build_dir("host"), "upper_brain", "upper_benchmark")
+    if not upper_cmd.build() or subprocess.run(
+            ["cmake", "--build", "--preset", "host", "-j", "2", "--target", "upper_benchmark"],
+            cwd=paths.REPO, stdout=subprocess.DEVNULL).returncode != 0:
+        sys.stderr.write("bench upper: building failed\n")
+        return 1
+    out = subprocess.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.stderr.write(out.stderr)
+        return out.returncode
+    res = {}
+    for b in json.loads(out.stdout)["benchmarks"]:
+        scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3}[b.get("time_unit", "us")]
+        res[b["name"]] = b["cpu_time"] * scale
+    ok = True
+    print("Upper brain, one core of this machine, CPU time per call:")
+    print("| what | us per call | budget | |")
+    print("|---|---|---|---|")
+    for name, what, budget in ROWS:
+        us = res.get(name)
+        if us is None:
+            print(f"| {what} | missing | | |")
+            ok = False
+            continue
+        verdict = "" if budget is None else ("ok" if us <= budget else "OVER")
+        ok = ok and verdict != "OVER"
+        extra = f" ({1e6 / us:.0f} fps)" if name == "BM_DetectAndTrack640x480" else ""
+        print(f"| {what} | {us:.1f}{extra} | {'' if budget is None else f'{budget:.0f}'} | {verdict} |")
+    if args.sil_seconds > 0:
+        with tempfile.TemporaryDirectory() as d:
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
+            r = subprocess.run([upper_cmd.exe_path(), "--sil", "--duration", repr(args.sil_seconds),
+                                "--lcm", "memq://", "--out", d], capture_output=True, text=True)
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            if r.returncode != 0:
+                sys.stderr.write(r.stderr)
+                return r.returncode
+            s = json.loads(r.stdout)
+        cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+        own = (s["fuse_ms_per_scan"] * s["scans"] + s["vision_ms_per_frame"] * s["frames"]) / 1e3
+        wall = s["duration_s"]
+        print()
+        print(f"SIL run, {wall:.1f} s walking over the stairs ({s['scans']} URG scans, "
+              f"{s['frames']} camera frames, {s['maps_published']} maps at {s['map_hz']:.1f} Hz):")
+        print("| share of one core | % |")
+        print("|---|---|")
+        print(f"| upper brain's own work (map fusion + goal tracking) | {100 * own / wall:.1f} |")
+        print(f"| whole process (with the simulated devices' ray casting) | {100 * cpu / wall:.1f} |")
+        print(f"(goal: under 60 % of the ODROID's four cores = 240 % of one; measured here on one "
+              f"core of this machine, not an ODROID)")
+    return 0 if ok else 1
