@@ -4,7 +4,7 @@
 # LIDAR drivers: parsers as byte-in state machines, the serial port behind a small interface.
 add_library(bluefoot_upper_drivers STATIC
   drivers/scip_parser.cpp drivers/urg_driver.cpp drivers/xv11_parser.cpp drivers/time_sync.cpp
-  drivers/termios_port.cpp)
+  drivers/termios_port.cpp drivers/custom_baud.cpp)
 target_include_directories(bluefoot_upper_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 bluefoot_project_flags(bluefoot_upper_drivers)
 

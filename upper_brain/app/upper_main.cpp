@@ -39,7 +39,7 @@ void on_signal(int) {
 
 struct Options {
   std::string port, urg, out, lcm_url = "udpm://239.255.76.67:7667?ttl=0";
-  int baud = 230400, camera = -1;
+  int baud = 223400, camera = -1;  // Table 2, errata 63 and 121
   bool sil = false, stairs = true;
   double duration_s = 0.0;  // 0 = until SIGINT (robot), 12 s (SIL)
   std::optional<Eigen::Vector2d> goal;

@@ -11,6 +11,8 @@
 
 namespace bluefoot::upper {
 
+bool set_custom_baud(int fd, int baud);  // custom_baud.cpp
+
 double SteadyClock::now_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -55,7 +57,7 @@ TermiosPort::~TermiosPort() {
 bool TermiosPort::open() {
   close();
   const speed_t sp = speed_of(baud_);
-  if (sp == B0) {
+  if (baud_ <= 0 || baud_ > 12000000) {
     error_ = "unsupported baud rate " + std::to_string(baud_);
     return false;
   }
@@ -75,9 +77,10 @@ bool TermiosPort::open() {
   t.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | CRTSCTS | PARENB);
   t.c_cc[VMIN] = 0;
   t.c_cc[VTIME] = 0;
-  cfsetispeed(&t, sp);
-  cfsetospeed(&t, sp);
-  if (tcsetattr(fd, TCSANOW, &t) != 0) {
+  cfsetispeed(&t, sp == B0 ? B38400 : sp);
+  cfsetospeed(&t, sp == B0 ? B38400 : sp);
+  if (tcsetattr(fd, TCSANOW, &t) != 0 || (sp == B0 && !set_custom_baud(fd, baud_))) {
+    // Other rates than the standard ones (e.g. 223 400) through termios2 / BOTHER.
     error_ = std::strerror(errno);
     ::close(fd);
     return false;

@@ -1,5 +1,6 @@
-// SerialPort on a POSIX tty (termios): raw 8N1, no flow control, the given baud rate. Works on a
-// USB-serial adapter (/dev/ttyUSB0, /dev/ttyACM0) and on the slave side of a pseudo-terminal.
+// SerialPort on a POSIX tty (termios): raw 8N1, no flow control, the given baud rate (standard
+// rates through termios, any other, such as the RM48 link's 223 400, through Linux's BOTHER). Works
+// on a USB-serial adapter (/dev/ttyUSB0, /dev/ttyACM0) and on the slave side of a pseudo-terminal.
 // A vanished device (USB unplugged, pty master closed) shows as POLLHUP/EIO: read() returns -1,
 // the port closes, and open() may be retried on the same path (a udev by-id symlink, or the
 // symlink the tests re-point at a fresh pty).

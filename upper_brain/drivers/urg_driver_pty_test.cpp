@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -129,6 +130,7 @@ TEST(UrgDriverPty, ReconnectsWithinTwoSecondsAfterTheDeviceGoesAway) {
   const auto after = rig.run(1, 3.0);
   ASSERT_EQ(after.size(), 1u);
   const double back = after[0].t_received_s - gone;
+  std::printf("first scan %.3f s after the device went away\n", back);
   EXPECT_LT(back, 2.0) << "first scan " << back << " s after the device went away";
   EXPECT_GE(rig.driver.counters().port_lost, 1u);
   EXPECT_GE(rig.driver.counters().opens, 2u);
@@ -158,6 +160,27 @@ TEST(UrgDriverPty, SensorAlreadyInScip20AndStreaming) {
     rig.model->emu.receive(reinterpret_cast<const uint8_t*>(md.data()), md.size());
   }
   EXPECT_EQ(rig.run(5, 5.0).size(), 5u);
+}
+
+TEST(TermiosPort, OpensAPtyAtTheRm48LinksCustomRate) {
+  testing::PtyDevice dev([](const std::vector<uint8_t>& in, double, std::vector<uint8_t>* out) {
+    out->insert(out->end(), in.begin(), in.end());  // echo
+  });
+  TermiosPort port(dev.path(), 223400);  // not a termios constant: BOTHER
+  ASSERT_TRUE(port.open()) << port.last_error();
+  const uint8_t msg[3] = {1, 2, 3};
+  ASSERT_TRUE(port.write(msg, 3, 100));
+  uint8_t got[3] = {};
+  size_t n = 0;
+  for (int k = 0; k < 100 && n < 3; ++k) {
+    const long r = port.read(got + n, 3 - n, 20);
+    ASSERT_GE(r, 0);
+    n += static_cast<size_t>(r);
+  }
+  EXPECT_EQ(n, 3u);
+  EXPECT_EQ(got[2], 3);
+  TermiosPort bad(dev.path(), -5);
+  EXPECT_FALSE(bad.open());
 }
 
 TEST(UrgDriverPty, MissingPortIsRetriedNotFatal) {

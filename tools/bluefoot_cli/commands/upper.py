@@ -23,9 +23,9 @@ def add_arguments(parser):
     mode.add_argument("--sil", action="store_true",
                       help="simulated URG, RM48 and camera behind pseudo-terminals")
     parser.add_argument("--urg", metavar="DEV", help="serial port of the URG-04LX (with --port)")
-    parser.add_argument("--baud", type=int, default=230400,
-                        help="baud rate of the RM48 link (default 230400: Table 2's 223.4 kbit/s "
-                             "rounded to a standard rate)")
+    parser.add_argument("--baud", type=int, default=223400,
+                        help="baud rate of the RM48 link (default 223400, Table 2; set through "
+                             "termios2/BOTHER, errata 121)")
     parser.add_argument("--camera", type=int, metavar="N", help="OpenCV camera index (with --port)")
     parser.add_argument("--terrain", choices=["stairs", "boxes"], default="stairs",
                         help="SIL world (default stairs)")
