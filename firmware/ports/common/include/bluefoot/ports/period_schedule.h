@@ -1,9 +1,12 @@
 // The control-period wait of a chip port (port_wait_period()): when the next period begins, in
 // ticks of a free-running 32-bit tick counter that wraps, how many periods were missed, and a
-// bounded sleep until the period begins (style.md 4: waiting belongs to the port).
+// bounded sleep until the period begins (docs/architecture.md: waiting belongs to the port, never
+// to the app).
 #pragma once
 
 #include <cstdint>
+
+#include "bluefoot/common/check.h"
 
 namespace bluefoot::ports {
 
@@ -16,7 +19,10 @@ class PeriodSchedule {
       : ticks_per_period_(ticks_per_period) {}
 
   /// The first period begins one period after `now_ticks`.
-  void start(uint32_t now_ticks) { next_ = now_ticks + ticks_per_period_; }
+  void start(uint32_t now_ticks) {
+    BF_CHECK(ticks_per_period_ > 0U);  // a zero period would divide by zero in skip_missed()
+    next_ = now_ticks + ticks_per_period_;
+  }
 
   /// Skips every period that has already ended by `now_ticks` (the application's step overran)
   /// and returns how many; 0 when the step fitted its period.
