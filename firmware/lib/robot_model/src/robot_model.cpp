@@ -164,6 +164,8 @@ constexpr RobotModel make_default_model() {
   m.gravity_mps2 = 9.81f;
 
   m.gait = GaitDefaults{0.08f, 0.10f, 0.03f, 0.5f, 1.0f, -0.5f * kPi};
+  // AutoPilot board on the trunk top, 4 cm above O_b; the two accelerometers 4 cm apart along x.
+  m.imu = ImuMounting{{0.02f, 0.0f, 0.04f}, {-0.02f, 0.0f, 0.04f}};
   return m;
 }
 

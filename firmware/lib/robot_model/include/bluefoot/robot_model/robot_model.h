@@ -111,6 +111,13 @@ struct GaitDefaults {
   float ankle_gamma_rad;    ///< default gamma_i of the IK (link 4 pointing straight down)
 };
 
+/// The AutoPilot's IMU on the trunk (thesis 2.3.1): the gyro and the magnetometer share the body
+/// axes; the two accelerometers sit at these points of O_b (assumed layout, docs/robot_model.md).
+struct ImuMounting {
+  float accel1_B_m[3];  ///< accelerometer 1 (the 9-axis part) in O_b [m]
+  float accel2_B_m[3];  ///< accelerometer 2 (the separate 3-axis part) in O_b [m]
+};
+
 /// Everything constant about BlueFoot. Plain data, float32, fixed arrays; build it once.
 struct RobotModel {
   // --- kinematics (Table 1, Table 9, eq. 4.1) ---
@@ -135,6 +142,7 @@ struct RobotModel {
   float standing_height_m;              ///< trunk origin above flat ground in that pose [m]
   float gravity_mps2;                   ///< 9.81
   GaitDefaults gait;
+  ImuMounting imu;
 };
 
 /// The default BlueFoot model (monocular head with Hokuyo-URG, the thesis's primary

@@ -1,0 +1,315 @@
+#include "bluefoot/attitude/attitude_filter.h"
+
+#include "bluefoot/attitude/ekf_core.h"
+#include "bluefoot/attitude/lever_arm.h"
+
+namespace bluefoot::attitude {
+
+namespace {
+
+/// Most prediction sub-steps of one interval (a gap up to reinit_gap_s is cut into pieces of
+/// max_step_s; the defaults need 10).
+constexpr int kMaxSubsteps = 64;
+
+/// Roll and pitch that put the measured up direction f/|f| on earth z, yaw zero.
+template <typename T>
+QuatT<T> tilt_from_accel(const Vec3T<T>& f) {
+  const T roll = std::atan2(f.y(), f.z());
+  const T pitch = std::atan2(-f.x(), std::sqrt(f.y() * f.y() + f.z() * f.z()));
+  return quat_from_euler_zyx<T>(roll, pitch, T(0));
+}
+
+/// Unit field in W under the estimate, its dip [rad, + down] and horizontal part.
+template <typename T>
+void field_angles(const QuatT<T>& q_WB, const Vec3T<T>& u_B, T* dip, T* horizontal) {
+  const Vec3T<T> m_W = q_WB * u_B;
+  *horizontal = std::sqrt(m_W.x() * m_W.x() + m_W.y() * m_W.y());
+  *dip = std::atan2(-m_W.z(), *horizontal);
+}
+
+/// Adds `var` to the covariance of rotations about earth z (yaw) or normal to it (tilt) only.
+template <typename T>
+void open_axis(AttitudeStateT<T>& s, T var, bool yaw) {
+  const Vec3T<T> v = s.q_WB.conjugate() * Vec3T<T>::UnitZ();
+  const Mat3T<T> vv = v * v.transpose();
+  s.P.template block<3, 3>(0, 0) += var * (yaw ? vv : Mat3T<T>(Mat3T<T>::Identity() - vv));
+}
+
+/// Turns the heading so the field's horizontal part points along earth x (keeps roll, pitch).
+template <typename T>
+void align_yaw(AttitudeStateT<T>& s, const Vec3T<T>& u_B) {
+  const Vec3T<T> m_W = s.q_WB * u_B;
+  const T psi = -std::atan2(m_W.y(), m_W.x());
+  s.q_WB = (QuatT<T>(Eigen::AngleAxis<T>(psi, Vec3T<T>::UnitZ())) * s.q_WB).normalized();
+}
+
+template <typename T>
+void start(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const AttitudeInputT<T>& in,
+           const Vec3T<T>& f, bool mag_ok) {
+  s.q_WB = tilt_from_accel<T>(f);
+  s.P.setZero();
+  const T tilt_var = m.init_tilt_std * m.init_tilt_std;
+  s.P.template block<3, 3>(0, 0) = Mat3T<T>::Identity() * tilt_var;
+  const T b0 = m.gyro_bias_init_std * m.gyro_bias_init_std;
+  if (!s.initialized && s.counters.reinits == 0) {
+    s.P.template block<3, 3>(3, 3) = Mat3T<T>::Identity() * b0;
+  } else {
+    // A re-start after a gap keeps the bias it had learned (and its uncertainty).
+    s.P.template block<3, 3>(3, 3) = Mat3T<T>::Identity() * b0 * T(0.25);
+  }
+  s.yaw_from_mag = false;
+  if (mag_ok) {
+    const Vec3T<T> u = in.mag / in.mag.norm();
+    T dip;
+    T hor;
+    field_angles(s.q_WB, u, &dip, &hor);
+    if (hor >= m.mag_min_horizontal) {
+      align_yaw(s, u);
+      s.yaw_from_mag = true;
+      s.mag_ref_valid = true;
+      s.mag_ref_norm = in.mag.norm();
+      s.mag_ref_dip = dip;
+      open_axis(s, m.init_yaw_std * m.init_yaw_std - tilt_var, true);
+    }
+  }
+  if (!s.yaw_from_mag) {
+    open_axis(s, -tilt_var * T(0.999), true);  // yaw defined by the start: (nearly) certain
+  }
+  s.gyro_lp = in.gyro_radps;
+  s.accel_lp = f;
+  s.rest_s = T(0);
+  s.mag_reject_s = T(0);
+  s.accel_reject_s = T(0);
+  s.last_stamp_us = in.stamp_us;
+  s.gyro_prev = in.gyro_radps;
+  s.rate_radps = in.gyro_radps - s.gyro_bias;
+  s.last_dt_s = m.max_step_s;
+  s.initialized = true;
+}
+
+template <typename T>
+void predict_interval(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& gyro,
+                      T dt) {
+  T left = dt;
+  for (int k = 0; k < kMaxSubsteps && left > T(0); ++k) {
+    const T h = left > m.max_step_s ? m.max_step_s : left;
+    ekf_predict(m, s, gyro, h);
+    left -= h;
+  }
+  if (dt > m.max_step_s) {
+    // The motion during a gap is not known from one sample: the attitude may be off by as much
+    // as the present rate over the gap.
+    const T extra = (gyro - s.gyro_bias).norm() * (dt - m.max_step_s);
+    s.P.template block<3, 3>(0, 0) += Mat3T<T>::Identity() * (extra * extra);
+  }
+}
+
+template <typename T>
+void rest_detect(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& gyro,
+                 const Vec3T<T>& f, bool have_f, T dt) {
+  const T a = dt / (m.rest_lp_tau_s + dt);
+  s.gyro_lp += a * (gyro - s.gyro_lp);
+  if (have_f) {
+    s.accel_lp += a * (f - s.accel_lp);
+  }
+  const bool still = (s.gyro_lp - s.gyro_bias).norm() < m.rest_gyro_max &&
+                     (gyro - s.gyro_lp).norm() < m.rest_gyro_dev_max && have_f &&
+                     (f - s.accel_lp).norm() < m.rest_accel_dev_max;
+  s.rest_s = still ? s.rest_s + dt : T(0);
+  s.last.at_rest = s.rest_s >= m.rest_time_s;
+  if (s.last.at_rest) {
+    ekf_rest_update(m, s, gyro, dt);
+    ++s.counters.rest_updates;
+  }
+}
+
+template <typename T>
+void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& f, T dt,
+                T elapsed) {
+  T nis = T(0);
+  UpdateResult r = ekf_accel_update(m, s, f, dt, false, &nis);
+  if (r == UpdateResult::kRejectedNis) {
+    ++s.counters.accel_rejected_nis;
+    s.accel_reject_s += elapsed;
+    if (s.accel_reject_s >= m.accel_recover_s) {
+      // Long disagreement with a plausible gravity: the tilt is lost, not the sensor.
+      open_axis(s, m.init_tilt_std * m.init_tilt_std, false);
+      r = ekf_accel_update(m, s, f, dt, true, &nis);
+      ++s.counters.accel_recoveries;
+      s.accel_reject_s = T(0);
+    }
+  } else if (r == UpdateResult::kRejectedGate) {
+    ++s.counters.accel_rejected_norm;
+  }
+  if (r == UpdateResult::kUsed) {
+    ++s.counters.accel_used;
+    s.accel_reject_s = T(0);
+  }
+  s.last.accel_used = r == UpdateResult::kUsed;
+  s.last.accel_nis = static_cast<float>(nis);
+}
+
+template <typename T>
+void mag_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& mag, T dt) {
+  const T n = mag.norm();
+  const Vec3T<T> u = mag / n;
+  T dip;
+  T hor;
+  field_angles(s.q_WB, u, &dip, &hor);
+  if (!(hor >= m.mag_min_horizontal)) {
+    ++s.counters.mag_rejected_horizontal;
+    return;
+  }
+  if (!s.mag_ref_valid || !s.yaw_from_mag) {
+    // First usable field (none at start): it defines north from now on.
+    if (!s.yaw_from_mag) {
+      align_yaw(s, u);
+      open_axis(s, m.init_yaw_std * m.init_yaw_std, true);
+      s.yaw_from_mag = true;
+    }
+    s.mag_ref_valid = true;
+    s.mag_ref_norm = n;
+    s.mag_ref_dip = dip;
+    return;
+  }
+  const bool norm_ok = std::fabs(n / s.mag_ref_norm - T(1)) <= m.mag_norm_gate;
+  const bool dip_ok = std::fabs(dip - s.mag_ref_dip) <= m.mag_dip_gate;
+  UpdateResult r = UpdateResult::kRejectedGate;
+  T nis = T(0);
+  if (!norm_ok) {
+    ++s.counters.mag_rejected_norm;
+  } else if (!dip_ok) {
+    ++s.counters.mag_rejected_dip;
+  } else {
+    r = ekf_mag_update(m, s, u, &nis);
+    if (r == UpdateResult::kRejectedNis) {
+      ++s.counters.mag_rejected_nis;
+    }
+  }
+  if (r == UpdateResult::kUsed) {
+    ++s.counters.mag_used;
+    s.mag_reject_s = T(0);
+    // Track slow changes of the reference (temperature, location).
+    const T a = dt / (m.mag_reference_tau_s + dt);
+    s.mag_ref_norm += a * (n - s.mag_ref_norm);
+    s.mag_ref_dip += a * (dip - s.mag_ref_dip);
+  } else {
+    s.mag_reject_s += dt;
+    const T limit = norm_ok && dip_ok ? m.accel_recover_s : m.mag_relearn_s;
+    if (s.mag_reject_s >= limit) {
+      // Rejected for long: either the heading drifted (NIS) or the place's field differs from
+      // the reference (norm, dip). Take the present field and re-open the heading.
+      s.mag_ref_norm = n;
+      s.mag_ref_dip = dip;
+      open_axis(s, m.init_yaw_std * m.init_yaw_std, true);
+      r = ekf_mag_update(m, s, u, &nis);
+      ++s.counters.mag_relearned;
+      s.mag_reject_s = T(0);
+    }
+  }
+  s.last.mag_used = r == UpdateResult::kUsed;
+  s.last.mag_nis = static_cast<float>(nis);
+}
+
+}  // namespace
+
+template <typename T>
+bool attitude_update(const AttitudeModelT<T>& m, AttitudeStateT<T>& s,
+                     const AttitudeInputT<T>& in) {
+  ++s.counters.samples;
+  s.last.accel_used = false;
+  s.last.mag_used = false;
+  if (!all_finite(in.gyro_radps)) {
+    ++s.counters.rejected_nonfinite;
+    return false;
+  }
+  const bool a1 = in.has_accel1 && all_finite(in.accel1_mps2);
+  const bool a2 = in.has_accel2 && all_finite(in.accel2_mps2);
+  if ((in.has_accel1 && !a1) || (in.has_accel2 && !a2)) {
+    ++s.counters.accel_nonfinite;
+  }
+  const bool mag_ok = in.has_mag && all_finite(in.mag) && in.mag.norm() > T(0);
+  if (in.has_mag && !mag_ok) {
+    ++s.counters.mag_nonfinite;
+  }
+  // Specific force at the trunk origin (lever_arm.h); the rate of this sample for the
+  // centripetal terms.
+  const Vec3T<T> w = in.gyro_radps - s.gyro_bias;
+  // Angular acceleration from consecutive gyro samples (zero at a start or across a gap).
+  Vec3T<T> alpha = Vec3T<T>::Zero();
+  if (s.initialized && in.stamp_us > s.last_stamp_us) {
+    const T h = static_cast<T>(in.stamp_us - s.last_stamp_us) * T(1e-6);
+    if (h <= m.max_step_s) {
+      alpha = (in.gyro_radps - s.gyro_prev) / h;
+    }
+  }
+  Vec3T<T> f = Vec3T<T>::Zero();
+  if (a1 && a2) {
+    f = specific_force_at_origin<T>(in.accel1_mps2, m.accel1_B_m, in.accel2_mps2, m.accel2_B_m, w,
+                                    alpha);
+  } else if (a1) {
+    f = specific_force_at_origin<T>(in.accel1_mps2, m.accel1_B_m, w, alpha);
+  } else if (a2) {
+    f = specific_force_at_origin<T>(in.accel2_mps2, m.accel2_B_m, w, alpha);
+  }
+  const bool have_f = (a1 || a2) && f.norm() > T(0);
+
+  if (s.initialized && in.stamp_us < s.last_stamp_us) {
+    // A small step back is a bad stamp: dropped. A large one is a clock that restarted (a
+    // sensor reset): the filter re-starts from this sample rather than wait for the old time.
+    ++s.counters.rejected_time;
+    if (static_cast<T>(s.last_stamp_us - in.stamp_us) * T(1e-6) <= m.reinit_gap_s) {
+      return false;
+    }
+    ++s.counters.reinits;
+    s.initialized = false;
+  }
+  const T dt = s.initialized ? static_cast<T>(in.stamp_us - s.last_stamp_us) * T(1e-6) : T(0);
+  if (s.initialized && dt > m.reinit_gap_s) {
+    ++s.counters.reinits;
+    ++s.counters.gaps;
+    s.initialized = false;
+  }
+  if (!s.initialized) {
+    if (!have_f) {
+      return false;
+    }
+    start(m, s, in, f, mag_ok);
+    return true;
+  }
+  if (dt > T(0)) {
+    if (dt > m.max_step_s) {
+      ++s.counters.gaps;
+    }
+    // The rate over the interval: the mean of its two end samples (second order; a sample is
+    // the rate at its stamp). After a gap the older sample says nothing: the new one alone.
+    const Vec3T<T> w_mid =
+        dt <= m.max_step_s ? Vec3T<T>(T(0.5) * (s.gyro_prev + in.gyro_radps)) : in.gyro_radps;
+    predict_interval(m, s, w_mid, dt);
+    rest_detect(m, s, in.gyro_radps, f, have_f, dt);
+  } else {
+    ++s.counters.repeated_time;
+  }
+  s.last_stamp_us = in.stamp_us;
+  s.gyro_prev = in.gyro_radps;
+  s.rate_radps = in.gyro_radps - s.gyro_bias;
+  // A repeated stamp carries the same instant: its measurements are fused once more with the
+  // weight of one full step (its noise is independent); the rejection timers do not advance.
+  if (dt > T(0)) {
+    s.last_dt_s = dt < m.max_step_s ? dt : m.max_step_s;
+  }
+  if (have_f) {
+    accel_step(m, s, f, s.last_dt_s, dt);
+  }
+  if (mag_ok) {
+    mag_step(m, s, in.mag, dt);
+  }
+  return true;
+}
+
+template bool attitude_update<float>(const AttitudeModelT<float>&, AttitudeStateT<float>&,
+                                     const AttitudeInputT<float>&);
+template bool attitude_update<double>(const AttitudeModelT<double>&, AttitudeStateT<double>&,
+                                      const AttitudeInputT<double>&);
+
+}  // namespace bluefoot::attitude
