@@ -1,7 +1,7 @@
 # Trunk attitude (thesis 2.3.1): a multiplicative EKF over the 12-axis IMU (docs/attitude.md).
 bluefoot_firmware_library(bluefoot_attitude
                           SOURCES src/attitude_filter.cpp src/attitude_model.cpp
-                          PUBLIC_LIBS bluefoot_robot_model bluefoot::eigen)
+                          PUBLIC_LIBS bluefoot_robot_model bluefoot_params bluefoot::eigen)
 
 bluefoot_add_gtest(bluefoot_attitude_test
                    SOURCES src/jacobian_test.cpp src/attitude_filter_test.cpp
