@@ -5,5 +5,5 @@ bluefoot_firmware_library(bluefoot_attitude
 
 bluefoot_add_gtest(bluefoot_attitude_test
                    SOURCES src/jacobian_test.cpp src/attitude_filter_test.cpp
-                           src/lever_arm_test.cpp
+                           src/lever_arm_test.cpp src/mag_calibration_test.cpp
                    LIBS bluefoot_attitude)

@@ -51,7 +51,10 @@ void start(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const AttitudeInput
   const T tilt_var = m.init_tilt_std * m.init_tilt_std;
   s.P.template block<3, 3>(0, 0) = Mat3T<T>::Identity() * tilt_var;
   const T b0 = m.gyro_bias_init_std * m.gyro_bias_init_std;
-  if (!s.initialized && s.counters.reinits == 0) {
+  if (s.bias_prior_std > T(0)) {
+    s.P.template block<3, 3>(3, 3) = Mat3T<T>::Identity() * (s.bias_prior_std * s.bias_prior_std);
+  } else if (s.counters.reinits == 0) {
+    s.gyro_bias.setZero();
     s.P.template block<3, 3>(3, 3) = Mat3T<T>::Identity() * b0;
   } else {
     // A re-start after a gap keeps the bias it had learned (and its uncertainty).

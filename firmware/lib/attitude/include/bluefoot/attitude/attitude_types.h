@@ -114,6 +114,9 @@ struct AttitudeStateT {
   Vec3T<T> rate_radps = Vec3T<T>::Zero();  ///< bias-corrected angular rate of the last sample, B
   Vec3T<T> gyro_prev = Vec3T<T>::Zero();   ///< raw rate of the previous sample [rad/s]
   bool initialized = false;
+  /// > 0: the start keeps gyro_bias as the prior with this std [rad/s] (a bias known from an
+  /// earlier run); 0: the prior is zero with gyro_bias_init_std.
+  T bias_prior_std = T(0);
   bool yaw_from_mag = false;  ///< yaw is referenced to magnetic north
   uint64_t last_stamp_us = 0;
   T last_dt_s = T(0.01);  ///< last positive interval, at most max_step_s [s]
