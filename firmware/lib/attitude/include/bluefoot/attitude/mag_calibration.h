@@ -1,5 +1,5 @@
 // Hard- and soft-iron calibration of a magnetometer from its own readings: a least-squares fit of
-// an axis-aligned ellipsoid A x^2 + B y^2 + C z^2 + D x + E y + F z + G = 0 (x = m - m_first,
+// an axis-aligned ellipsoid A x^2 + B y^2 + C z^2 + D x + E y + F z + G = 0 (x = m - origin,
 // for conditioning; |(A..G)| = 1: the eigenvector of the smallest eigenvalue of the 7x7 scatter
 // matrix) accumulated sample by sample in fixed storage, solved once. Gives offset c and per-axis
 // gains k with k .* (m - c) on the unit sphere; refused when the readings do not cover enough
@@ -26,16 +26,25 @@ struct MagCalibrationT {
 template <typename T>
 struct MagFitT {
   Eigen::Matrix<T, 7, 7> scatter = Eigen::Matrix<T, 7, 7>::Zero();
-  Vec3T<T> origin = Vec3T<T>::Zero();  ///< the first sample (centring)
+  Vec3T<T> origin = Vec3T<T>::Zero();  ///< centring point: the first sample unless preset
+  bool origin_set = false;             ///< origin given (e.g. the readings' mean, offline)
   uint32_t n = 0;
 };
+
+/// Centres the fit on `origin` (best: the readings' mean; the algebraic fit is ill-posed when
+/// the origin lies on the ellipsoid). Call before the first mag_fit_add.
+template <typename T>
+void mag_fit_set_origin(MagFitT<T>& fit, const Vec3T<T>& origin) {
+  fit.origin = origin;
+  fit.origin_set = true;
+}
 
 template <typename T>
 void mag_fit_add(MagFitT<T>& fit, const Vec3T<T>& m) {
   if (!all_finite(m)) {
     return;
   }
-  if (fit.n == 0) {
+  if (fit.n == 0 && !fit.origin_set) {
     fit.origin = m;
   }
   const Vec3T<T> x = m - fit.origin;
@@ -79,6 +88,42 @@ bool mag_fit_solve(const MagFitT<T>& fit, MagCalibrationT<T>* out) {
   }
   out->offset = c + fit.origin;
   out->gain = k;
+  return true;
+}
+
+/// The same readings fitted with a sphere (hard iron only, one gain): 4 unknowns, well posed
+/// when the readings turn about fewer axes than the ellipsoid needs. From the ellipsoid's
+/// scatter: a_s = (x^2 + y^2 + z^2, x, y, z, 1) = M a.
+template <typename T>
+bool mag_fit_solve_sphere(const MagFitT<T>& fit, MagCalibrationT<T>* out) {
+  if (fit.n < 50) {
+    return false;
+  }
+  Eigen::Matrix<T, 5, 7> M = Eigen::Matrix<T, 5, 7>::Zero();
+  M(0, 0) = M(0, 1) = M(0, 2) = T(1);
+  for (int i = 0; i < 4; ++i) {
+    M(1 + i, 3 + i) = T(1);
+  }
+  const Eigen::Matrix<T, 5, 5> S = M * fit.scatter * M.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<T, 5, 5>> es(S);
+  Eigen::Matrix<T, 5, 1> p = es.eigenvectors().col(0);
+  if (p[0] < T(0)) {
+    p = -p;
+  }
+  if (!p.allFinite() || !(p[0] > T(0))) {
+    return false;
+  }
+  Vec3T<T> c;
+  T g = -p[4];
+  for (int i = 0; i < 3; ++i) {
+    c[i] = -p[1 + i] / (T(2) * p[0]);
+    g += p[0] * c[i] * c[i];
+  }
+  if (!(g > T(0))) {
+    return false;
+  }
+  out->offset = c + fit.origin;
+  out->gain = Vec3T<T>::Constant(std::sqrt(p[0] / g));
   return true;
 }
 
