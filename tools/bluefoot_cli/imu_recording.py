@@ -170,13 +170,13 @@ def generate(duration_s=90.0, rate_hz=286.0, seed=1, disturbance=True, second_ac
     return rec
 
 
-def write_csv(rec, path, mag=True, columns=None):
+def write_csv(rec, path, mag=True, columns=None, accel2=True):
     """Writes `rec` as the `tools/bluefoot ekf` input CSV (optionally a column order)."""
     cols = {"t": rec["t"]}
     for k, name in enumerate("xyz"):
         cols["g" + name] = rec["gyro"][:, k]
         cols["a" + name] = rec["accel"][:, k]
-        if "accel2" in rec:
+        if "accel2" in rec and accel2:
             cols["a2" + name] = rec["accel2"][:, k]
         if mag:
             cols["m" + name] = rec["mag"][:, k]
