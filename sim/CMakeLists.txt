@@ -40,7 +40,7 @@ bluefoot_add_gtest(bluefoot_sim_world_test
 find_package(yaml-cpp REQUIRED)
 add_library(bluefoot_sim_run STATIC
   scenario/scenario.cpp control/stand_controller.cpp run/metrics.cpp run/simulation.cpp
-  run/servo_bus_endpoint.cpp)
+  run/servo_bus_endpoint.cpp run/attitude_metrics.cpp)
 target_include_directories(bluefoot_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_sim_world bluefoot_sim_link bluefoot_kinematics
                                               yaml-cpp)
@@ -53,6 +53,14 @@ bluefoot_project_flags(bluefoot_sim)
 add_executable(bluefoot_sil_demo app/sil_demo_main.cpp)
 target_link_libraries(bluefoot_sil_demo PRIVATE bluefoot_sim_link bluefoot_sim_check)
 bluefoot_project_flags(bluefoot_sil_demo)
+
+# Attitude EKF in SIL on the simulator's IMU (issue 9; docs/attitude.md).
+bluefoot_add_gtest(bluefoot_attitude_sil_test SOURCES run/attitude_sil_test.cpp
+                   LIBS bluefoot_sim_run bluefoot_attitude_hal bluefoot_sim_check)
+if(TARGET bluefoot_attitude_sil_test)
+  target_compile_definitions(bluefoot_attitude_sil_test PRIVATE
+                             BLUEFOOT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+endif()
 
 bluefoot_add_gtest(bluefoot_sim_run_test
   SOURCES scenario/scenario_test.cpp run/simulation_test.cpp harness/hal_demo_test.cpp

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "bluefoot/hal/imu.h"
+#include "bluefoot/robot_model/robot_model.h"
 #include "support/rng.h"
 #include "world/world.h"
 
@@ -18,9 +19,12 @@ struct ImuChannelNoise {
 };
 
 struct ImuConfig {
-  double rate_hz = 0.0;                         ///< 0: the RM48's polling rate from the robot model
-  Eigen::Vector3d accel1_B_m{0.02, 0.0, 0.04};  ///< accelerometer 1 on the AutoPilot, m
-  Eigen::Vector3d accel2_B_m{-0.02, 0.0, 0.04};     ///< accelerometer 2, m
+  double rate_hz = 0.0;  ///< 0: the RM48's polling rate from the robot model
+  /// Accelerometer 1 and 2 on the AutoPilot, m (default: the robot model's mounting points).
+  Eigen::Vector3d accel1_B_m =
+      Eigen::Vector3f(bluefoot_default_model().imu.accel1_B_m).cast<double>();
+  Eigen::Vector3d accel2_B_m =
+      Eigen::Vector3f(bluefoot_default_model().imu.accel2_B_m).cast<double>();
   Eigen::Vector3d field_W_T{2.0e-5, 0.0, -4.5e-5};  ///< Earth's field in W (x = north), T
   ImuChannelNoise gyro{Eigen::Vector3d::Zero(), 0.002, 0.0011};  ///< rad/s (about 0.06 deg/s LSB)
   ImuChannelNoise accel{Eigen::Vector3d::Zero(), 0.02, 0.0024};  ///< m/s^2 (0.244 mg LSB)

@@ -7,3 +7,7 @@ bluefoot_add_gtest(bluefoot_attitude_test
                    SOURCES src/jacobian_test.cpp src/attitude_filter_test.cpp
                            src/lever_arm_test.cpp src/mag_calibration_test.cpp
                    LIBS bluefoot_attitude)
+
+# The motion brain's adapter from hal::ImuSample (header only; keeps the filter HAL-free).
+add_library(bluefoot_attitude_hal INTERFACE)
+target_link_libraries(bluefoot_attitude_hal INTERFACE bluefoot_attitude bluefoot_hal)

@@ -83,6 +83,7 @@ void start(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const AttitudeInput
   s.rest_s = T(0);
   s.mag_reject_s = T(0);
   s.accel_reject_s = T(0);
+  s.since_start_s = T(0);
   s.last_stamp_us = in.stamp_us;
   s.gyro_prev = in.gyro_radps;
   s.rate_radps = in.gyro_radps - s.gyro_bias;
@@ -174,6 +175,13 @@ void mag_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& 
     s.mag_ref_norm = n;
     s.mag_ref_dip = dip;
     return;
+  }
+  const bool warmup = s.since_start_s < m.mag_warmup_s;
+  if (warmup) {
+    // The start's tilt (and so the dip it saw) may be poor: the reference follows each sample
+    // until the tilt has settled; only the NIS gate applies.
+    s.mag_ref_norm = n;
+    s.mag_ref_dip = dip;
   }
   const bool norm_ok = std::fabs(n / s.mag_ref_norm - T(1)) <= m.mag_norm_gate;
   const bool dip_ok = std::fabs(dip - s.mag_ref_dip) <= m.mag_dip_gate;
@@ -281,6 +289,7 @@ bool attitude_update(const AttitudeModelT<T>& m, AttitudeStateT<T>& s,
     return true;
   }
   if (dt > T(0)) {
+    s.since_start_s += dt;
     if (dt > m.max_step_s) {
       ++s.counters.gaps;
     }

@@ -27,6 +27,7 @@ AttitudeModelT<T> attitude_model_from(const params::AttitudeParams& p, const Rob
   m.mag_reference_tau_s = T(p.mag_reference_tau_s);
   m.mag_relearn_s = T(p.mag_relearn_s);
   m.mag_min_horizontal = T(p.mag_min_horizontal);
+  m.mag_warmup_s = T(p.mag_warmup_s);
   m.init_tilt_std = T(p.init_tilt_std);
   m.init_yaw_std = T(p.init_yaw_std);
   m.max_step_s = T(p.max_step_s);

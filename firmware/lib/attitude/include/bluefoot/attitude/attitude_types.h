@@ -46,6 +46,7 @@ struct AttitudeModelT {
   T mag_reference_tau_s;  ///< time constant of the reference norm/dip tracking [s]
   T mag_relearn_s;        ///< rejected this long: the present field becomes the reference [s]
   T mag_min_horizontal;   ///< horizontal part of the unit field below this: no heading [1]
+  T mag_warmup_s;         ///< after a start the reference follows each sample this long [s]
   // --- start-up, time ---
   T init_tilt_std;  ///< prior std of roll and pitch after the first sample [rad]
   T init_yaw_std;   ///< prior std of yaw from the first magnetometer sample [rad]
@@ -126,6 +127,7 @@ struct AttitudeStateT {
   T mag_ref_dip = T(0);     ///< [rad], positive when the field points down
   T mag_reject_s = T(0);    ///< time rejected in a row [s]
   T accel_reject_s = T(0);  ///< time NIS-rejected in a row with a good norm [s]
+  T since_start_s = T(0);   ///< time since the last (re-)start [s]
   // rest detector
   Vec3T<T> gyro_lp = Vec3T<T>::Zero();
   Vec3T<T> accel_lp = Vec3T<T>::Zero();
