@@ -99,7 +99,7 @@ def motion_profile(rng, t):
 
 def generate(duration_s=90.0, rate_hz=286.0, seed=1, disturbance=True, second_accel=False,
              accel2_B_m=(-0.02, 0.0, 0.04), accel1_B_m=(0.02, 0.0, 0.04), t0=1000.0,
-             jitter=True, sensor_scale=1.0):
+             jitter=True, sensor_scale=1.0, mag_errors=True):
     """A recording: dict with t, gyro, accel, (accel2), mag (N, 3) and truth q (N, 4), rpy."""
     rng = np.random.default_rng(seed)
     n = int(duration_s * rate_hz)
@@ -139,6 +139,8 @@ def generate(duration_s=90.0, rate_hz=286.0, seed=1, disturbance=True, second_ac
     field = 50.0 * np.array([np.cos(dip), 0.0, -np.sin(dip)])   # uT, x = magnetic north
     hard = rng.uniform(-1, 1, 3) * 20.0                         # uT
     soft = np.diag(1.0 + rng.uniform(-0.05, 0.05, 3))
+    if not mag_errors:  # a calibrated magnetometer
+        hard, soft = np.zeros(3), np.eye(3)
     gyro = np.empty((n, 3))
     accel = np.empty((n, 3))
     accel2 = np.empty((n, 3))

@@ -135,7 +135,11 @@ void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>
   if (r == UpdateResult::kRejectedNis) {
     ++s.counters.accel_rejected_nis;
     s.accel_reject_s += elapsed;
-    if (s.accel_reject_s >= m.accel_recover_s) {
+    // During the warm-up after a start the first sample's tilt is suspect: recover ten times
+    // sooner (a start on a moving body, e.g. a robot still dropping onto its feet).
+    const T limit =
+        s.since_start_s < m.mag_warmup_s ? T(0.1) * m.accel_recover_s : m.accel_recover_s;
+    if (s.accel_reject_s >= limit) {
       // Long disagreement with a plausible gravity: the tilt is lost, not the sensor.
       open_axis(s, m.init_tilt_std * m.init_tilt_std, false);
       r = ekf_accel_update(m, s, f, dt, true, &nis);
@@ -192,7 +196,7 @@ void mag_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& 
   } else if (!dip_ok) {
     ++s.counters.mag_rejected_dip;
   } else {
-    r = ekf_mag_update(m, s, u, &nis);
+    r = ekf_mag_update(m, s, u, warmup, &nis);
     if (r == UpdateResult::kRejectedNis) {
       ++s.counters.mag_rejected_nis;
     }
@@ -210,10 +214,12 @@ void mag_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& 
     if (s.mag_reject_s >= limit) {
       // Rejected for long: either the heading drifted (NIS) or the place's field differs from
       // the reference (norm, dip). Take the present field and re-open the heading.
+      // The heading is re-aligned outright: an update would be refused by the same NIS gate.
       s.mag_ref_norm = n;
       s.mag_ref_dip = dip;
+      align_yaw(s, u);
       open_axis(s, m.init_yaw_std * m.init_yaw_std, true);
-      r = ekf_mag_update(m, s, u, &nis);
+      r = UpdateResult::kUsed;
       ++s.counters.mag_relearned;
       s.mag_reject_s = T(0);
     }

@@ -191,10 +191,24 @@ TEST(AttitudeFilter, MagnetometerNeverTiltsTheAttitude) {
   AttitudeModelT<double> loose = m;
   loose.mag_nis_gate = 1e9;
   double nis = 0;
-  ASSERT_EQ(ekf_mag_update(loose, s, u, &nis), UpdateResult::kUsed);
+  ASSERT_EQ(ekf_mag_update(loose, s, u, false, &nis), UpdateResult::kUsed);
   EXPECT_LT((accel_h(s.q_WB) - up_before).norm(), 1e-12);
   EXPECT_GT(std::fabs(testing::heading_error(s.q_WB, quat_from_euler_zyx<double>(0.2, -0.3, 0.4))),
             0.05);
+}
+
+TEST(AttitudeFilter, RecoversFromABadStartWithinSeconds) {
+  // The first samples come while the body still moves (a robot dropping onto its feet): the
+  // start's tilt, and the heading it derives from the field, are far off.
+  ImuSimulator sim(model_d(), ImuErrors{}, 12);
+  const RunStats r = run<float>(sim, 20.0, 100.0, 6.0, [](AttitudeInputT<float>& in, int k) {
+    if (k < 3) {
+      in.accel1_mps2 = Vec3T<float>(4.0F, -2.0F, 8.0F);
+      in.accel2_mps2 = in.accel1_mps2;
+    }
+  });
+  EXPECT_LT(r.tilt_max_rad, 1.0 * kDeg);
+  EXPECT_LT(std::fabs(r.heading_final_rad), 2.0 * kDeg);
 }
 
 TEST(AttitudeFilter, NisIsConsistentWhenTheNoiseMatchesTheModel) {

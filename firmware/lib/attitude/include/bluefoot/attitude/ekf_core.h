@@ -140,9 +140,10 @@ UpdateResult ekf_accel_update(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, 
 /// Heading-only magnetometer update from the unit field u_B. Innovation y = -h_m (wrapped), with
 /// the heading Jacobian; the gain is projected so the correction is a rotation about earth z and
 /// a bias change about the same axis only: the magnetometer can never tilt the attitude.
+/// `force` accepts regardless of the NIS (the warm-up after a start).
 template <typename T>
 UpdateResult ekf_mag_update(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& u_B,
-                            T* nis_out) {
+                            bool force, T* nis_out) {
   const T y = wrap_pi<T>(-mag_h(s.q_WB, u_B));
   const Eigen::Matrix<T, 1, 3> Hh = mag_H_heading(s.q_WB);
   Eigen::Matrix<T, 1, kErrorStates> H = Eigen::Matrix<T, 1, kErrorStates>::Zero();
@@ -151,7 +152,7 @@ UpdateResult ekf_mag_update(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, co
   const T S = (H * s.P * H.transpose())(0, 0) + r;
   const T nis = y * y / S;
   *nis_out = nis;
-  if (!(nis <= m.mag_nis_gate)) {
+  if (!force && !(nis <= m.mag_nis_gate)) {
     return UpdateResult::kRejectedNis;
   }
   Eigen::Matrix<T, kErrorStates, 1> K = s.P * H.transpose() / S;
