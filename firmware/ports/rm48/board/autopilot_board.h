@@ -1,8 +1,8 @@
 // The AutoPilot board, RM48L952 side: which peripheral does what (thesis Table 2), in one place.
 // LIN (SCI1, SCI-compatible mode) <-> TM4C UART1 and SCI (SCI2) <-> ODROID through the FTDI
 // USB-serial, both 223 400 baud nominal. The IMU bus (thesis 2.3.1) is assumed to be MibSPI1
-// [U: the schematic is not available]. The SPI bus driver exists; no hal::Imu driver yet (the
-// sensor parts are not known), see docs/firmware.md.
+// [U: the schematic is not available]; the IMU parts are assumed (an MPU-9250 and an ADXL355,
+// Imu12, docs/firmware.md).
 #pragma once
 
 #include "bluefoot/rm48/regs/sci.h"
@@ -25,5 +25,7 @@ constexpr SciConfig kSciUpperBrain{reg::SCI_BASE, reg::VIM_CH_SCI_LVL0, 223400U}
 /// IMU bus [U]: MibSPI1, SCS0, 1 MHz, mode 3 (CPOL 1, CPHA 0 in TI's phase convention), the
 /// usual set-up of MEMS IMUs; check against the sensor parts once they are known.
 constexpr SpiConfig kImuBus{reg::MIBSPI1_BASE, 1000000U, true, false, 0};
+/// Second accelerometer (ADXL355, SPI mode 0) [U]: MibSPI3, SCS0, 1 MHz. Parts: rm48/imu12.h.
+constexpr SpiConfig kImu2Bus{reg::MIBSPI3_BASE, 1000000U, false, false, 0};
 
 }  // namespace bluefoot::rm48::board

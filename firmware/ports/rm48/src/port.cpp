@@ -5,6 +5,7 @@
 #include "bluefoot/hal/safe_state.h"
 #include "bluefoot/mmio/mmio.h"
 #include "bluefoot/ports/period_schedule.h"
+#include "bluefoot/rm48/imu12.h"
 #include "bluefoot/rm48/regs/vim.h"
 #include "bluefoot/rm48/rti_clock.h"
 #include "bluefoot/rm48/sci_uart.h"
@@ -16,6 +17,9 @@ Rm48Sci g_lin(board::kSciLowerBrain, reg::kVclk_Hz);
 Rm48Sci g_sci(board::kSciUpperBrain, reg::kVclk_Hz);
 RtiClock g_clock;
 Rm48SpiBus g_imu_bus(board::kImuBus, reg::kVclk_Hz);
+Rm48SpiBus g_imu2_bus(board::kImu2Bus, reg::kVclk_Hz);
+void wait_us(uint32_t us);
+Imu12 g_imu(g_imu_bus, g_imu2_bus, wait_us, g_clock);
 
 /// The motion brain's safe state: stop commanding the lower brain (which then times out and
 /// powers the servos down on its own, thesis 3.1.1 safety routine).
@@ -45,6 +49,15 @@ constexpr uint32_t kMaxWakeupsPerPeriod = 1000000U;
 hal::Hal g_hal{
     {nullptr, nullptr, nullptr, &g_lin, &g_sci}, nullptr, nullptr, nullptr, &g_clock, &g_safe};
 
+/// Start-up waits of the IMU on the RTI tick (1 ms; bounded by the wake-up limit).
+void wait_us(uint32_t us) {
+  const uint32_t start = g_clock.ticks();
+  const uint32_t ticks = us / board::kTick_us + 1U;
+  for (uint32_t k = 0; k < kMaxWakeupsPerPeriod && g_clock.ticks() - start < ticks; ++k) {
+    asm volatile("wfi");
+  }
+}
+
 }  // namespace
 
 const hal::Hal& port_init(bool clock_ok) {
@@ -52,11 +65,14 @@ const hal::Hal& port_init(bool clock_ok) {
   g_lin.init();
   g_sci.init();
   g_imu_bus.init();
+  g_imu2_bus.init();
   g_health.tick = g_clock.init(reg::kVclk_Hz, board::kTick_us);
   g_period.start(g_clock.ticks());
   asm volatile("cpsie i");
   if (!clock_ok || !g_health.tick) {
     g_safe.enter(hal::PanicReason::kFault);
+  } else if (g_imu.init()) {
+    g_hal.imu = &g_imu;  // absent or failing its self-test: no IMU (nullptr), as before
   }
   return g_hal;
 }

@@ -8,6 +8,7 @@
 namespace bluefoot::rm48::reg {
 
 constexpr uint32_t MIBSPI1_BASE = 0xFFF7F400U;  ///< [U]
+constexpr uint32_t MIBSPI3_BASE = 0xFFF7F800U;  ///< [U] (the second accelerometer's bus)
 
 constexpr uint32_t SPIGCR0 = 0x00U;  ///< bit 0 nRESET
 constexpr uint32_t SPIGCR1 = 0x04U;  ///< SPIEN, CLKMOD, MASTER
