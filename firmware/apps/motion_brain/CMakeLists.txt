@@ -4,6 +4,7 @@ bluefoot_firmware_library(bluefoot_motion_brain
   SOURCES src/motion_brain_app.cpp src/motion_state.cpp src/walk_controller.cpp
           src/gait_phases.cpp src/gait_pattern.cpp src/joint_guard.cpp
   PUBLIC_LIBS bluefoot_hal bluefoot_exi bluefoot_kinematics bluefoot_script bluefoot_params bluefoot_cpg bluefoot_foothold bluefoot_zmp
+              bluefoot_attitude_hal
               bluefoot_common)
 
 bluefoot_add_gtest(bluefoot_motion_brain_test

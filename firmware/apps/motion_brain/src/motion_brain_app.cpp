@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "bluefoot/attitude/attitude_model.h"
+#include "bluefoot/attitude/hal_input.h"
 #include "bluefoot/exi/packets.h"
 #include "bluefoot/kinematics/kinematics.h"
 
@@ -54,6 +56,7 @@ MotionBrainApp::MotionBrainApp(const hal::Hal& hal, const RobotModel& model, con
       dec_tm4c_(&MotionBrainApp::on_tm4c_frame, this),
       dec_odroid_(&MotionBrainApp::on_odroid_frame, this),
       interp_(limits_from(params.motion_brain), &MotionBrainApp::on_script, this),
+      att_model_(attitude::attitude_model_from<float>(params.attitude, model)),
       walk_(model, params),
       guard_(model, params.motion_brain.joint_margin_rad, params.motion_brain.joint_max_step_rad) {
   cmd_.height_m = params_.stand_height_m;
@@ -299,9 +302,15 @@ void MotionBrainApp::step() {
   poll(odroid_, dec_odroid_);
   hal::ImuSample imu{};
   if (hal_.imu != nullptr) {
-    if (hal_.imu->read_sample(imu) && imu.valid && finite_all(imu.gyro_radps, 3)) {
-      for (int i = 0; i < 3; ++i)
-        gyro_radps_[i] = imu.gyro_radps[i];
+    if (hal_.imu->read_sample(imu)) {
+      // The EKF checks the sample (NaN, time) and counts what it refuses.
+      if (attitude::attitude_update(att_model_, att_, attitude::attitude_input_from(imu))) {
+        const Vec3f rpy = attitude::attitude_rpy(att_);
+        for (int i = 0; i < 3; ++i) {
+          attitude_[i] = rpy[i];
+          gyro_radps_[i] = att_.rate_radps[i];  // bias-corrected
+        }
+      }
     }
     hal_.imu->request_sample();
   }
@@ -386,7 +395,7 @@ void MotionBrainApp::send() {
       p.orientation_rad[i] = attitude_[i];
       p.angular_rate_radps[i] = gyro_radps_[i];
     }
-    p.orientation_rad[2] = attitude_[2] + odom_yaw_rad_;
+    // Yaw from the EKF (magnetometer heading); the open-loop yaw is the trunk position's.
     p.trunk_position_m[0] = odom_xy_m_[0];
     p.trunk_position_m[1] = odom_xy_m_[1];
     p.trunk_position_m[2] = cmd_.height_m;

@@ -16,6 +16,7 @@
 #include "bluefoot/apps/motion_brain/motion_params.h"
 #include "bluefoot/apps/motion_brain/motion_state.h"
 #include "bluefoot/apps/motion_brain/walk_controller.h"
+#include "bluefoot/attitude/attitude_filter.h"
 #include "bluefoot/exi/stream_decoder.h"
 #include "bluefoot/hal/hal.h"
 #include "bluefoot/robot_model/robot_model.h"
@@ -66,6 +67,7 @@ class MotionBrainApp {
   /// The newest joint feedback [rad] and foot contact bits (bit leg).
   const float* joint_feedback() const { return q_fb_; }
   uint8_t contacts() const { return contacts_; }
+  const attitude::AttitudeState& attitude_state() const { return att_; }
   /// Trunk orientation in use (roll, pitch, yaw) [rad].
   const float* attitude() const { return attitude_; }
 
@@ -105,7 +107,9 @@ class MotionBrainApp {
   uint8_t battery_dV_ = 0;
   uint64_t feedback_us_ = 0;
   bool have_feedback_ = false;
-  // IMU and attitude.
+  // IMU and attitude (firmware/lib/attitude, the EKF of docs/attitude.md).
+  attitude::AttitudeModel att_model_;
+  attitude::AttitudeState att_;
   float gyro_radps_[3] = {0.0f, 0.0f, 0.0f};
   float attitude_[3] = {0.0f, 0.0f, 0.0f};
   // Open-loop pose from the commanded twist (Table 7 "trunk position").
