@@ -1,8 +1,8 @@
 // The motion brain on the chips under QEMU (and natively): the whole application, fed by a
-// scripted TM4C peer through in-memory UARTs (scripted_peer.h). It sits, stands up, trots at
-// 100 mm/s, and reports the instructions of one full 10 ms walking step (tools/bluefoot bench
-// gait and bench firmware run it under -icount) and, for the comparison with the host run, the
-// state and some joint targets.
+// scripted TM4C peer through in-memory UARTs and a resting IMU (scripted_peer.h). It sits, stands
+// up, trots at 100 mm/s, and reports the instructions of one full 10 ms walking step
+// (tools/bluefoot bench gait and bench firmware run it under -icount) and, for the comparison with
+// the host run, the state and some joint targets.
 #include <cmath>
 
 #include "bluefoot/target_test/target_test.h"
@@ -19,7 +19,8 @@ void bluefoot_target_test_run() {
   for (int i = 0; i < 400; ++i)
     peer.period(app);  // sit, stand up, settle, walk
   BF_EXPECT(app.state() == bluefoot::apps::MotionState::kWalk);
-  // The whole step while trotting: decode, state machine, gait, IK of four legs, guard, encode.
+  // The whole step while trotting: decode, attitude EKF, state machine, CPG, gait, IK of four
+  // legs, guard, encode.
   constexpr int kSteps = 50;
   const uint64_t start = tt::cycle_counter();
   for (int i = 0; i < kSteps; ++i)

@@ -39,10 +39,35 @@ class StepClock final : public hal::Clock {
   uint64_t t_us = 0;
 };
 
+/// A level, resting IMU: gravity on both accelerometers, a 45 uT field, a new sample each period
+/// (so the attitude EKF runs its prediction and both updates every step, as on the robot).
+class LevelImu final : public hal::Imu {
+ public:
+  explicit LevelImu(const StepClock& clock) : clock_(clock) {}
+  void request_sample() override {}
+  bool read_sample(hal::ImuSample& out) override {
+    if (clock_.t_us == last_us_)
+      return false;
+    last_us_ = clock_.t_us;
+    out = hal::ImuSample{};
+    out.stamp_us = clock_.t_us;
+    out.accel1_mps2[2] = 9.81f;
+    out.accel2_mps2[2] = 9.81f;
+    out.mag_T[0] = 20e-6f;
+    out.mag_T[2] = -45e-6f;
+    out.valid = true;
+    return true;
+  }
+
+ private:
+  const StepClock& clock_;
+  uint64_t last_us_ = 0;
+};
+
 /// The TM4C's end: feedback in, commands out, one call per 10 ms period.
 class ScriptedPeer {
  public:
-  ScriptedPeer() : dec_(&ScriptedPeer::on_command, this) {
+  ScriptedPeer() : imu_(clock_), dec_(&ScriptedPeer::on_command, this) {
     const RobotModel& m = bluefoot_default_model();
     for (int k = 0; k < kJointCount; ++k)
       q_[k] = m.standing_q_rad[k % 4];
@@ -50,6 +75,7 @@ class ScriptedPeer {
     hal_.uart[static_cast<int>(hal::UartId::kLowerBrain)] = &tm4c_;
     hal_.uart[static_cast<int>(hal::UartId::kUpperBrain)] = &odroid_;
     hal_.clock = &clock_;
+    hal_.imu = &imu_;
   }
   const hal::Hal& hal() const { return hal_; }
   void script(const char* text) {
@@ -99,6 +125,7 @@ class ScriptedPeer {
 
   MemUart tm4c_, odroid_;
   StepClock clock_;
+  LevelImu imu_;
   hal::Hal hal_;
   exi::StreamDecoder dec_;
   float q_[kJointCount];
