@@ -1,6 +1,7 @@
 // The motion brain's entry to the attitude filter: a hal::ImuSample (the port's driver output,
-// SI units, body frame) as the filter's input. Kept apart from the filter (target
-// bluefoot_attitude_hal) so the algorithm itself includes no HAL header.
+// SI units, body frame) as the filter's input. It lives beside the HAL (target
+// bluefoot_attitude_hal, firmware/hal/attitude_input), not in firmware/lib/attitude: the layer
+// rule lets the HAL layer use an algorithm's types, never an algorithm include a HAL header.
 //
 //   AttitudeState state;                       // once
 //   const AttitudeModel model = attitude_default_model(bluefoot_default_model());
