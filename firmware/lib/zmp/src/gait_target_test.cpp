@@ -4,6 +4,7 @@
 // are compared between the chip and the host run (bluefoot_add_target_test); the ELF's symbols
 // are checked for heap functions (gait.heap_free).
 #include <cmath>
+#include <cstdint>
 
 #include "bluefoot/cpg/cpg.h"
 #include "bluefoot/cpg/cpg_model.h"
@@ -41,6 +42,9 @@ void gait_loop() {
   zmp::ZmpOutput zo{};
   int ik_not_ok = 0;
   bool finite = true;
+  // Instruction counts of each library's update, summed over the run (meaningful only under
+  // `qemu -icount`, see cycle_counter(); BENCH lines are not compared).
+  std::uint64_t n_cpg = 0, n_foothold = 0, n_zmp = 0;
   float off[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   for (int k = 0; k < 300; ++k) {
     cpg::CpgInput ci;
@@ -48,12 +52,16 @@ void gait_loop() {
     ci.speed_mps = 0.1f;
     ci.reflex_enabled = true;
     ci.trunk_rate_radps[0] = k < 100 ? 0.6f : 0.0f;
+    std::uint64_t t0 = target_test::cycle_counter();
     cpg::cpg_update(cm, cs, ci, 0.01f, co);
+    n_cpg += target_test::cycle_counter() - t0;
     foothold::FootholdInput fi;
     fi.velocity_mps[0] = 0.1f;
     fi.turn_rate_radps = 0.2f;
     foothold::foothold_schedule_from_cpg(co, fi);
+    t0 = target_test::cycle_counter();
     foothold::foothold_update(fm, fs, fi, 0.01f, fo);
+    n_foothold += target_test::cycle_counter() - t0;
     zmp::ZmpInput zi;
     zi.trunk = foothold::foothold_trunk_pose(fs, zs.offset_m, 0.13f, 0.0f, 0.0f);
     IkResult ik[kLegCount];
@@ -63,7 +71,9 @@ void gait_loop() {
       zi.support_weight[i] = cpg::cpg_support_weight(cm, cs, i, 0.05f);
       finite = finite && std::isfinite(fo.foot_m[i](0)) && std::isfinite(fo.foot_m[i](2));
     }
+    t0 = target_test::cycle_counter();
     zmp::zmp_update(zm, robot, zs, zi, 0.01f, zo);
+    n_zmp += target_test::cycle_counter() - t0;
     finite = finite && std::isfinite(zo.offset_m[0]) && std::isfinite(zo.offset_m[1]);
     if (k == 249) {
       cpg::cpg_phase_offsets(cs, off);  // the trot, just before the change
@@ -93,6 +103,22 @@ void gait_loop() {
   target_test::report_value("zmp_offset_y", zo.offset_m[1]);
   target_test::report_value("zmp_x", zo.zmp_m(0));
   target_test::report_int("ik_not_ok", ik_not_ok);
+  const std::uint64_t per = target_test::instructions_per_count();
+  target_test::report_bench("cpg_update_per_step", n_cpg * per / 300u);
+  target_test::report_bench("foothold_update_per_step", n_foothold * per / 300u);
+  target_test::report_bench("zmp_update_per_step", n_zmp * per / 300u);
+  // The walk after its blend (beta = 0.75: the time-phase coupling with its table lookups).
+  cpg::CpgInput walk;
+  walk.gait = cpg::Gait::kWalk;
+  walk.speed_mps = 0.04f;
+  std::uint64_t n_walk = 0;
+  for (int k = 0; k < 300; ++k) {
+    const std::uint64_t t0 = target_test::cycle_counter();
+    cpg::cpg_update(cm, cs, walk, 0.01f, co);
+    n_walk += k >= 200 ? target_test::cycle_counter() - t0 : 0u;
+  }
+  BF_EXPECT(cs.blend == 1.0f);
+  target_test::report_bench("cpg_update_walk_per_step", n_walk * per / 100u);
 }
 
 }  // namespace

@@ -88,6 +88,11 @@ struct StepCoefficients {
   const T* time_table;  // time phase of the shaped cycle (CpgStateT::shape_table)
   T reflex[kLegs];      // sig part of psi_i (eq. 5.2), without the swing factor mu_i
   T lag[kLegs][kLegs];  // psi_i - psi_j [cycles]
+  /// beta = 0.5: the time phase is the angle, and the coupling target is the rotation
+  /// R(2pi (psi_i - psi_j)) y_j (no atan2 and no trigonometry per pair).
+  bool uniform;
+  T rot_cos[kLegs][kLegs];  // cos(2pi (psi_i - psi_j)), when uniform
+  T rot_sin[kLegs][kLegs];  // sin(2pi (psi_i - psi_j)), when uniform
 };
 
 /// The right-hand side of the CPG ODE (see the file comment). The coupling target of leg i from
@@ -98,7 +103,7 @@ template <typename T>
 void derivative(const CpgModelT<T>& m, const StepCoefficients<T>& c, const T y1[kLegs],
                 const T y2[kLegs], T d1[kLegs], T d2[kLegs]) {
   T tau[kLegs], radius[kLegs];
-  for (int j = 0; j < kLegs; ++j) {
+  for (int j = 0; j < kLegs && !c.uniform; ++j) {
     radius[j] = std::sqrt(y1[j] * y1[j] + y2[j] * y2[j]);
     T alpha = -std::atan2(y2[j], y1[j]);
     if (alpha < T(0)) {
@@ -119,6 +124,13 @@ void derivative(const CpgModelT<T>& m, const StepCoefficients<T>& c, const T y1[
     T a2 = g * y2[i] - psi_w * w * y1[i];
     for (int j = 0; j < kLegs; ++j) {
       if (j == i) {
+        continue;
+      }
+      if (c.uniform) {
+        const T rx = c.rot_cos[i][j] * y1[j] - c.rot_sin[i][j] * y2[j];
+        const T ry = c.rot_sin[i][j] * y1[j] + c.rot_cos[i][j] * y2[j];
+        a1 += m.coupling_per_s * (rx - y1[i]);
+        a2 += m.coupling_per_s * (ry - y2[i]);
         continue;
       }
       const T target = forward_angle(wrap01(tau[j] - c.lag[i][j]), c.time_table);

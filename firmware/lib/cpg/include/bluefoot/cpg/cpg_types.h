@@ -28,6 +28,8 @@ inline constexpr int kGaitCount = 2;
 
 /// Cells of the quadrature of the shaped cycle (duty-factor correction and time-phase table).
 inline constexpr int kShapeCells = 128;
+/// During a gait change the shaping is recomputed when the duty factor has moved this much.
+inline constexpr float kShapeBetaStep = 0.005f;
 
 /// Desired lag of each leg behind FL [cycles], order FL, RL, RR, FR. These define the gaits (they
 /// are not tuning constants). The walk is the lateral-sequence walk (left hind, left fore, right

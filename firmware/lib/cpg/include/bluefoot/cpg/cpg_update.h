@@ -99,9 +99,12 @@ void fill_coefficients(const CpgModelT<T>& m, const CpgInputT<T>& in, T blend, T
   c.omega_swing = pi_f / (T(1) - beta_e);
   c.time_table = table;
   cpg_reflex(m, in, eps_xy, c.reflex);
+  c.uniform = std::fabs(beta_e - T(0.5)) < T(1e-6);  // the shaping in use is the identity map
   for (int i = 0; i < kLegs; ++i) {
     for (int j = 0; j < kLegs; ++j) {
       c.lag[i][j] = psi[i] - psi[j];
+      c.rot_cos[i][j] = std::cos(kTwoPi<T> * c.lag[i][j]);
+      c.rot_sin[i][j] = std::sin(kTwoPi<T> * c.lag[i][j]);
     }
   }
 }
@@ -215,10 +218,13 @@ void cpg_update(const CpgModelT<T>& m, CpgStateT<T>& s, const CpgInputT<T>& in, 
     s.blend = s.blend - rate < goal ? goal : s.blend - rate;
   }
 
-  // The duty-factor shaping is recomputed only when beta changes (during a gait change).
+  // The duty-factor shaping is recomputed only when beta changes: during a gait change in steps
+  // of kShapeBetaStep (the shaping of the nearest step is used), and exactly at its end.
   T psi[kLegs], beta;
   cpg_pattern(m, s.blend, psi, beta);
-  if (!(beta == s.shape_beta)) {
+  const bool settled = s.blend == T(0) || s.blend == T(1);
+  if (!(beta == s.shape_beta) &&
+      (settled || !(std::fabs(beta - s.shape_beta) < T(kShapeBetaStep)))) {
     detail::duty_shaping(m, beta, s.shape_beta_eff, s.shape_scale, s.shape_table);
     s.shape_beta = beta;
   }
