@@ -12,6 +12,7 @@ CpgModel cpg_model_from(const params::CpgParams& p, const RobotModel& robot) {
   m.convergence_rate_per_s = p.convergence_rate_per_s;
   m.amplitude_sq = p.amplitude_sq;
   m.max_radius = p.max_radius;
+  m.min_radius = p.min_radius;
   m.coupling_per_s = p.coupling_per_s;
   m.shape_sharpness = p.shape_sharpness;
   m.duty_factor[static_cast<int>(Gait::kTrot)] = p.duty_factor_trot;

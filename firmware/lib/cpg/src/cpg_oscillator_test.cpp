@@ -246,6 +246,30 @@ TEST(CpgOscillator, HugeStatesAreBoundedAndStillLock) {
   EXPECT_EQ(r.final_state.state_resets, 0u);
 }
 
+TEST(CpgOscillator, TheOriginAndTinyStatesStillLock) {
+  // The all-zero state is the one the network cannot leave by itself: it restarts the pattern
+  // (counted). A tiny but nonzero state grows out of the origin by itself (rate a Gamma).
+  const CpgModel& m = default_model();
+  CpgInput in;
+  in.gait = Gait::kWalk;
+  in.speed_mps = 0.08f;
+  for (float scale : {0.0f, 1e-4f, 1e-2f}) {
+    CpgState s;
+    test::random_state(8, s);
+    s.blend = 1.0f;
+    for (int i = 0; i < kLegs; ++i) {
+      s.y1[i] *= scale;
+      s.y2[i] *= scale;
+    }
+    const auto r = test::run(m, s, in, 30.0f, 0.01f);
+    const auto lock = test::analyse(r, 0, 1.0f / cpg_frequency_hz(m, 0.08f, 0.0f), 0.02f);
+    EXPECT_TRUE(lock.locked) << scale;
+    EXPECT_LT(lock.lock_time_s, 8.0f) << scale;
+    EXPECT_NEAR(lock.offsets[1], 0.75f, 0.005f) << scale;
+    EXPECT_EQ(r.final_state.state_resets, scale < m.min_radius ? 1u : 0u) << scale;
+  }
+}
+
 }  // namespace
 }  // namespace cpg
 }  // namespace bluefoot

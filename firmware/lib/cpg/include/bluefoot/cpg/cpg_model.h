@@ -22,6 +22,7 @@ CpgModelT<T> cpg_model_cast(const CpgModel& m) {
   r.convergence_rate_per_s = static_cast<T>(m.convergence_rate_per_s);
   r.amplitude_sq = static_cast<T>(m.amplitude_sq);
   r.max_radius = static_cast<T>(m.max_radius);
+  r.min_radius = static_cast<T>(m.min_radius);
   r.coupling_per_s = static_cast<T>(m.coupling_per_s);
   r.shape_sharpness = static_cast<T>(m.shape_sharpness);
   for (int g = 0; g < kGaitCount; ++g) {

@@ -48,6 +48,9 @@ struct CpgModelT {
   T convergence_rate_per_s;  ///< A1 = A2 = a: pull toward the limit cycle [1/s]
   T amplitude_sq;            ///< Gamma: squared limit-cycle radius [1]; amplitude = sqrt(Gamma)
   T max_radius;              ///< |y_i| is clamped to this (a bound, never reached in use) [1]
+  /// All |y_i| below this: the locked pattern is restarted (the origin is the one state from
+  /// which the network does not reach the gait) [1].
+  T min_radius;
   /// k of the diffusive rotation coupling y_i' += k sum_j (R(2pi(psi_i - psi_j)) y_j - y_i)
   /// (replaces the printed K y2 of eq. 5.1, errata 10) [1/s]. Locks from any state when
   /// 4 k > a Gamma (docs/gait.md, "Lock proof").

@@ -161,15 +161,20 @@ void fill_output(const CpgModelT<T>& m, const CpgStateT<T>& s, const StepCoeffic
 
 }  // namespace detail
 
-/// Bounds of the state: a non-finite state (impossible with finite inputs, kept as a guard)
-/// restarts the locked pattern of `gait` (counted); a radius above max_radius is scaled back.
+/// Bounds of the state: a non-finite state (impossible with finite inputs, kept as a guard) or
+/// one with every radius below min_radius (the origin, the network's only equilibrium besides
+/// the gait) restarts the locked pattern of `gait` (counted in state_resets); a radius above
+/// max_radius is scaled back.
 template <typename T>
 void cpg_bound_state(const CpgModelT<T>& m, Gait gait, CpgStateT<T>& s) {
   bool ok = true;
+  bool near_origin = true;
   for (int i = 0; i < kLegs; ++i) {
     ok = ok && detail::finite(s.y1[i]) && detail::finite(s.y2[i]);
+    near_origin =
+        near_origin && s.y1[i] * s.y1[i] + s.y2[i] * s.y2[i] < m.min_radius * m.min_radius;
   }
-  if (!ok) {
+  if (!ok || near_origin) {
     CpgStateT<T> fresh = s;
     cpg_reset(m, fresh, gait, T(0));
     for (int i = 0; i < kLegs; ++i) {
