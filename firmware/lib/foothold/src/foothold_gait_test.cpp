@@ -142,6 +142,49 @@ TEST(FootholdGait, RecentringIsInvisibleInTheBodyFrame) {
   EXPECT_LT(worst, 0.01f);
 }
 
+TEST(FootholdGait, StopSteppingLandsEveryFootSmoothly) {
+  // Trot at 0.1 m/s, then zero speed and stop_stepping at an arbitrary instant: the feet in the
+  // air finish their swing (no jump), none lifts again, and within one cycle all are down.
+  for (int stop_at : {1003, 1047, 1071}) {
+    Gaiter<float> w;
+    w.start(cpg::Gait::kTrot);
+    float prev_z[kLegs] = {0, 0, 0, 0};
+    float worst_dz = 0.0f;
+    int all_down_at = -1, lift_offs = 0;
+    bool was_swing[kLegs] = {false, false, false, false};
+    for (int k = 0; k < 1300; ++k) {
+      const bool stop = k >= stop_at;
+      cpg::CpgInputT<float> ci;
+      ci.speed_mps = stop ? 0.0f : 0.1f;
+      cpg::cpg_update(w.cm, w.cs, ci, 0.01f, w.co);
+      FootholdInput fi;
+      fi.velocity_mps[0] = ci.speed_mps;
+      foothold_schedule_from_cpg(w.co, fi);
+      fi.stop_stepping = stop;
+      foothold_update(w.fm, w.fs, fi, 0.01f, w.fo);
+      for (int i = 0; i < kLegs; ++i) {
+        if (k > 0) {
+          worst_dz = std::max(worst_dz, std::fabs(w.fo.foot_m[i](2) - prev_z[i]));
+        }
+        prev_z[i] = w.fo.foot_m[i](2);
+        lift_offs += (stop && w.fs.swing[i] && !was_swing[i]) ? 1 : 0;
+        was_swing[i] = w.fs.swing[i];
+      }
+      if (stop && all_down_at < 0 && foothold_all_down(w.fs)) {
+        all_down_at = k;
+      }
+    }
+    EXPECT_EQ(lift_offs, 0) << stop_at;
+    ASSERT_GE(all_down_at, 0) << stop_at;
+    EXPECT_LE(all_down_at - stop_at, 100) << stop_at;  // within one cycle (0.6 Hz at rest)
+    // 10 ms steps of a 33 mm step at 1.1-0.6 Hz: the vertical motion per step stays < 4 mm.
+    EXPECT_LT(worst_dz, 0.004f) << stop_at;
+    for (int i = 0; i < kLegs; ++i) {
+      EXPECT_NEAR(w.fo.foot_m[i](2), 0.0f, 1e-6f);
+    }
+  }
+}
+
 TEST(FootholdGait, FloatMatchesDouble) {
   Gaiter<float> f;
   Gaiter<double> d;

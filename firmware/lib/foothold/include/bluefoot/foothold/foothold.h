@@ -33,6 +33,17 @@ template <typename T>
 void foothold_update(const FootholdModelT<T>& m, FootholdStateT<T>& s, const FootholdInputT<T>& in,
                      T dt, FootholdOutputT<T>& out);
 
+/// True when no foot is in the air (after a stop_stepping request: the gait may stop here).
+template <typename T>
+bool foothold_all_down(const FootholdStateT<T>& s) {
+  for (int i = 0; i < kLegs; ++i) {
+    if (s.swing[i] && !s.landed_early[i]) {
+      return false;
+    }
+  }
+  return true;
+}
+
 /// Copies the CPG's schedule (swing, lift, swing progress, stance time, disturbance) into `in`.
 template <typename T>
 void foothold_schedule_from_cpg(const cpg::CpgOutputT<T>& cpg, FootholdInputT<T>& in) {

@@ -56,7 +56,10 @@ struct FootholdStateT {
   Vec3T<T> foot_velocity_mps[kLegs];  ///< in-plane velocity of the attractor [m/s]
   T height_m[kLegs];                  ///< foot target height above the plane, along h [m]
   T ground_height_m[kLegs];           ///< height of the ground the foot last stood on, along h [m]
-  bool swing[kLegs];                  ///< in swing at the last update
+  /// Step height of the current swing, fixed at its lift-off (a speed change mid-swing would
+  /// otherwise make the foot jump) [m].
+  T swing_height_m[kLegs];
+  bool swing[kLegs];               ///< in swing at the last update
   bool landed_early[kLegs];        ///< touched down before the CPG's touch-down: held until stance
   Vec3T<T> origin_m;               ///< where W's origin is now, in the first W (re-centring) [m]
   std::uint32_t early_touchdowns;  ///< unexpected touch-downs so far
@@ -73,6 +76,9 @@ struct FootholdInputT {
   T lift[kLegs] = {T(0), T(0), T(0), T(0)};            ///< max(0, y2) / sqrt(Gamma) [1]
   T swing_progress[kLegs] = {T(0), T(0), T(0), T(0)};  ///< 0 lift-off .. 1 touch-down [1]
   T stance_time_s = T(0.5);                            ///< duty factor x period [s]
+  /// Stop stepping: no new lift-off; feet in the air finish their swing (follow the schedule
+  /// until their touch-down). foothold_all_down() then says when the CPG may stop.
+  bool stop_stepping = false;
   /// eps_theta dot of eq. 5.2 in the body frame: the direction the trunk tips to [rad/s].
   T disturbance_xy_radps[2] = {T(0), T(0)};
   // --- sensing ---
@@ -91,7 +97,7 @@ template <typename T>
 struct FootholdOutputT {
   Vec3T<T> foot_m[kLegs];              ///< foot-sphere centre targets in W [m]
   Vec3T<T> virtual_foothold_m[kLegs];  ///< where each swing foot is attracted to, in W [m]
-  T step_height_m;                     ///< step height in use [m]
+  T step_height_m;                     ///< step height for swings starting now [m]
   Vec3T<T> body_m;                     ///< virtual body position in W [m]
   T yaw_rad;                           ///< virtual body heading [rad]
   Vec3T<T> ground_normal;              ///< h_P in use (unit)

@@ -113,6 +113,7 @@ void foothold_reset(const FootholdModelT<T>& m, FootholdStateT<T>& s) {
     s.foot_velocity_mps[i] = Vec3T<T>::Zero();
     s.height_m[i] = T(0);
     s.ground_height_m[i] = T(0);
+    s.swing_height_m[i] = foothold_step_height_m(m, T(0), T(0));
     s.swing[i] = false;
     s.landed_early[i] = false;
   }
@@ -161,13 +162,16 @@ void foothold_update(const FootholdModelT<T>& m, FootholdStateT<T>& s, const Foo
   const T k = m.attraction_per_s2;
   const T b = m.damping_per_s;
   for (int i = 0; i < kLegs && dt_ok; ++i) {
-    if (in.swing[i] && !s.swing[i]) {
+    // Stopping: a foot on the ground stays there; a foot in the air finishes its swing.
+    const bool swing = in.swing[i] && !(in.stop_stepping && !s.swing[i]);
+    if (swing && !s.swing[i]) {
       // Lift-off: the swing starts from rest at the height the foot stood at.
       s.ground_height_m[i] = s.height_m[i];
+      s.swing_height_m[i] = height;
       s.foot_velocity_mps[i] = Vec3T<T>::Zero();
       s.landed_early[i] = false;
     }
-    if (!in.swing[i]) {
+    if (!swing) {
       // Stance: the foot is on the ground and does not move. At the scheduled touch-down it is
       // put on the plane (the last swing sample is a few mm above it), unless it already
       // stands on something it touched early.
@@ -192,12 +196,12 @@ void foothold_update(const FootholdModelT<T>& m, FootholdStateT<T>& s, const Foo
       s.foot_m[i] = detail::project_point(Vec3T<T>(s.foot_m[i] + h * v), s.body_m, n);
       // eq. 5.9, integrated: from the lift-off height down to the plane, plus the step.
       const T p = in.swing_progress[i];
-      s.height_m[i] = (T(1) - p) * s.ground_height_m[i] + height * in.lift[i];
+      s.height_m[i] = (T(1) - p) * s.ground_height_m[i] + s.swing_height_m[i] * in.lift[i];
     }
     if (s.landed_early[i]) {
       target[i] = s.foot_m[i] + s.height_m[i] * n;  // the virtual foothold resets to the contact
     }
-    s.swing[i] = in.swing[i];
+    s.swing[i] = swing;
   }
 
   // Re-centre W on the virtual body (translation only): bounded coordinates for float32.
