@@ -4,6 +4,9 @@ bluefoot_firmware_library(bluefoot_zmp SOURCES src/zmp_model.cpp src/zmp_float.c
                           PUBLIC_LIBS bluefoot_kinematics bluefoot_params)
 
 bluefoot_add_gtest(bluefoot_zmp_test SOURCES src/zmp_test.cpp LIBS bluefoot_zmp)
+# The three gait libraries composed (CPG -> foothold -> IK -> ZMP): the walk's support margin.
+bluefoot_add_gtest(bluefoot_zmp_gait_test SOURCES src/zmp_gait_test.cpp
+                   LIBS bluefoot_zmp bluefoot_foothold)
 
 # Fails if one second of the whole gait loop (CPG, foothold, IK, ZMP) touches the heap (operator
 # new replaced, malloc & co. wrapped).
