@@ -160,7 +160,7 @@ TEST(GaitNoAlloc, OneSecondOfTheGaitLoopAllocatesNothing) {
       robot_ik_world<float>(robot, trunk, fo.foot_m, gamma, zi.q_rad, ik);
       for (int i = 0; i < kLegCount; ++i) {
         zi.foot_m[i] = fo.foot_m[i];
-        zi.support_weight[i] = cpg::cpg_support_weight(cm, cs, i, 0.05f);
+        zi.support_weight[i] = cpg::cpg_support_weight(cm, cs, i, zm.support_lead_cycles);
       }
       zmp::ZmpOutput zo;
       zmp::zmp_update(zm, robot, zs, zi, 0.01f, zo);

@@ -68,7 +68,7 @@ void gait_loop() {
     ik_not_ok += robot_ik_world<float>(robot, zi.trunk, fo.foot_m, gamma, zi.q_rad, ik) != kIkOk;
     for (int i = 0; i < kLegCount; ++i) {
       zi.foot_m[i] = fo.foot_m[i];
-      zi.support_weight[i] = cpg::cpg_support_weight(cm, cs, i, 0.05f);
+      zi.support_weight[i] = cpg::cpg_support_weight(cm, cs, i, zm.support_lead_cycles);
       finite = finite && std::isfinite(fo.foot_m[i](0)) && std::isfinite(fo.foot_m[i](2));
     }
     t0 = target_test::cycle_counter();

@@ -11,7 +11,6 @@
 #include "bluefoot/foothold/foothold.h"
 #include "bluefoot/foothold/foothold_model.h"
 #include "bluefoot/kinematics/kinematics.h"
-#include "bluefoot/params/zmp_params.h"
 #include "bluefoot/zmp/zmp.h"
 #include "bluefoot/zmp/zmp_model.h"
 
@@ -83,7 +82,7 @@ WalkStats walk(bool trunk_placement, float speed_mps, float lead_cycles) {
 }
 
 TEST(ZmpGait, TrunkPlacementKeepsTheWalksZmpInsideItsSupport) {
-  const float lead = params::kZmpDefaults.support_lead_cycles;
+  const float lead = zmp::zmp_default_model().support_lead_cycles;
   for (float v : {0.02f, 0.04f, 0.08f}) {
     const WalkStats off = walk(false, v, lead);
     const WalkStats on = walk(true, v, lead);

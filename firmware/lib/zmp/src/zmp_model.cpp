@@ -15,6 +15,7 @@ ZmpModel zmp_model_from(const params::ZmpParams& p) {
   m.reach_sharpness_per_m = p.reach_sharpness_per_m;
   m.reach_gain_mps2 = p.reach_gain_mps2;
   m.support_threshold = p.support_threshold;
+  m.support_lead_cycles = p.support_lead_cycles;
   return m;
 }
 

@@ -25,6 +25,7 @@ ZmpModelT<T> zmp_model_cast(const ZmpModel& m) {
   r.reach_sharpness_per_m = static_cast<T>(m.reach_sharpness_per_m);
   r.reach_gain_mps2 = static_cast<T>(m.reach_gain_mps2);
   r.support_threshold = static_cast<T>(m.support_threshold);
+  r.support_lead_cycles = static_cast<T>(m.support_lead_cycles);
   return r;
 }
 

@@ -22,6 +22,9 @@ struct ZmpModelT {
   T reach_sharpness_per_m;  ///< k_l of eq. 5.13 [1/m]
   T reach_gain_mps2;        ///< F_r / m_P at the boundary (one exp term = 1) [m/s^2]
   T support_threshold;      ///< support weight above which a foot is in the support polygon [1]
+  /// Lead [cycles] of the support weights the caller computes (cpg_support_weight): the trunk
+  /// moves toward the next support before a leg lifts. Not used by zmp_update itself.
+  T support_lead_cycles;
 };
 
 /// Everything that changes.
