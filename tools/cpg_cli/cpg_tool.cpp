@@ -8,6 +8,7 @@
 // RR, FR relative to FL, in [0, 1)), the lock time (after which every offset stays within 0.02 of
 // its final value; cpg_lock.h), the amplitude and the period measured from the run.
 // Usage errors go to stderr with exit code 2.
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -148,9 +149,10 @@ int main(int argc, char** argv) {
       to_s = argv[++k];
     } else if (a == "--seed") {
       const std::string v = argv[++k];
+      errno = 0;
       const unsigned long long x = std::strtoull(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || v[0] == '-') {
-        return usage("--seed: '" + v + "' is not a non-negative integer");
+      if (v.empty() || *end != '\0' || v[0] == '-' || errno == ERANGE) {
+        return usage("--seed: '" + v + "' is not an integer in 0 .. 2^64 - 1");
       }
       seed = x;
     } else if (a == "--duration" || a == "--speed" || a == "--switch-at") {

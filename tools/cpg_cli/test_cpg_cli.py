@@ -129,6 +129,7 @@ def test_text_output():
     (["--gait", "trot", "--switch-at", "29", "--to", "walk"], "at least 4 periods"),
     (["--gait", "trot", "--switch-at", "40", "--to", "walk"], "--switch-at must be inside"),
     (["--gait", "trot", "--seed", "-3"], "--seed"),
+    (["--gait", "trot", "--seed", str(2**64)], "--seed"),
     (["--gait", "trot", "--speed", "5"], "--speed"),
 ])
 def test_errors_are_clear(args, message):
@@ -136,6 +137,12 @@ def test_errors_are_clear(args, message):
     assert r.returncode == 2
     assert message in r.stderr
     assert "Traceback" not in r.stderr
+
+
+def test_the_tool_refuses_out_of_range_seeds_itself():
+    r = subprocess.run([TOOL, "--gait", "trot", "--seed", str(2**64)], capture_output=True,
+                       text=True)
+    assert r.returncode == 2 and "--seed" in r.stderr
 
 
 def test_unknown_gait_is_refused():

@@ -55,8 +55,8 @@ def _error(msg):
 
 
 def _check(args):
-    if args.seed < 0:
-        return "--seed must be >= 0"
+    if not 0 <= args.seed < 2**64:
+        return "--seed must be in 0 .. 2^64 - 1"
     if not math.isfinite(args.duration) or not 0 < args.duration <= 3600:
         return "--duration must be in (0, 3600] seconds"
     if not math.isfinite(args.speed) or not 0 <= args.speed <= 1:
