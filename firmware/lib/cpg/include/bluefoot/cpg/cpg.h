@@ -83,11 +83,12 @@ T forward_angle(T tau, const T* table) {
 /// Coefficients held constant over one update() (computed from the inputs at its start).
 template <typename T>
 struct StepCoefficients {
-  T omega_stance;       // w_st [rad/s]
-  T omega_swing;        // w_sw [rad/s]
-  const T* time_table;  // time phase of the shaped cycle (CpgStateT::shape_table)
-  T reflex[kLegs];      // sig part of psi_i (eq. 5.2), without the swing factor mu_i
-  T lag[kLegs][kLegs];  // psi_i - psi_j [cycles]
+  T omega_stance;            // w_st [rad/s]
+  T omega_swing;             // w_sw [rad/s]
+  const T* time_table;       // time phase of the shaped cycle (CpgStateT::shape_table)
+  const T (*unit_table)[2];  // circle points at uniform time phases (CpgStateT::shape_unit)
+  T reflex[kLegs];           // sig part of psi_i (eq. 5.2), without the swing factor mu_i
+  T lag[kLegs][kLegs];       // psi_i - psi_j [cycles]
   /// beta = 0.5: the time phase is the angle, and the coupling target is the rotation
   /// R(2pi (psi_i - psi_j)) y_j (no atan2 and no trigonometry per pair).
   bool uniform;
@@ -133,10 +134,17 @@ void derivative(const CpgModelT<T>& m, const StepCoefficients<T>& c, const T y1[
         a2 += m.coupling_per_s * (ry - y2[i]);
         continue;
       }
-      const T target = forward_angle(wrap01(tau[j] - c.lag[i][j]), c.time_table);
-      // The point at forward angle `target` on leg j's circle: (cos a, -sin a) r_j.
-      a1 += m.coupling_per_s * (radius[j] * std::cos(target) - y1[i]);
-      a2 += m.coupling_per_s * (-radius[j] * std::sin(target) - y2[i]);
+      // The point of leg j's circle at time phase tau_j - lag: the unit-circle table at uniform
+      // time phases, interpolated and normalised (angle error ~1e-5 rad at 128 cells).
+      const T x = wrap01(tau[j] - c.lag[i][j]) * static_cast<T>(kShapeCells);
+      int k = static_cast<int>(x);
+      k = k < 0 ? 0 : (k >= kShapeCells ? kShapeCells - 1 : k);
+      const T t = x - static_cast<T>(k);
+      const T ux = c.unit_table[k][0] + t * (c.unit_table[k + 1][0] - c.unit_table[k][0]);
+      const T uy = c.unit_table[k][1] + t * (c.unit_table[k + 1][1] - c.unit_table[k][1]);
+      const T scale = radius[j] / std::sqrt(ux * ux + uy * uy);
+      a1 += m.coupling_per_s * (scale * ux - y1[i]);
+      a2 += m.coupling_per_s * (scale * uy - y2[i]);
     }
     d1[i] = a1;
     d2[i] = a2;
@@ -204,6 +212,9 @@ void cpg_reset(const CpgModelT<T>& m, CpgStateT<T>& s, Gait gait, T phase_fl) {
   s.shape_scale = T(1);
   for (int k = 0; k <= kShapeCells; ++k) {
     s.shape_table[k] = static_cast<T>(k) / static_cast<T>(kShapeCells);
+    const T a = detail::kTwoPi<T> * s.shape_table[k];
+    s.shape_unit[k][0] = std::cos(a);
+    s.shape_unit[k][1] = -std::sin(a);
   }
   s.rejected_inputs = 0;
   s.state_resets = 0;

@@ -92,6 +92,9 @@ struct CpgStateT {
   /// Time phase [cycles] at forward angle 2pi k / kShapeCells of the shaped cycle (the coupling
   /// pulls toward lags in time, not in angle).
   T shape_table[kShapeCells + 1];
+  /// The point of the unit circle at time phase k / kShapeCells of the shaped cycle,
+  /// (cos a, -sin a) with a its forward angle: the coupling targets, interpolated.
+  T shape_unit[kShapeCells + 1][2];
   std::uint32_t rejected_inputs;  ///< non-finite or out-of-range inputs replaced by safe values
   std::uint32_t state_resets;  ///< non-finite states replaced by the locked pattern (never, in use)
 };

@@ -65,7 +65,8 @@ void cycle_times(const CpgModelT<T>& m, T beta_e, T* cell, T& total, T& stance) 
 /// beta (fixed-point iteration, 4 rounds), the scale that makes the cycle last 1/f, and the
 /// time-phase table of that cycle.
 template <typename T>
-void duty_shaping(const CpgModelT<T>& m, T beta, T& beta_e, T& scale, T table[kShapeCells + 1]) {
+void duty_shaping(const CpgModelT<T>& m, T beta, T& beta_e, T& scale, T table[kShapeCells + 1],
+                  T unit[kShapeCells + 1][2]) {
   T cell[kShapeCells];
   beta_e = beta;
   T total = T(1), stance = beta;
@@ -81,12 +82,19 @@ void duty_shaping(const CpgModelT<T>& m, T beta, T& beta_e, T& scale, T table[kS
     table[k + 1] = table[k] + cell[k] / total;
   }
   table[kShapeCells] = T(1);
+  for (int k = 0; k <= kShapeCells; ++k) {
+    const T a = k == kShapeCells
+                    ? kTwoPi<T>
+                    : forward_angle(static_cast<T>(k) / static_cast<T>(kShapeCells), table);
+    unit[k][0] = std::cos(a);
+    unit[k][1] = -std::sin(a);
+  }
 }
 
 template <typename T>
 void fill_coefficients(const CpgModelT<T>& m, const CpgInputT<T>& in, T blend, T beta_e, T scale,
-                       const T* table, StepCoefficients<T>& c, T& frequency_hz, T& beta,
-                       T eps_xy[2]) {
+                       const T* table, const T (*unit)[2], StepCoefficients<T>& c, T& frequency_hz,
+                       T& beta, T eps_xy[2]) {
   T psi[kLegs];
   cpg_pattern(m, blend, psi, beta);
   frequency_hz = cpg_frequency_hz(m, in.speed_mps, in.turn_rate_radps);
@@ -98,6 +106,7 @@ void fill_coefficients(const CpgModelT<T>& m, const CpgInputT<T>& in, T blend, T
   c.omega_stance = pi_f / beta_e;
   c.omega_swing = pi_f / (T(1) - beta_e);
   c.time_table = table;
+  c.unit_table = unit;
   cpg_reflex(m, in, eps_xy, c.reflex);
   c.uniform = std::fabs(beta_e - T(0.5)) < T(1e-6);  // the shaping in use is the identity map
   for (int i = 0; i < kLegs; ++i) {
@@ -198,10 +207,10 @@ void cpg_output(const CpgModelT<T>& m, const CpgStateT<T>& s, const CpgInputT<T>
   std::uint32_t ignored = 0;
   const CpgInputT<T> c_in = detail::sanitize_input(in, ignored);
   detail::StepCoefficients<T> c;
-  T f, beta, eps[2], psi[kLegs], beta_e, scale, table[kShapeCells + 1];
+  T f, beta, eps[2], psi[kLegs], beta_e, scale, table[kShapeCells + 1], unit[kShapeCells + 1][2];
   cpg_pattern(m, s.blend, psi, beta);
-  detail::duty_shaping(m, beta, beta_e, scale, table);
-  detail::fill_coefficients(m, c_in, s.blend, beta_e, scale, table, c, f, beta, eps);
+  detail::duty_shaping(m, beta, beta_e, scale, table, unit);
+  detail::fill_coefficients(m, c_in, s.blend, beta_e, scale, table, unit, c, f, beta, eps);
   detail::fill_output(m, s, c, f, beta, eps, out);
 }
 
@@ -230,13 +239,13 @@ void cpg_update(const CpgModelT<T>& m, CpgStateT<T>& s, const CpgInputT<T>& in, 
   const bool settled = s.blend == T(0) || s.blend == T(1);
   if (!(beta == s.shape_beta) &&
       (settled || !(std::fabs(beta - s.shape_beta) < T(kShapeBetaStep)))) {
-    detail::duty_shaping(m, beta, s.shape_beta_eff, s.shape_scale, s.shape_table);
+    detail::duty_shaping(m, beta, s.shape_beta_eff, s.shape_scale, s.shape_table, s.shape_unit);
     s.shape_beta = beta;
   }
   detail::StepCoefficients<T> c;
   T f, eps[2];
-  detail::fill_coefficients(m, c_in, s.blend, s.shape_beta_eff, s.shape_scale, s.shape_table, c, f,
-                            beta, eps);
+  detail::fill_coefficients(m, c_in, s.blend, s.shape_beta_eff, s.shape_scale, s.shape_table,
+                            s.shape_unit, c, f, beta, eps);
 
   // A state beyond max_radius (or not finite) is brought back before it is integrated.
   cpg_bound_state(m, c_in.gait, s);
