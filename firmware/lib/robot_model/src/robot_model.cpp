@@ -153,7 +153,7 @@ constexpr RobotModel make_default_model() {
   s.joint_viscous_Nms_per_rad = 0.01f;
   s.joint_coulomb_Nm = 0.03f;
 
-  m.rates = ControlRates{50.0f, 100.0f, 1000.0f, 50.0f};
+  m.rates = kControlRates;
 
   // Standing pose: thigh level, shank and foot link straight down (gamma = -pi/2).
   m.standing_q_rad[0] = 0.0f;
@@ -164,6 +164,8 @@ constexpr RobotModel make_default_model() {
   m.gravity_mps2 = 9.81f;
 
   m.gait = GaitDefaults{0.08f, 0.10f, 0.03f, 0.5f, 1.0f, -0.5f * kPi};
+  // AutoPilot board on the trunk top, 4 cm above O_b; the two accelerometers 4 cm apart along x.
+  m.imu = ImuMounting{{0.02f, 0.0f, 0.04f}, {-0.02f, 0.0f, 0.04f}};
   return m;
 }
 

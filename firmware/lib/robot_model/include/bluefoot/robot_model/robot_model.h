@@ -101,6 +101,19 @@ struct ControlRates {
   float servo_command_hz;  ///< servo goal updates, 50 Hz (thesis 4.3)
 };
 
+/// The rates of thesis 3.1.1 and 4.3, the one place they are written: the model's `rates`, the
+/// chip ports' control periods and the simulator's periods are all derived from these.
+inline constexpr ControlRates kControlRates{50.0f, 100.0f, 1000.0f, 50.0f};
+
+/// The period of a loop at `rate_hz`, whole microseconds (rounded).
+constexpr uint32_t period_us_from_hz(float rate_hz) {
+  return static_cast<uint32_t>(1e6 / static_cast<double>(rate_hz) + 0.5);
+}
+
+static_assert(period_us_from_hz(kControlRates.tm4c_hz) == 20000U, "lower brain: 50 Hz");
+static_assert(period_us_from_hz(kControlRates.rm48_hz) == 10000U, "motion brain: 100 Hz");
+static_assert(period_us_from_hz(kControlRates.simulator_hz) == 1000U, "simulator: 1 kHz");
+
 /// Defaults of the gait (chapter V); the gait controller owns their tuning.
 struct GaitDefaults {
   float forward_speed_mps;  ///< nominal commanded speed v_c (thesis trials: 0.06-0.10)
@@ -109,6 +122,13 @@ struct GaitDefaults {
   float duty_factor;        ///< alpha of eq. 5.4 (trot 0.5)
   float gait_frequency_hz;  ///< stepping frequency at nominal speed
   float ankle_gamma_rad;    ///< default gamma_i of the IK (link 4 pointing straight down)
+};
+
+/// The AutoPilot's IMU on the trunk (thesis 2.3.1): the gyro and the magnetometer share the body
+/// axes; the two accelerometers sit at these points of O_b (assumed layout, docs/robot_model.md).
+struct ImuMounting {
+  float accel1_B_m[3];  ///< accelerometer 1 (the 9-axis part) in O_b [m]
+  float accel2_B_m[3];  ///< accelerometer 2 (the separate 3-axis part) in O_b [m]
 };
 
 /// Everything constant about BlueFoot. Plain data, float32, fixed arrays; build it once.
@@ -135,6 +155,7 @@ struct RobotModel {
   float standing_height_m;              ///< trunk origin above flat ground in that pose [m]
   float gravity_mps2;                   ///< 9.81
   GaitDefaults gait;
+  ImuMounting imu;
 };
 
 /// The default BlueFoot model (monocular head with Hokuyo-URG, the thesis's primary
