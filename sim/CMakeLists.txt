@@ -36,7 +36,8 @@ bluefoot_add_gtest(bluefoot_sim_world_test
 # Scenarios, the test controller, one run, the command-line program.
 find_package(yaml-cpp REQUIRED)
 add_library(bluefoot_sim_run STATIC
-  scenario/scenario.cpp control/stand_controller.cpp run/metrics.cpp run/simulation.cpp
+  scenario/scenario.cpp scenario/map_reader.cpp control/stand_controller.cpp run/metrics.cpp
+  run/simulation.cpp
   run/sim_messages.cpp
   run/servo_bus_endpoint.cpp)
 target_include_directories(bluefoot_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -53,7 +54,8 @@ target_link_libraries(bluefoot_sil_demo PRIVATE bluefoot_sim_link)
 bluefoot_project_flags(bluefoot_sil_demo)
 
 bluefoot_add_gtest(bluefoot_sim_run_test
-  SOURCES scenario/scenario_test.cpp run/simulation_test.cpp harness/hal_demo_test.cpp
+  SOURCES scenario/scenario_test.cpp scenario/scenario_fuzz_test.cpp run/simulation_test.cpp
+          harness/hal_demo_test.cpp
           world/sticking_contact_test.cpp run/servo_bus_endpoint_test.cpp
   LIBS bluefoot_sim_run)
 if(TARGET bluefoot_sim_run_test)

@@ -2,7 +2,6 @@
 //   bluefoot_sim --scenario FILE [--duration S] [--seed N] [--log FILE] [--friction MU]
 //                [--gait walk|trot] [--speed MPS] [--turn RADPS] [--stepper quickstep|exact]
 //                [--iterations N] [--progress] [--json] [--no-sensors]
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -12,10 +11,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bluefoot/kinematics/types.h"
 #include "run/simulation.h"
 #include "scenario/scenario.h"
 
 namespace {
+
+// Exit codes (docs/running.md): 0 the run finished; 2 the command line is wrong (an unknown
+// option, a missing value, an override the scenario key would refuse); 3 the scenario is refused
+// (nothing ran); 4 the log cannot be opened (nothing ran) or written (the run stopped); 5 the run
+// stopped because the world diverged.
+constexpr int kExitUsage = 2;
+constexpr int kExitScenario = 3;
+constexpr int kExitLog = 4;
+constexpr int kExitDiverged = 5;
 
 int usage(const char* why) {
   std::fprintf(
@@ -24,45 +33,31 @@ int usage(const char* why) {
       "[--log FILE] [--friction MU] [--gait walk|trot] [--speed MPS] [--turn RADPS] "
       "[--stepper quickstep|exact] [--iterations N] [--progress] [--json] [--no-sensors]\n",
       why);
-  return 2;
+  return kExitUsage;
 }
 
-bool parse_double(const char* s, double& out) {
-  char* end = nullptr;
-  out = std::strtod(s, &end);
-  return end != s && *end == '\0' && std::isfinite(out);
-}
-
-// A seed is an integer in [0, INT64_MAX] (the scenario file's range), taken exactly: a double
-// would round seeds above 2^53 and make those above 2^64 undefined.
-bool parse_seed(const char* s, uint64_t& out) {
-  if (*s < '0' || *s > '9') {
-    return false;
+nlohmann::ordered_json ik_flags(uint8_t status) {
+  nlohmann::ordered_json f = nlohmann::ordered_json::array();
+  if ((status & bluefoot::kIkOutOfReach) != 0) {
+    f.push_back("out_of_reach");
   }
-  errno = 0;
-  char* end = nullptr;
-  const unsigned long long v = std::strtoull(s, &end, 10);
-  if (errno != 0 || *end != '\0' || v > static_cast<unsigned long long>(INT64_MAX)) {
-    return false;
+  if ((status & bluefoot::kIkJointLimit) != 0) {
+    f.push_back("joint_limit");
   }
-  out = static_cast<uint64_t>(v);
-  return true;
+  if ((status & bluefoot::kIkInvalidInput) != 0) {
+    f.push_back("invalid_input");
+  }
+  return f;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace bluefoot::sim;
-  std::string scenario_path, log_path, gait;
-  // No sentinel values: "--duration -1" or "--friction -1" must be refused, not read as "not
-  // given".
-  double duration = 0, friction = 0, speed = 0, turn = 0;
-  bool have_duration = false, have_friction = false;
-  uint64_t seed = 0;
-  bool have_seed = false;
-  std::string stepper;
-  double iterations = -1;
-  bool have_speed = false, have_turn = false, progress = false, json = false, sensors = true;
+  std::string scenario_path, log_path;
+  // The overrides are kept as typed and checked by the scenario keys' own readers.
+  ScenarioOverrides over;
+  bool progress = false, json = false, sensors = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](const char* name) -> const char* {
@@ -71,47 +66,26 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    auto number = [&](const char* name, double& out) {
-      if (!parse_double(value(name), out)) {
-        std::exit(usage((std::string(name) + " needs a finite number").c_str()));
-      }
-    };
     if (a == "--scenario") {
       scenario_path = value("--scenario");
     } else if (a == "--log") {
       log_path = value("--log");
     } else if (a == "--duration") {
-      number("--duration", duration);
-      have_duration = true;
+      over.duration_s = value("--duration");
     } else if (a == "--seed") {
-      if (!parse_seed(value("--seed"), seed)) {
-        return usage("--seed needs an integer in 0..9223372036854775807");
-      }
-      have_seed = true;
+      over.seed = value("--seed");
     } else if (a == "--friction") {
-      number("--friction", friction);
-      have_friction = true;
+      over.friction = value("--friction");
     } else if (a == "--speed") {
-      number("--speed", speed);
-      have_speed = true;
+      over.speed_mps = value("--speed");
     } else if (a == "--turn") {
-      number("--turn", turn);
-      have_turn = true;
+      over.turn_radps = value("--turn");
     } else if (a == "--gait") {
-      gait = value("--gait");
-      if (gait != "walk" && gait != "trot") {
-        return usage("--gait must be walk or trot");
-      }
+      over.gait = value("--gait");
     } else if (a == "--stepper") {
-      stepper = value("--stepper");
-      if (stepper != "quickstep" && stepper != "exact") {
-        return usage("--stepper must be quickstep or exact");
-      }
+      over.stepper = value("--stepper");
     } else if (a == "--iterations") {
-      number("--iterations", iterations);
-      if (iterations < 1 || iterations > 1000) {
-        return usage("--iterations must be in 1..1000");
-      }
+      over.iterations = value("--iterations");
     } else if (a == "--progress") {
       progress = true;
     } else if (a == "--json") {
@@ -130,40 +104,13 @@ int main(int argc, char** argv) {
     sc = load_scenario(scenario_path);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
-    return 3;
+    return kExitScenario;
   }
-  if (have_duration) {
-    if (!(duration > 0)) {
-      return usage("--duration must be > 0");
-    }
-    sc.duration_s = duration;
-  }
-  if (have_seed) {
-    sc.seed = seed;
-  }
-  if (!stepper.empty()) {
-    sc.world.physics.quickstep = stepper == "quickstep";
-  }
-  if (iterations > 0) {
-    sc.world.physics.iterations = static_cast<int>(iterations);
-  }
-  if (have_friction) {
-    if (friction < 0) {
-      return usage("--friction must be >= 0");
-    }
-    sc.world.physics.friction = friction;
-  }
-  if (!gait.empty() || have_speed || have_turn) {
-    // The command overrides replace the scenario's command sequence by one segment.
-    CommandSegment seg = sc.commands.empty() ? CommandSegment{} : sc.commands.front();
-    seg.time_s = 0.0;
-    if (!gait.empty())
-      seg.gait = gait;
-    if (have_speed)
-      seg.speed_mps = speed;
-    if (have_turn)
-      seg.turn_radps = turn;
-    sc.commands = {seg};
+  try {
+    apply_overrides(sc, over);
+  } catch (const ScenarioError& e) {  // a command-line value: the command line is wrong
+    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
+    return kExitUsage;
   }
   RunOptions opt;
   opt.log_path = log_path;
@@ -177,11 +124,17 @@ int main(int argc, char** argv) {
   RunSummary r;
   int64_t sticking_steps = 0;
   int64_t redone_steps = 0;
-  {
+  try {
     Simulation sim(sc, opt);
     r = sim.run();
     sticking_steps = sim.world().sticking_steps();
     redone_steps = sim.world().redone_steps();
+  } catch (const ScenarioError& e) {  // refused by the world before it ran (start overlaps)
+    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
+    return kExitScenario;
+  } catch (const SimulationError& e) {  // no summary: the run did not finish
+    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
+    return e.kind() == SimulationError::Kind::kLog ? kExitLog : kExitDiverged;
   }  // the log is closed here
   const auto& m = r.metrics;
   nlohmann::ordered_json j;
@@ -217,6 +170,10 @@ int main(int argc, char** argv) {
       r.steps > 0 ? 1e6 * r.publish_wall_s / static_cast<double>(r.steps) : 0.0;
   j["controller"] = sc.controller_type;
   j["ik_status"] = r.ik_status;
+  // The stand-up reached its poses only if no leg's IK clamped or failed (an unreachable
+  // stand_height_m, a foot_radius_m beyond the leg's reach).
+  j["stand_up"] = r.ik_status == 0 ? "ok" : "ik_failed";
+  j["ik_status_flags"] = ik_flags(r.ik_status);
   j["friction"] = sc.world.physics.friction;
   j["terrain"] = terrain_type_name(sc.world.terrain.type);
   j["stepper"] = sc.world.physics.quickstep ? "quickstep" : "exact";
@@ -228,10 +185,10 @@ int main(int argc, char** argv) {
                     {"speed_mps", sc.commands.front().speed_mps},
                     {"turn_radps", sc.commands.front().turn_radps}};
   }
-  if (json) {
-    std::cout << j.dump() << std::endl;
-  } else {
-    std::cout << j.dump(2) << std::endl;
-  }
+  // The scenario is valid UTF-8 (the parser checks), so nothing here needs replacing; the
+  // handler only makes sure the summary can never throw after a finished run.
+  const auto replace = nlohmann::ordered_json::error_handler_t::replace;
+  std::cout << (json ? j.dump(-1, ' ', false, replace) : j.dump(2, ' ', false, replace))
+            << std::endl;
   return 0;
 }

@@ -26,9 +26,20 @@ int64_t period_us(double rate_hz, int64_t step_us) {
 
 Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
     : scenario_(scenario), options_(options), model_(bluefoot_default_model()) {
+  if (!(scenario_.duration_s >= kMinDuration_s && scenario_.duration_s <= kMaxDuration_s)) {
+    // (A Scenario built in code: the parser and the overrides refuse these already.)
+    throw ScenarioError(scenario_.source + ": key 'duration_s': expected a number (s) in [" +
+                        std::to_string(kMinDuration_s) + ", " + std::to_string(kMaxDuration_s) +
+                        "], got " + std::to_string(scenario_.duration_s));
+  }
   lcm_ = std::make_unique<lcm::LCM>("memq://");
   if (!options_.log_path.empty()) {
     log_ = std::make_unique<EventLogWriter>(*lcm_, options_.log_path, &stamp_us_);
+    if (!log_->ok()) {
+      throw SimulationError(
+          SimulationError::Kind::kLog,
+          options_.log_path + ": cannot open the log for writing: " + log_->error());
+    }
   }
   scenario_.world.gravity_mps2 = static_cast<double>(model_.gravity_mps2);
   scenario_.world.physics.step_s = 1.0 / static_cast<double>(model_.rates.simulator_hz);
@@ -56,6 +67,7 @@ Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
   samples_.lidar_ranges.assign(lidars_.size(), nullptr);
   battery_ = std::make_unique<BatteryModel>(scenario_.battery, model_.servo);
   place_robot();
+  check_start_clear();
   const Eigen::Matrix3d base = world_->terrain().base_rotation();
   const Eigen::Vector3d heading = base * Eigen::Vector3d(std::cos(scenario_.start_yaw_rad),
                                                          std::sin(scenario_.start_yaw_rad), 0);
@@ -64,6 +76,64 @@ Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
 }
 
 Simulation::~Simulation() = default;
+
+void Simulation::check_start_clear() const {
+  const std::vector<std::string> hits = world_->start_overlaps();
+  if (hits.empty()) {
+    return;
+  }
+  // ODE cannot separate bodies that start inside each other: it flings them apart or fails.
+  const std::string& what = hits.front();
+  const bool terrain = what == "terrain";
+  throw ScenarioError(
+      scenario_.source + ": key '" + (terrain ? std::string("terrain") : what) + "': expected " +
+      (terrain ? "terrain clear of the robot at its start (a step or stairs under it, a rough "
+                 "patch without a flat start, or a sitting height below the trunk's)"
+               : "an obstacle clear of the robot at its start") +
+      ", got one the robot stands inside (start_xyz_m [" +
+      std::to_string(scenario_.start_xyz_m.x()) + ", " + std::to_string(scenario_.start_xyz_m.y()) +
+      ", " + std::to_string(scenario_.start_xyz_m.z()) + "])");
+}
+
+void Simulation::fail_diverged() {
+  const Divergence& d = world_->divergence();
+  std::string cause;
+  const double t = d.time_s;
+  for (const Disturbance& x : scenario_.world.disturbances) {
+    const double end = x.time_s + std::max(x.duration_s, scenario_.world.physics.step_s);
+    if (t >= x.time_s - 1e-9 && t <= end + 0.2) {
+      cause = "the disturbance at " + std::to_string(x.time_s) + " s (force " +
+              std::to_string(x.force_W_N.norm()) + " N, impulse " +
+              std::to_string(x.impulse_W_Ns.norm()) + " N s) is more than the solver resolves";
+      break;
+    }
+  }
+  if (cause.empty() && d.what.rfind("ODE", 0) == 0) {
+    cause = "ODE could not solve the step";
+  }
+  if (cause.empty()) {
+    const std::string m = World::last_ode_message();
+    cause = m.empty() ? "an unstable physics setting (physics.contact_cfm, contact_erp, "
+                        "armature_kgm2) or a terrain the contacts cannot hold"
+                      : "ODE warned: " + m;
+  }
+  std::string log_note;
+  if (log_) {
+    log_->flush();  // what was written until now stays readable
+    log_note = "; the log up to then is in " + options_.log_path;
+  }
+  throw SimulationError(SimulationError::Kind::kDiverged,
+                        scenario_.source + ": the simulation diverged at t = " + std::to_string(t) +
+                            " s (" + d.what + "); likely cause: " + cause + log_note);
+}
+
+void Simulation::check_log() {
+  if (log_ && log_->failed()) {
+    throw SimulationError(SimulationError::Kind::kLog,
+                          options_.log_path + ": writing the log failed at t = " +
+                              std::to_string(world_->time_s()) + " s: " + log_->error());
+  }
+}
 
 void Simulation::place_robot() {
   // Sitting pose from the controller at t = 0, the trunk at the sitting height above the ground
@@ -103,6 +173,9 @@ void Simulation::tick() {
   // 6. Physics: servo torques, disturbances, contacts, one ODE step to t + step.
   stamp_us_ = t_us + step_us_;
   step_physics();
+  if (world_->divergence().diverged) {
+    fail_diverged();  // stops the run: nothing below would be physical
+  }
   // 7. Sensors are sampled at their rates (the battery integrates every step); nothing is
   //    published yet.
   sample_sensors(stamp_us_);
@@ -119,6 +192,7 @@ void Simulation::tick() {
   harness_->run_post_hooks();
   // 11. LCM messages are handled (the log is written), and time advances to t + step.
   harness_->handle_pending_messages();
+  check_log();
   harness_->advance();
   // 12. Once a second: run metrics and link statistics.
   publish_run_status(harness_->now_us());
@@ -322,6 +396,10 @@ RunSummary Simulation::run() {
   summary_.standing_samples = metrics_->active_samples();
   lcm_->publish("RUN_METRICS", &summary_.metrics);
   harness_->handle_pending_messages();
+  if (log_) {
+    log_->flush();  // a full disk shows here at the latest
+  }
+  check_log();
   summary_.steps = steps;
   summary_.log_events = log_ ? log_->events() : 0;
   summary_.wall_time_s = seconds_since(t0);

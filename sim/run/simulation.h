@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include <lcm/lcm-cpp.hpp>
@@ -39,6 +40,19 @@ enum class ServoBusTurnaround : uint8_t {
   kUartDriver,   ///< the UART does, as the TM4C driver's `half_duplex` mode (HostUart)
 };
 
+/// A run that started but cannot go on: the world diverged, or the log cannot be written. The
+/// message names the scenario file, the simulated time and the likely cause (or the log's path);
+/// the log written until then has been flushed.
+class SimulationError : public std::runtime_error {
+ public:
+  enum class Kind { kDiverged, kLog };
+  SimulationError(Kind kind, const std::string& what) : std::runtime_error(what), kind_(kind) {}
+  Kind kind() const { return kind_; }
+
+ private:
+  Kind kind_;
+};
+
 struct RunSummary {
   bluefoot::lcmt_run_metrics metrics;
   int64_t steps = 0;
@@ -60,9 +74,13 @@ class Simulation {
   static constexpr int64_t kBatteryPeriod_us = 100000;
   static constexpr int64_t kRunMetricsPeriod_us = 1000000;
 
+  /// Throws ScenarioError for a scenario the world refuses (an obstacle or the terrain inside the
+  /// robot's start, a duration out of range) and SimulationError(kLog) for a log that cannot be
+  /// opened: both before anything runs.
   Simulation(const Scenario& scenario, const RunOptions& options);
   ~Simulation();
-  /// Runs to the scenario's duration.
+  /// Runs to the scenario's duration. Throws SimulationError when the world diverges or a log
+  /// write fails (no summary then).
   RunSummary run();
   /// One physics step (1 ms) of everything: see the phases in simulation.cpp.
   void tick();
@@ -109,6 +127,9 @@ class Simulation {
   void publish_run_status(int64_t t_us);
 
   void place_robot();
+  void check_start_clear() const;
+  [[noreturn]] void fail_diverged();
+  void check_log();
 
   /// What sample_sensors() took in this tick, for publish_samples().
   struct TickSamples {

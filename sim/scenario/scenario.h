@@ -3,7 +3,9 @@
 // and a bad file gets a ScenarioError naming the file, the key and what was expected.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,6 +23,19 @@ class ScenarioError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// The physical bounds of the scenario keys that have no narrower range (docs/simulator.md,
+// "Scenario ranges"). Each is far beyond anything the 2 kg robot meets and near enough that ODE
+// and the float32 firmware still compute with it.
+inline constexpr double kMinDuration_s = 0.001;    ///< one physics step
+inline constexpr double kMaxDuration_s = 86400.0;  ///< one day of simulated time
+inline constexpr double kMaxPosition_m = 100.0;    ///< start and obstacle positions, |x|, |y|, |z|
+inline constexpr double kMinObstacle_m = 0.001;    ///< obstacle sides: positive, at least 1 mm
+inline constexpr double kMaxObstacle_m = 20.0;     ///< and at most the terrain's extent
+inline constexpr double kMaxForce_N = 100.0;       ///< push, per axis: 5 x the robot's weight
+inline constexpr double kMaxImpulse_Ns = 10.0;     ///< per axis: 5 m/s to the 2 kg robot
+inline constexpr double kMaxMount_m = 0.5;         ///< points on the trunk (sensors, pushes)
+inline constexpr size_t kMaxScenarioBytes = 1U << 20;  ///< a scenario file is at most 1 MiB
 
 /// One commanded segment: from `time_s` on, walk with this gait, speed and turn rate.
 struct CommandSegment {
@@ -49,9 +64,28 @@ struct Scenario {
   double feedback_rate_hz = 0.0;  ///< lcmt_joint_feedback; 0: the servo bus rate of the model
 };
 
-/// Loads `path`; throws ScenarioError("<path>: key '<a.b>': expected <what>, got <value>").
+/// Loads `path` (a regular file of at most kMaxScenarioBytes); throws
+/// ScenarioError("<path>: key '<a.b>': expected <what>, got <value> (line N)"). Invalid UTF-8,
+/// a key given twice, a second YAML document, an empty list entry, an integer not in decimal
+/// and any value outside its range are errors.
 Scenario load_scenario(const std::string& path);
 /// The same from text (`source` names it in errors).
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source);
+
+/// Command-line values (as typed) for scenario keys. Each is checked by the reader of the key it
+/// overrides, against the same range, with the same message ("command line --duration: key
+/// 'duration_s': expected ..."). speed, turn and gait replace the command sequence by one segment.
+struct ScenarioOverrides {
+  std::optional<std::string> duration_s;  ///< --duration -> duration_s
+  std::optional<std::string> seed;        ///< --seed -> seed
+  std::optional<std::string> friction;    ///< --friction -> physics.friction
+  std::optional<std::string> stepper;     ///< --stepper -> physics.stepper
+  std::optional<std::string> iterations;  ///< --iterations -> physics.iterations
+  std::optional<std::string> gait;        ///< --gait -> commands[0].gait
+  std::optional<std::string> speed_mps;   ///< --speed -> commands[0].speed_mps
+  std::optional<std::string> turn_radps;  ///< --turn -> commands[0].turn_radps
+};
+/// Applies `o` to `s`; throws ScenarioError for a value the scenario key would refuse.
+void apply_overrides(Scenario& s, const ScenarioOverrides& o);
 
 }  // namespace bluefoot::sim

@@ -1,10 +1,15 @@
 #include "support/event_log.h"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
 namespace bluefoot::sim {
 
 EventLogWriter::EventLogWriter(lcm::LCM& lcm, const std::string& path, const int64_t* utime)
     : lcm_(lcm), log_(std::make_unique<lcm::LogFile>(path, "w")), utime_(utime) {
   if (!log_->good()) {
+    error_ = std::strerror(errno);
     log_.reset();
     return;
   }
@@ -24,7 +29,25 @@ void EventLogWriter::on_message(const lcm::ReceiveBuffer* rbuf, const std::strin
   ev.channel = channel;
   ev.datalen = static_cast<int32_t>(rbuf->data_size);
   ev.data = rbuf->data;
-  log_->writeEvent(&ev);
+  if (failed_) {
+    return;
+  }
+  errno = 0;
+  if (log_->writeEvent(&ev) != 0 || std::ferror(log_->getFilePtr()) != 0) {
+    failed_ = true;
+    error_ = std::strerror(errno != 0 ? errno : EIO);
+  }
+}
+
+void EventLogWriter::flush() {
+  if (log_ == nullptr || failed_) {
+    return;
+  }
+  errno = 0;
+  if (std::fflush(log_->getFilePtr()) != 0 || std::ferror(log_->getFilePtr()) != 0) {
+    failed_ = true;
+    error_ = std::strerror(errno != 0 ? errno : EIO);
+  }
 }
 
 }  // namespace bluefoot::sim

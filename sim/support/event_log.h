@@ -21,6 +21,12 @@ class EventLogWriter {
 
   bool ok() const { return log_ != nullptr && log_->good(); }
   int64_t events() const { return events_; }
+  /// A write (or the last flush) failed: the log is incomplete. No further event is written.
+  bool failed() const { return failed_; }
+  /// Why the log could not be opened or written (strerror), "" if it could.
+  const std::string& error() const { return error_; }
+  /// Pushes what is buffered to the file (a failure sets failed()).
+  void flush();
 
  private:
   void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
@@ -30,6 +36,8 @@ class EventLogWriter {
   const int64_t* utime_;
   lcm::Subscription* sub_ = nullptr;
   int64_t events_ = 0;
+  bool failed_ = false;
+  std::string error_;
 };
 
 }  // namespace bluefoot::sim

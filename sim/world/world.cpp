@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 
 #include "world/servo_model.h"
 
@@ -20,12 +22,48 @@ constexpr int kStickBackoffSteps = 20;
 // size of the LCP friction rows' own CFM error (1e-9 x force) at 10 N.
 constexpr double kStickForceToleranceN = 1e-3;
 
+// ODE's error and debug handlers abort() the process after printing; its message handler only
+// prints. Ours throw OdeFailure (caught in World::step, which ends the run with an error) and
+// keep the last warning for the error message.
+std::string& last_message() {
+  static std::string m;
+  return m;
+}
+
+std::string format_ode(int num, const char* msg, va_list ap) {
+  char buf[512];
+  std::vsnprintf(buf, sizeof buf, msg, ap);
+  return "ODE " + std::to_string(num) + ": " + buf;
+}
+
+[[noreturn]] void on_ode_error(int num, const char* msg, va_list ap) {
+  throw OdeFailure("ODE error " + format_ode(num, msg, ap));
+}
+
+[[noreturn]] void on_ode_debug(int num, const char* msg, va_list ap) {
+  throw OdeFailure("ODE internal error (assertion) " + format_ode(num, msg, ap));
+}
+
+void on_ode_message(int num, const char* msg, va_list ap) {
+  last_message() = format_ode(num, msg, ap);
+}
+
 void ensure_ode_initialised() {
   static const bool once = [] {
     dInitODE2(0);
+    dSetErrorHandler(&on_ode_error);
+    dSetDebugHandler(&on_ode_debug);
+    dSetMessageHandler(&on_ode_message);
     return true;
   }();
   (void)once;
+}
+
+std::string vec_text(const dReal* v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.3g, %.3g, %.3g)", static_cast<double>(v[0]),
+                static_cast<double>(v[1]), static_cast<double>(v[2]));
+  return buf;
 }
 
 Eigen::Vector3d vec3(const float v[3]) {
@@ -416,7 +454,70 @@ void World::gather_contacts() {
   }
 }
 
+std::string World::last_ode_message() {
+  return last_message();
+}
+
+void World::check_divergence() {
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    const dReal* p = dBodyGetPosition(bodies_[i]);
+    const dReal* v = dBodyGetLinearVel(bodies_[i]);
+    const dReal* w = dBodyGetAngularVel(bodies_[i]);
+    const char* part = i == 0 ? "trunk" : "link";
+    std::string what;
+    const Eigen::Vector3d pv = vec3(p), vv = vec3(v), wv = vec3(w);
+    if (!pv.allFinite() || !vv.allFinite() || !wv.allFinite()) {
+      what = std::string(part) + " state is not finite: position " + vec_text(p) + " m, velocity " +
+             vec_text(v) + " m/s";
+    } else if (vv.norm() > kMaxBodySpeed_mps) {
+      what = std::string(part) + " speed " + std::to_string(vv.norm()) + " m/s (limit " +
+             std::to_string(kMaxBodySpeed_mps) + ")";
+    } else if (wv.norm() > kMaxBodyRate_radps) {
+      what = std::string(part) + " rotation rate " + std::to_string(wv.norm()) + " rad/s (limit " +
+             std::to_string(kMaxBodyRate_radps) + ")";
+    } else if (pv.norm() > kMaxBodyDistance_m) {
+      what = std::string(part) + " " + std::to_string(pv.norm()) + " m from the origin (limit " +
+             std::to_string(kMaxBodyDistance_m) + ")";
+    }
+    if (!what.empty()) {
+      divergence_ = Divergence{true, time_s(), what};
+      return;
+    }
+  }
+}
+
+std::vector<std::string> World::start_overlaps() const {
+  std::vector<std::string> out;
+  const std::vector<dGeomID>& env = terrain_->geoms();
+  const size_t first_obstacle = env.size() - config_.obstacles.size();
+  for (size_t i = 0; i < env.size(); ++i) {
+    for (dGeomID g : robot_geoms_) {
+      dContactGeom c;
+      if (dCollide(g, env[i], 1, &c, sizeof(dContactGeom)) > 0) {
+        out.push_back(i >= first_obstacle ? "obstacles[" + std::to_string(i - first_obstacle) + "]"
+                                          : std::string("terrain"));
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 void World::step() {
+  if (divergence_.diverged) {
+    return;
+  }
+  try {
+    step_unchecked();
+  } catch (const OdeFailure& e) {
+    dJointGroupEmpty(contact_group_);
+    divergence_ = Divergence{true, time_s(), e.what()};
+    return;
+  }
+  check_divergence();
+}
+
+void World::step_unchecked() {
   apply_servos();
   apply_disturbances();
   contacts_.clear();

@@ -5,6 +5,8 @@
 
 #include <array>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <ode/ode.h>
@@ -54,6 +56,26 @@ struct WorldConfig {
   double gravity_mps2 = 9.81;
 };
 
+/// Limits of a sane robot state: beyond any of them the step has diverged (a solver blow-up, a
+/// push or a penetration ODE could not resolve), and the run stops (World::divergence()).
+inline constexpr double kMaxBodySpeed_mps = 100.0;    ///< 20 x the servo-driven foot speed
+inline constexpr double kMaxBodyRate_radps = 1000.0;  ///< 190 x the AX-12A's top speed
+inline constexpr double kMaxBodyDistance_m = 1000.0;  ///< from the world origin
+
+/// ODE reported an internal error (dError) or a failed assertion (dDebug): thrown by the handlers
+/// World installs in place of ODE's abort(), and caught by World::step().
+class OdeFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Why the world stopped being physical, for the error the run ends with.
+struct Divergence {
+  bool diverged = false;
+  double time_s = 0.0;  ///< simulated time of the step that failed
+  std::string what;     ///< the first limit crossed, or ODE's own message
+};
+
 /// Which robot part a geom is (for contacts).
 struct GeomTag {
   int leg = -1;   ///< 0..3, or -1 for the trunk
@@ -78,8 +100,15 @@ class World {
   /// Torque Enable of servo `joint` (AX-12A register 24): off leaves the joint limp.
   void set_joint_enabled(int joint, bool on);
 
-  /// One physics step of config().physics.step_s.
+  /// One physics step of config().physics.step_s. After a step that diverged (non-finite or
+  /// runaway body state, or an ODE error) the world stays as it was left and steps no more.
   void step();
+  const Divergence& divergence() const { return divergence_; }
+  /// What the robot, as placed, intersects: "obstacles[i]" or "terrain" for every environment
+  /// geom that touches a robot geom (empty when the start is clear).
+  std::vector<std::string> start_overlaps() const;
+  /// The last message ODE printed through dMessage (warnings), "" if none.
+  static std::string last_ode_message();
 
   double time_s() const { return static_cast<double>(steps_) * config_.physics.step_s; }
   int64_t steps() const { return steps_; }
@@ -121,6 +150,8 @@ class World {
   void step_quick();            // dWorldQuickStep with LCP contacts
   void step_exact();            // dWorldStep, sticking feet redone with LCP contacts if one slipped
   void finish_servo_torques();  // tau_ = friction + the motor row's solved torque
+  void check_divergence();      // the limits above, on every body
+  void step_unchecked();        // step() without the guard
   void apply_servos();
   void apply_disturbances();
   void gather_contacts();
@@ -174,6 +205,7 @@ class World {
   Eigen::Vector3d total_force_ = Eigen::Vector3d::Zero();
   int contact_count_ = 0;
   int64_t steps_ = 0;
+  Divergence divergence_;
 };
 
 }  // namespace bluefoot::sim
