@@ -348,7 +348,7 @@ def images(build_dir):
 def report(preset):
     """Called by `tools/bluefoot build` after a chip build: the size table. Returns 0 (the
     budgets are enforced by the ctest `image.*.budgets`), 1 if no image was built."""
-    from .. import paths
+    from . import paths
     imgs = [i for i in images(paths.build_dir(preset)) if os.path.exists(i["elf"])]
     if not imgs:
         print(f"firmware: no images in {paths.build_dir(preset)}/images")
