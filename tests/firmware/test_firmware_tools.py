@@ -148,3 +148,15 @@ def test_rm48_real_run_needs_a_ccxml_and_never_runs_the_placeholder(tmp_path):
                         "--ccxml", str(ccxml)], capture_output=True, text=True, env=env)
     assert r.returncode == 0, r.stderr
     assert marker.exists()
+
+
+def test_the_size_report_runs_as_part_of_the_cli_package(tmp_path, monkeypatch):
+    # `tools/bluefoot build tm4c123` imports firmware_report from the bluefoot_cli package (its
+    # relative imports broke once when it moved): with no images it says so and returns 1.
+    sys.path.insert(0, os.path.join(REPO, "tools"))
+    import importlib
+
+    rep = importlib.import_module("bluefoot_cli.firmware_report")
+    paths = importlib.import_module("bluefoot_cli.paths")
+    monkeypatch.setattr(paths, "build_dir", lambda preset: str(tmp_path / preset))
+    assert rep.report("tm4c123") == 1
