@@ -55,6 +55,7 @@ bluefoot_project_flags(bluefoot_sil_demo)
 
 bluefoot_add_gtest(bluefoot_sim_run_test
   SOURCES scenario/scenario_test.cpp scenario/scenario_fuzz_test.cpp run/simulation_test.cpp
+          run/run_failures_test.cpp
           harness/hal_demo_test.cpp
           world/sticking_contact_test.cpp run/servo_bus_endpoint_test.cpp
   LIBS bluefoot_sim_run)
