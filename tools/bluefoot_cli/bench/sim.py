@@ -16,6 +16,7 @@ NAME = "sim"
 HELP = "us per 1 ms step of the simulator (physics alone, everything) and the real-time factor"
 
 GOAL_US = 25.0  # issue 4: 40x real time, everything included
+DURATION_MIN_S, DURATION_MAX_S = 0.001, 86400.0  # kMinDuration_s, kMaxDuration_s
 
 
 def add_arguments(parser):
@@ -56,8 +57,16 @@ def _stepper(iters):
 
 
 def run(args):
-    if not args.min_time > 0 or not args.duration > 0 or args.duration == float("inf"):
-        sys.stderr.write("bench sim: --min-time and --duration must be finite and > 0\n")
+    import math
+
+    if not (math.isfinite(args.min_time) and args.min_time > 0):
+        sys.stderr.write(f"bench sim: --min-time: expected a number (s) > 0, got {args.min_time}\n")
+        return 2
+    # The range of the scenario key it overrides (sim/scenario/scenario.h), checked before the
+    # benchmarks run rather than after.
+    if not (math.isfinite(args.duration) and DURATION_MIN_S <= args.duration <= DURATION_MAX_S):
+        sys.stderr.write(f"bench sim: --duration (scenario key 'duration_s'): expected a number "
+                         f"(s) in [{DURATION_MIN_S:g}, {DURATION_MAX_S:g}], got {args.duration}\n")
         return 2
     exe = os.path.join(paths.build_dir("host"), "sim", "bluefoot_sim_benchmark")
     err = runner.ensure_built()

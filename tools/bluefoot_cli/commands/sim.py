@@ -40,7 +40,8 @@ def add_arguments(parser):
 
 def _table(summary):
     rows = [k for k in KEYS if k in summary] + \
-        [k for k in ("scenario", "terrain", "friction", "stepper", "controller", "us_per_step",
+        [k for k in ("stand_up", "scenario", "terrain", "friction", "stepper", "controller",
+                     "us_per_step",
                      "physics_us_per_step") if k in summary]
     width = max(len(k) for k in rows)
     lines = []
@@ -55,15 +56,8 @@ def _table(summary):
 
 
 def run(args):
-    if args.duration is not None and not args.duration > 0:
-        sys.stderr.write("sim: --duration must be > 0\n")
-        return 2
-    if args.seed is not None and not 0 <= args.seed <= 2**63 - 1:
-        sys.stderr.write("sim: --seed must be in 0..9223372036854775807\n")
-        return 2
-    if args.friction is not None and args.friction < 0:
-        sys.stderr.write("sim: --friction must be >= 0\n")
-        return 2
+    # --duration, --seed, --friction, --speed, --turn and --iterations are checked by the
+    # simulator against the ranges of the scenario keys they override, with the same message.
     try:
         scenario = runner.resolve_scenario(args.scenario)
     except ValueError as e:
