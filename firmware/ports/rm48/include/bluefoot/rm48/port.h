@@ -20,7 +20,7 @@ struct PortHealth {
 
 /// What port_init() found.
 const PortHealth& port_health();
-/// The IMU's SPI bus (initialised by port_init); no hal::Imu exists yet (sensor parts unknown).
+/// The IMU's SPI bus (initialised by port_init); hal::Imu is rm48/imu12.h on it and MibSPI3.
 Rm48SpiBus& port_imu_bus();
 
 }  // namespace bluefoot::rm48
