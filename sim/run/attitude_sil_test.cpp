@@ -67,7 +67,7 @@ SilResult run_standing(double gyro_scale) {
   };
   const int64_t steps = static_cast<int64_t>(60.0 * static_cast<double>(robot.rates.simulator_hz));
   for (int64_t k = 0; k < steps; ++k) {
-    sim.step();
+    sim.tick();
   }
   return {metrics.attitude_rms_error_rad(),
           metrics.yaw_drift_radpm(),
