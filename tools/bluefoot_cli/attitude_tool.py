@@ -17,15 +17,12 @@ def executable(build=True):
     build_dir = os.environ.get("BLUEFOOT_BUILD_DIR") or paths.build_dir("host")
     exe = os.path.join(build_dir, "tools", "attitude_cli", TARGET)
     if not os.path.exists(exe) and build:
-        if not os.path.exists(os.path.join(build_dir, "CMakeCache.txt")):
-            r = subprocess.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO,
-                               stdout=subprocess.DEVNULL)
-            if r.returncode != 0:
-                raise AttitudeToolError("configuring the host preset failed")
-        r = subprocess.run(["cmake", "--build", build_dir, "-j", "2", "--target", TARGET],
-                           cwd=paths.REPO, stdout=subprocess.DEVNULL)
-        if r.returncode != 0:
-            raise AttitudeToolError(f"building {TARGET} failed")
+        from . import cmake_build
+
+        try:
+            cmake_build.build("host", [TARGET], build_dir=build_dir)
+        except cmake_build.BuildError as e:
+            raise AttitudeToolError(str(e)) from None
     if not os.path.exists(exe):
         raise AttitudeToolError(f"{exe} not found (tools/bluefoot build host)")
     return exe

@@ -42,9 +42,14 @@ def run(args):
         sys.stderr.write("bench upper: --min-time must be > 0 and --sil-seconds >= 0\n")
         return 2
     exe = os.path.join(paths.build_dir("host"), "upper_brain", "upper_benchmark")
-    if not upper_cmd.build() or subprocess.run(
-            ["cmake", "--build", "--preset", "host", "-j", "2", "--target", "upper_benchmark"],
-            cwd=paths.REPO, stdout=subprocess.DEVNULL).returncode != 0:
+    from .. import cmake_build
+
+    try:
+        ok = upper_cmd.build()
+        cmake_build.build("host", ["upper_benchmark"])
+    except cmake_build.BuildError:
+        ok = False
+    if not ok:
         sys.stderr.write("bench upper: building failed\n")
         return 1
     out = subprocess.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
