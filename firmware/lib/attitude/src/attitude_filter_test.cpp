@@ -190,6 +190,7 @@ TEST(AttitudeFilter, MagnetometerNeverTiltsTheAttitude) {
   const Vec3d u = q_true.conjugate() * Vec3d(std::cos(1.1), 0, -std::sin(1.1));
   AttitudeModelT<double> loose = m;
   loose.mag_nis_gate = 1e9;
+  loose.mag_heading_std = 0.05;  // a sharp update: it must still not tilt
   double nis = 0;
   ASSERT_EQ(ekf_mag_update(loose, s, u, false, &nis), UpdateResult::kUsed);
   EXPECT_LT((accel_h(s.q_WB) - up_before).norm(), 1e-12);
