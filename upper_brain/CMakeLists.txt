@@ -1,6 +1,12 @@
 # The ODROID "upper brain" (thesis chapter VI): LIDAR drivers, terrain from point clouds (PCL),
 # goal tracking (OpenCV), footholds and navigation. Linux only (host preset). docs/upper_brain.md.
 
+# Under ASan, Eigen stops trusting glibc's 16-byte aligned malloc (Memory.h checks
+# __SANITIZE_ADDRESS__) and pads its own allocations, while Debian's PCL, built without ASan, frees
+# them with plain free(): a bad free in host-asan. glibc's malloc is 16-byte aligned on x86-64 and
+# Eigen's default alignment is 16 here, so tell Eigen so in every upper-brain target.
+add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+
 # LIDAR drivers: parsers as byte-in state machines, the serial port behind a small interface.
 add_library(bluefoot_upper_drivers STATIC
   drivers/scip_parser.cpp drivers/urg_driver.cpp drivers/xv11_parser.cpp drivers/time_sync.cpp
@@ -56,6 +62,8 @@ bluefoot_add_gtest(upper_nav_test SOURCES nav/nav_test.cpp LIBS bluefoot_upper_n
 
 # Goal tracking (OpenCV) and the ray-cast camera renderer of the scene.
 add_library(bluefoot_upper_vision STATIC vision/scene_renderer.cpp vision/goal_tracker.cpp)
+# The ray caster's per-pixel loop, optimised in every preset (the host-asan test renders 300 frames).
+set_source_files_properties(vision/scene_renderer.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 target_include_directories(bluefoot_upper_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(bluefoot_upper_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(bluefoot_upper_vision PUBLIC bluefoot::eigen opencv_core opencv_imgproc
