@@ -13,7 +13,7 @@ import subprocess
 import sys
 import tempfile
 
-from .. import paths
+from .. import cmake_build, paths
 from ..commands import upper as upper_cmd
 
 NAME = "upper"
@@ -42,10 +42,10 @@ def run(args):
         sys.stderr.write("bench upper: --min-time must be > 0 and --sil-seconds >= 0\n")
         return 2
     exe = os.path.join(paths.build_dir("host"), "upper_brain", "upper_benchmark")
-    if not upper_cmd.build() or subprocess.run(
-            ["cmake", "--build", "--preset", "host", "-j", "2", "--target", "upper_benchmark"],
-            cwd=paths.REPO, stdout=subprocess.DEVNULL).returncode != 0:
-        sys.stderr.write("bench upper: building failed\n")
+    try:
+        cmake_build.build("host", ["bluefoot_upper", "upper_benchmark"])
+    except cmake_build.BuildError as e:
+        sys.stderr.write(f"bench upper: {e}\n")
         return 1
     out = subprocess.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
                          capture_output=True, text=True)

@@ -10,7 +10,7 @@ import os
 import subprocess
 import sys
 
-from .. import paths
+from .. import cmake_build, paths
 
 NAME = "upper"
 HELP = "run the upper brain on a serial port (--port) or in SIL (--sil); JSON summary"
@@ -44,14 +44,12 @@ def exe_path():
 
 
 def build(quiet=True):
-    out = subprocess.DEVNULL if quiet else None
-    if not os.path.exists(os.path.join(paths.build_dir("host"), "build.ninja")):
-        if subprocess.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO,
-                          stdout=out).returncode != 0:
-            return False
-    r = subprocess.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
-                        "bluefoot_upper"], cwd=paths.REPO, stdout=out)
-    return r.returncode == 0 and os.path.exists(exe_path())
+    try:
+        cmake_build.build("host", ["bluefoot_upper"], quiet=quiet)
+    except cmake_build.BuildError as e:
+        sys.stderr.write(f"upper: {e}\n")
+        return False
+    return os.path.exists(exe_path())
 
 
 def run(args):
