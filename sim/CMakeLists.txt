@@ -7,7 +7,7 @@ bluefoot_project_flags(bluefoot_sim_check)
 
 # Links, harness and logging (no physics): what a SIL node needs.
 add_library(bluefoot_sim_link STATIC
-  support/rng.cpp support/event_log.cpp
+  support/rng.cpp support/event_log.cpp support/stop_request.cpp
   link/uart_line.cpp link/lcm_uart.cpp link/half_duplex.cpp
   harness/sil_harness.cpp harness/lockstep.cpp harness/hal_demo_setup.cpp)
 target_include_directories(bluefoot_sim_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -14,6 +14,7 @@
 
 #include "run/simulation.h"
 #include "scenario/scenario.h"
+#include "support/stop_request.h"
 
 namespace {
 
@@ -53,6 +54,9 @@ bool parse_seed(const char* s, uint64_t& out) {
 
 int main(int argc, char** argv) {
   using namespace bluefoot::sim;
+  // SIGTERM/SIGINT/SIGHUP or the parent's death end the run at the next step: the log is closed
+  // complete up to there and the summary says "interrupted" (issue 14, docs/running.md).
+  install_stop_handlers();
   std::string scenario_path, log_path, gait;
   // No sentinel values: "--duration -1" or "--friction -1" must be refused, not read as "not
   // given".
@@ -168,6 +172,7 @@ int main(int argc, char** argv) {
   RunOptions opt;
   opt.log_path = log_path;
   opt.sensors = sensors;
+  opt.stop = stop_requested;
   if (progress) {
     opt.progress = [](double t, double total) {
       std::fprintf(stderr, "progress %.3f %.3f\n", t, total);
@@ -186,6 +191,11 @@ int main(int argc, char** argv) {
   const auto& m = r.metrics;
   nlohmann::ordered_json j;
   j["scenario"] = sc.name;
+  j["interrupted"] = r.interrupted;
+  if (r.interrupted) {
+    j["stopped_by"] = stop_reason();
+    j["duration_s"] = sc.duration_s;  // asked for; sim_time_s says how far the run got
+  }
   j["sim_time_s"] = m.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["real_time_factor"] = r.wall_time_s > 0 ? m.sim_time_s / r.wall_time_s : 0.0;
@@ -232,6 +242,11 @@ int main(int argc, char** argv) {
     std::cout << j.dump() << std::endl;
   } else {
     std::cout << j.dump(2) << std::endl;
+  }
+  if (r.interrupted) {
+    std::fprintf(stderr, "bluefoot_sim: stopped by %s at %.3f s of %.3f s; log closed there\n",
+                 stop_reason(), m.sim_time_s, sc.duration_s);
+    return stop_exit_code();
   }
   return 0;
 }

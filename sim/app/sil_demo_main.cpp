@@ -12,6 +12,7 @@
 
 #include "harness/hal_demo_setup.h"
 #include "harness/lockstep.h"
+#include "support/stop_request.h"
 
 namespace {
 
@@ -28,6 +29,9 @@ int usage(const std::string& why) {
 
 int main(int argc, char** argv) {
   using namespace bluefoot::sim;
+  // Nothing to flush: SIGTERM/SIGINT keep their default action; the parent's death ends it too
+  // (SIGHUP), so a node never waits on alone for a clock master that is gone (issue 14).
+  die_with_parent();
   std::string mode = "inproc", node, url = "udpm://239.255.76.67:7667?ttl=0";
   double duration_ms = 2000, seed = 1, ber = 0, drop = 0, cut0 = 0, cut1 = 0, latency_us = 0;
   for (int i = 1; i < argc; ++i) {

@@ -324,7 +324,12 @@ ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& 
 RunSummary Simulation::run() {
   const auto t0 = Clock::now();
   const int64_t steps = static_cast<int64_t>(std::llround(scenario_.duration_s * 1e6)) / step_us_;
-  for (int64_t i = 0; i < steps; ++i) {
+  int64_t done = 0;
+  for (; done < steps; ++done) {
+    if (options_.stop && options_.stop()) {
+      summary_.interrupted = true;
+      break;
+    }
     step();
     if (options_.progress && harness_->now_us() % 1000000 == 0) {
       options_.progress(world_->time_s(), scenario_.duration_s);
@@ -334,7 +339,7 @@ RunSummary Simulation::run() {
   summary_.standing_samples = metrics_->active_samples();
   lcm_->publish("RUN_METRICS", &summary_.metrics);
   harness_->handle_pending_messages();
-  summary_.steps = steps;
+  summary_.steps = done;
   summary_.log_events = log_ ? log_->events() : 0;
   summary_.wall_time_s = seconds_since(t0);
   // publish_wall_s so far covers the whole harness tick; take the physics and sensors out.

@@ -30,6 +30,9 @@ struct RunOptions {
   bool publish = true;   ///< truth and sensor messages on LCM (and so in the log)
   /// Called every simulated second with (sim time, duration), for progress displays.
   std::function<void(double, double)> progress;
+  /// Polled before every step: true ends the run there (a signal, issue 14). The summary then
+  /// covers the steps done and says interrupted; the log holds everything up to that step.
+  std::function<bool()> stop;
 };
 
 /// Who turns the half-duplex servo bus around (the direction pin kServoBusTxEnable).
@@ -48,13 +51,14 @@ struct RunSummary {
   double publish_wall_s = 0.0;   ///< LCM encode, publish, handle, log write
   uint8_t ik_status = 0;         ///< IkStatus bits seen by the test controller
   int64_t standing_samples = 0;  ///< metric samples while standing (0: run ended before)
+  bool interrupted = false;      ///< RunOptions::stop ended the run before its duration
 };
 
 class Simulation {
  public:
   Simulation(const Scenario& scenario, const RunOptions& options);
   ~Simulation();
-  /// Runs to the scenario's duration.
+  /// Runs to the scenario's duration, or until RunOptions::stop says stop.
   RunSummary run();
   /// One 1 ms step (for tests and the benchmark).
   void step();

@@ -2,9 +2,15 @@
 # Multi-process SIL inside a private network namespace: the clock master and the two processor
 # nodes of the HAL demo as three processes over LCM UDP multicast (ttl=0, only on this
 # namespace's lo), with link faults; their counters must equal the in-process run's.
-#   multiprocess_test.sh <bluefoot_sil_demo>   (run under `unshare -n` by ctest; exit 77 = skip)
+#   multiprocess_test.sh <bluefoot_sil_demo> [duration_ms]   (ctest; exit 77 = skip)
+# (a long duration_ms is for the test that signals this script: sim/tests/test_stop_signals.py)
+# SIGTERM, SIGINT or SIGHUP stop the three processes and remove the temporary folder (exit 128 +
+# signal); the programs are started in the background and waited for, because sh runs a trap only
+# after the foreground command ended. If this script is SIGKILLed, the programs get SIGHUP from
+# the kernel (bluefoot_sil_demo sets the parent-death signal).
 set -eu
 DEMO=$1
+DURATION_MS=${2:-3000}
 if [ "${BLUEFOOT_IN_NETNS:-}" != 1 ]; then
   if ! unshare -n true 2>/dev/null; then
     echo "multiprocess_test: cannot create a network namespace (unshare -n): skipped"
@@ -20,17 +26,35 @@ if [ "$(ip -o link show | grep -vc ': lo:')" != 0 ]; then
   echo "multiprocess_test: unexpected interfaces in the namespace"; exit 1
 fi
 OUT=$(mktemp -d)
+PIDS=""
+stop() {
+  trap - EXIT INT TERM HUP
+  [ -n "$PIDS" ] && kill -TERM $PIDS 2>/dev/null || true
+  [ -n "$PIDS" ] && wait $PIDS 2>/dev/null || true
+  rm -rf "$OUT"
+  echo "multiprocess_test: stopped by SIG$1" >&2
+  exit "$2"
+}
 trap 'rm -rf "$OUT"' EXIT
+trap 'stop HUP 129' HUP
+trap 'stop INT 130' INT
+trap 'stop TERM 143' TERM
 URL="udpm://239.255.76.67:7667?ttl=0"
-ARGS="--duration-ms 3000 --seed 7 --ber 1e-4 --drop 5e-4 --cut-start-ms 1000 --cut-end-ms 1100 --latency-us 150"
+ARGS="--duration-ms $DURATION_MS --seed 7 --ber 1e-4 --drop 5e-4 --cut-start-ms 1000 --cut-end-ms 1100 --latency-us 150"
 "$DEMO" --mode node --node tm4c --url "$URL" $ARGS > "$OUT/tm4c.json" &
 P1=$!
 "$DEMO" --mode node --node rm48 --url "$URL" $ARGS > "$OUT/rm48.json" &
 P2=$!
-"$DEMO" --mode clock --url "$URL" $ARGS > "$OUT/clock.json"
+"$DEMO" --mode clock --url "$URL" $ARGS > "$OUT/clock.json" &
+P3=$!
+PIDS="$P1 $P2 $P3"
+wait $P3
 wait $P1
 wait $P2
-"$DEMO" --mode inproc $ARGS > "$OUT/inproc.json"
+"$DEMO" --mode inproc $ARGS > "$OUT/inproc.json" &
+PIDS=$!
+wait $PIDS
+PIDS=""
 python3 - "$OUT" <<'PY'
 import json, sys
 d = sys.argv[1]

@@ -4,7 +4,7 @@ import json
 import os
 import subprocess
 
-from . import paths
+from . import paths, procs
 
 TARGET = "bluefoot_kin_tool"
 
@@ -19,12 +19,12 @@ def executable(build=True):
     exe = os.path.join(build_dir, "tools", "kinematics_cli", TARGET)
     if not os.path.exists(exe) and build:
         if not os.path.exists(os.path.join(build_dir, "CMakeCache.txt")):
-            r = subprocess.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO,
-                               stdout=subprocess.DEVNULL)
+            r = procs.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO,
+                          stdout=subprocess.DEVNULL)
             if r.returncode != 0:
                 raise KinToolError("configuring the host preset failed")
-        r = subprocess.run(["cmake", "--build", build_dir, "-j", "2", "--target", TARGET],
-                           cwd=paths.REPO, stdout=subprocess.DEVNULL)
+        r = procs.run(["cmake", "--build", build_dir, "-j", "2", "--target", TARGET],
+                      cwd=paths.REPO, stdout=subprocess.DEVNULL)
         if r.returncode != 0:
             raise KinToolError(f"building {TARGET} failed")
     if not os.path.exists(exe):
@@ -34,7 +34,7 @@ def executable(build=True):
 
 def run_text(*args):
     """Runs the tool with `args` and returns its JSON output as text."""
-    r = subprocess.run([executable(), *[str(a) for a in args]], capture_output=True, text=True)
+    r = procs.run([executable(), *[str(a) for a in args]], capture_output=True, text=True)
     if r.returncode != 0:
         raise KinToolError(r.stderr.strip() or f"{TARGET} failed with code {r.returncode}")
     return r.stdout

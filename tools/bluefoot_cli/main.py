@@ -13,7 +13,7 @@ import pkgutil
 import re
 import sys
 
-from . import paths
+from . import paths, procs
 from .commands import __path__ as _commands_path
 
 
@@ -62,6 +62,19 @@ def build_parser(mods):
 
 
 def main(argv):
+    """Runs one command; SIGTERM, SIGINT or SIGHUP stop it and what it started (procs.py): one
+    line on stderr, exit status 128 + signal."""
+    procs.install()
+    try:
+        return _main(argv)
+    except procs.Interrupted as e:
+        procs.finish()
+        name = argv[0] if argv and not argv[0].startswith("-") else ""
+        sys.stderr.write(e.line(name) + "\n")
+        return e.exit_code
+
+
+def _main(argv):
     mods = _load_commands()
     parser = build_parser(mods)
     if not argv:

@@ -19,6 +19,12 @@ import struct
 import subprocess
 import sys
 
+if __package__:
+    from . import procs
+else:  # run as a script by ctest: tools/bluefoot_cli/qemu.py run|compare|native ...
+    sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    from bluefoot_cli import procs
+
 QEMU = "qemu-system-arm"
 TIMEOUT_S = 30
 
@@ -42,7 +48,7 @@ def qemu_command(machine, elf, icount=False):
 def run_program(cmd, timeout=TIMEOUT_S):
     """Returns (exit code, output lines). A timeout is exit code -1 with a message line."""
     try:
-        r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+        r = procs.run(cmd, capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         return -1, [f"TIMEOUT after {timeout} s: {' '.join(cmd)}"]
     return r.returncode, (r.stdout + r.stderr).splitlines()
@@ -162,5 +168,16 @@ def main(argv):
     return 0
 
 
+def script_main(argv):
+    """As a script: SIGTERM, SIGINT, SIGHUP stop QEMU too (issue 14), exit status 128 + signal."""
+    procs.install()
+    try:
+        return main(argv)
+    except procs.Interrupted as e:
+        procs.finish()
+        sys.stderr.write(e.line("") + "\n")
+        return e.exit_code
+
+
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(script_main(sys.argv[1:]))

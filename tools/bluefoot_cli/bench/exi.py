@@ -5,11 +5,10 @@ Bytes per packet are the worst case: a text packet counts with its longest text.
 10 bits on the wire (8N1). Every link must stay under LIMIT of its capacity (docs/protocol.md).
 """
 import os
-import subprocess
 import sys
 
 from .. import exi_path  # noqa: F401
-from .. import paths
+from .. import paths, procs
 
 import bluefoot_exi as exi  # noqa: E402
 
@@ -96,7 +95,7 @@ def run(args):
             return 1
         sys.stdout.write("\n")
         sys.stdout.flush()
-        r = subprocess.run([exe] + args.bench_args.split())
+        r = procs.run([exe] + args.bench_args.split())
         if r.returncode != 0:
             return r.returncode
     return 0 if ok else 1

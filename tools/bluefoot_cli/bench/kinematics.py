@@ -4,10 +4,9 @@ Builds and runs the Google Benchmark program bluefoot_kinematics_benchmark of th
 """
 import json
 import os
-import subprocess
 import sys
 
-from .. import paths
+from .. import paths, procs
 
 NAME = "kinematics"
 HELP = "ns/call of the float32 kinematics on this host (Google Benchmark)"
@@ -20,13 +19,13 @@ def add_arguments(parser):
 def run(args):
     exe = os.path.join(paths.build_dir("host"), "firmware", "lib", "kinematics",
                        "bluefoot_kinematics_benchmark")
-    r = subprocess.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
-                        "bluefoot_kinematics_benchmark"], cwd=paths.REPO)
+    r = procs.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
+                   "bluefoot_kinematics_benchmark"], cwd=paths.REPO)
     if r.returncode != 0 or not os.path.exists(exe):
         sys.stderr.write("bench kinematics: building the benchmark failed (configure the host "
                          "preset first: tools/bluefoot build host)\n")
         return 1
-    out = subprocess.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
+    out = procs.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
                          capture_output=True, text=True)
     if out.returncode != 0:
         sys.stderr.write(out.stderr)

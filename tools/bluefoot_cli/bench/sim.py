@@ -9,7 +9,7 @@ import os
 import subprocess
 import sys
 
-from .. import paths
+from .. import paths, procs
 from ..simtools import runner
 
 NAME = "sim"
@@ -34,12 +34,12 @@ def run(args):
         return 2
     exe = os.path.join(paths.build_dir("host"), "sim", "bluefoot_sim_benchmark")
     err = runner.ensure_built()
-    r = subprocess.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
-                        "bluefoot_sim_benchmark"], cwd=paths.REPO, stdout=subprocess.DEVNULL)
+    r = procs.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
+                   "bluefoot_sim_benchmark"], cwd=paths.REPO, stdout=subprocess.DEVNULL)
     if err or r.returncode != 0 or not os.path.exists(exe):
         sys.stderr.write("bench sim: building the simulator failed\n")
         return 1
-    out = subprocess.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
+    out = procs.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
                          capture_output=True, text=True)
     if out.returncode != 0:
         sys.stderr.write(out.stderr)

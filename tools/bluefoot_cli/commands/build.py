@@ -5,7 +5,7 @@
 import subprocess
 import sys
 
-from .. import paths
+from .. import paths, procs
 
 NAME = "build"
 HELP = "configure and build: host, host-asan, tm4c123, rm48, firmware (both chips) or all"
@@ -37,12 +37,12 @@ def expand(names):
 
 def build_preset(preset, jobs=2):
     """Configure (if needed) and build `preset`; returns the exit code."""
-    r = subprocess.run(["cmake", "--preset", preset, "-Wno-dev"], cwd=paths.REPO,
-                       stdout=subprocess.DEVNULL if _configured(preset) else None)
+    r = procs.run(["cmake", "--preset", preset, "-Wno-dev"], cwd=paths.REPO,
+                  stdout=subprocess.DEVNULL if _configured(preset) else None)
     if r.returncode != 0:
         sys.stderr.write(f"build: configuring preset '{preset}' failed\n")
         return r.returncode
-    r = subprocess.run(["cmake", "--build", "--preset", preset, "-j", str(jobs)], cwd=paths.REPO)
+    r = procs.run(["cmake", "--build", "--preset", preset, "-j", str(jobs)], cwd=paths.REPO)
     if r.returncode != 0:
         sys.stderr.write(f"build: building preset '{preset}' failed\n")
     return r.returncode

@@ -7,10 +7,9 @@ board in this project's machines; --dry-run prints the exact command.
 """
 import os
 import shutil
-import subprocess
 import sys
 
-from .. import paths
+from .. import paths, procs
 
 NAME = "flash"
 HELP = "program the TM4C123 or RM48 image (lm4flash / openocd / TI dslite); --dry-run prints it"
@@ -119,7 +118,7 @@ def run(args):
         if not os.path.isfile(args.ccxml):
             sys.stderr.write(f"flash: --ccxml {args.ccxml}: no such file\n")
             return 1
-    rc = subprocess.run(argv).returncode
+    rc = procs.run(argv).returncode
     if rc != 0:
         sys.stderr.write(f"flash: {os.path.basename(tool)} failed (exit {rc}): is the board "
                          "connected and powered, and the probe's USB visible? (docs/flashing.md)\n")

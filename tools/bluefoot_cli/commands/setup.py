@@ -6,10 +6,9 @@ the pinned tools/setup/requirements.txt. Idempotent and quiet when everything is
 import hashlib
 import os
 import shutil
-import subprocess
 import sys
 
-from .. import paths
+from .. import paths, procs
 
 NAME = "setup"
 HELP = "install missing Debian packages and the Python venv (idempotent)"
@@ -30,7 +29,7 @@ def _packages():
 
 
 def _installed(pkg):
-    r = subprocess.run(["dpkg-query", "-W", "-f=${Status}", pkg], capture_output=True, text=True)
+    r = procs.run(["dpkg-query", "-W", "-f=${Status}", pkg], capture_output=True, text=True)
     return r.returncode == 0 and "install ok installed" in r.stdout
 
 
@@ -47,8 +46,8 @@ def _apt(missing, log):
     # a leaner install could pass here and fail on a fresh machine.
     env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
     log(f"setup: installing {len(missing)} Debian package(s): {' '.join(missing)}")
-    subprocess.run(_as_root(["apt-get", "update", "-qq"]), env=env, check=False)
-    r = subprocess.run(_as_root(["apt-get", "install", "-y", "-qq"] + missing),
+    procs.run(_as_root(["apt-get", "update", "-qq"]), env=env, check=False)
+    r = procs.run(_as_root(["apt-get", "install", "-y", "-qq"] + missing),
                        env=env, capture_output=True, text=True)
     still = [p for p in missing if not _installed(p)]
     if still:
@@ -81,12 +80,12 @@ def _venv(log):
         return 0
     if not os.path.exists(paths.VENV_PYTHON):
         log(f"setup: creating Python venv in {paths.VENV}")
-        r = subprocess.run([_base_python(), "-m", "venv", paths.VENV], capture_output=True, text=True)
+        r = procs.run([_base_python(), "-m", "venv", paths.VENV], capture_output=True, text=True)
         if r.returncode != 0:
             sys.stderr.write(r.stdout + r.stderr + "setup: FAILED to create the venv\n")
             return 1
     log("setup: installing Python packages from tools/setup/requirements.txt")
-    r = subprocess.run([paths.VENV_PYTHON, "-m", "pip", "install", "-q", "--disable-pip-version-check",
+    r = procs.run([paths.VENV_PYTHON, "-m", "pip", "install", "-q", "--disable-pip-version-check",
                         "-r", REQUIREMENTS], capture_output=True, text=True)
     if r.returncode != 0:
         sys.stderr.write(r.stdout[-4000:] + r.stderr[-4000:])

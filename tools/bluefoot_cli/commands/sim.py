@@ -6,10 +6,10 @@ shows progress on a terminal, prints a summary table (or one JSON object with --
 """
 import json
 import os
-import shutil
 import sys
 import tempfile
 
+from .. import procs
 from ..simtools import plots, runner
 
 NAME = "sim"
@@ -81,22 +81,29 @@ def run(args):
         if val is not None:
             extra += [flag, str(val)]
     tmp = None
+    pass_fds = ()
     if args.out:
         os.makedirs(args.out, exist_ok=True)
         log_path = os.path.join(args.out, "run.lcmlog")
     else:
-        tmp = tempfile.mkdtemp(prefix="bluefoot_sim_")
-        log_path = os.path.join(tmp, "run.lcmlog")
+        # The log is needed only for its hash: an unnamed file (O_TMPFILE) the simulator writes
+        # through /dev/fd, so nothing is left in /tmp on any exit path, even SIGKILL (issue 14).
+        tmp = tempfile.TemporaryFile(prefix="bluefoot_sim_")
+        pass_fds = (tmp.fileno(),)
+        log_path = f"/dev/fd/{tmp.fileno()}"
+    progress = runner.progress_printer()
     try:
-        rc, summary, err_text = runner.run_sim(scenario, log_path, extra,
-                                               progress=runner.progress_printer())
+        with procs.deferred():
+            rc, summary, err_text = runner.run_sim(scenario, log_path, extra, progress=progress,
+                                                   pass_fds=pass_fds)
+        if procs.stop_signal() is not None:
+            return _interrupted(args, scenario, summary, log_path, progress)
         if rc != 0 or summary is None:
             sys.stderr.write(err_text)
             return rc or 1
         if err_text:
             sys.stderr.write(err_text)
-        ordered = {k: summary[k] for k in KEYS if k in summary}
-        ordered.update({k: v for k, v in summary.items() if k not in ordered})
+        ordered = _ordered(summary)
         if args.out:
             with open(os.path.join(args.out, "summary.json"), "w") as f:
                 json.dump(ordered, f, indent=2)
@@ -115,4 +122,30 @@ def run(args):
         return 0
     finally:
         if tmp:
-            shutil.rmtree(tmp, ignore_errors=True)
+            tmp.close()
+
+
+def _ordered(summary):
+    ordered = {k: summary[k] for k in KEYS if k in summary}
+    ordered.update({k: v for k, v in summary.items() if k not in ordered})
+    return ordered
+
+
+def _interrupted(args, scenario, summary, log_path, progress):
+    """A signal stopped the run: keep what --out asked for, marked interrupted, then raise."""
+    signame = procs.signal_name(procs.stop_signal())
+    if summary is None:  # the simulator ended before it could write one
+        summary = {"scenario": scenario, "interrupted": True, "stopped_by": signame,
+                   "sim_time_s": None}
+    summary["interrupted"] = True
+    detail = ""
+    if summary.get("sim_time_s") is not None:
+        detail = f"the run reached {summary['sim_time_s']:.3f} s of {summary.get('duration_s')} s"
+    if args.out:
+        summary["log"] = log_path
+        with open(os.path.join(args.out, "summary.json"), "w") as f:
+            json.dump(_ordered(summary), f, indent=2)
+        detail += ("; " if detail else "") + f"log and summary (interrupted) in {args.out}"
+    if progress is not None:
+        sys.stderr.write("\n")  # end the progress bar's line
+    raise procs.Interrupted(procs.stop_signal(), detail)

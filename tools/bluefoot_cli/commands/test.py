@@ -4,11 +4,10 @@ This is the command CI runs (.ci/run). Nothing is skipped silently: a suite that
 run fails the command.
 """
 import os
-import subprocess
 import sys
 import time
 
-from .. import paths
+from .. import paths, procs
 from . import build
 
 NAME = "test"
@@ -42,7 +41,7 @@ def run(args):
         if args.regex:
             cmd += ["-R", args.regex]
         env = dict(os.environ, BLUEFOOT_VENV_PYTHON=paths.VENV_PYTHON)
-        r = subprocess.run(cmd, cwd=paths.REPO, env=env)
+        r = procs.run(cmd, cwd=paths.REPO, env=env)
         results.append((preset, "passed" if r.returncode == 0 else "FAILED"))
     print(f"\nbluefoot test: {time.monotonic() - t0:.0f} s")
     for preset, status in results:

@@ -5,7 +5,7 @@ import os
 import subprocess
 import sys
 
-from .. import paths
+from .. import paths, procs
 
 SCENARIOS = os.path.join(paths.REPO, "sim", "scenarios")
 DEFAULT_SCENARIO = "stand_flat"
@@ -23,10 +23,10 @@ def ensure_built(quiet=True):
     """Configures the host preset if needed and builds the simulator; returns an error or None."""
     out = subprocess.DEVNULL if quiet else None
     if not os.path.exists(os.path.join(paths.build_dir("host"), "build.ninja")):
-        r = subprocess.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO, stdout=out)
+        r = procs.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO, stdout=out)
         if r.returncode != 0:
             return "configuring the host preset failed"
-    r = subprocess.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
+    r = procs.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
                         "bluefoot_sim", "bluefoot_lcmtypes_gen"], cwd=paths.REPO, stdout=out)
     if r.returncode != 0 or not os.path.exists(exe_path()):
         return "building the simulator failed (see the compiler output above)"
@@ -56,10 +56,12 @@ def sha256_file(path):
     return h.hexdigest()
 
 
-def run_sim(scenario_file, log_path, extra_args=(), progress=None):
+def run_sim(scenario_file, log_path, extra_args=(), progress=None, pass_fds=()):
     """Runs one simulation; returns (returncode, summary dict or None, stderr text).
 
-    progress(t, total) is called for each progress line when given.
+    progress(t, total) is called for each progress line when given. A run stopped by a signal
+    (issue 14) returns its exit code (128 + signal) with the summary the simulator wrote, which
+    has "interrupted": true. Call it inside procs.deferred() to get that summary back.
     """
     cmd = [exe_path(), "--scenario", scenario_file, "--json"]
     if log_path:
@@ -68,8 +70,8 @@ def run_sim(scenario_file, log_path, extra_args=(), progress=None):
         cmd.append("--progress")
     cmd += list(extra_args)
     # errors="replace": a scenario file of binary junk is echoed in the error message.
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            errors="replace")
+    proc = procs.popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                       errors="replace", pass_fds=pass_fds)
     err_lines = []
     for line in proc.stderr:
         if line.startswith("progress ") and progress is not None:
@@ -79,19 +81,31 @@ def run_sim(scenario_file, log_path, extra_args=(), progress=None):
             except (IndexError, ValueError):
                 err_lines.append(line)
         else:
-            err_lines.append(line)
-    out = proc.stdout.read()
-    rc = proc.wait()
+            err_lines.append(in_our_terms(line))
+    out, _ = procs.wait(proc)
+    rc = proc.returncode
     summary = None
-    if rc == 0:
-        try:
-            summary = json.loads(out.strip().splitlines()[-1])
-        except (ValueError, IndexError):
-            err_lines.append("bluefoot_sim printed no summary\n")
+    try:
+        summary = json.loads(out.strip().splitlines()[-1])
+    except (ValueError, IndexError):
+        if rc == 0:
+            err_lines.append("sim: the simulator printed no summary\n")
             rc = 1
+    if rc != 0 and not (isinstance(summary, dict) and summary.get("interrupted")):
+        summary = None
     if summary is not None and log_path and os.path.exists(log_path):
         summary["log_sha256"] = sha256_file(log_path)
-    return rc, summary, "".join(err_lines)
+    return rc, summary, "".join(line for line in err_lines if line)
+
+
+def in_our_terms(line):
+    """A line of the simulator's stderr as `tools/bluefoot sim` reports it: its usage line (which
+    lists the binary's private options) dropped, its name replaced by the command's (issue 13)."""
+    if line.startswith("usage: bluefoot_sim"):
+        return ""
+    if line.startswith("bluefoot_sim: "):
+        line = "sim: " + line[len("bluefoot_sim: "):]
+    return line
 
 
 def progress_printer(stream=sys.stderr):
