@@ -3,3 +3,4 @@ add_test(NAME sim.multiprocess_lockstep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multiprocess_test.sh $<TARGET_FILE:bluefoot_sil_demo>)
 set_tests_properties(sim.multiprocess_lockstep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS sim)
 bluefoot_add_pytest(sim.cli ${CMAKE_CURRENT_SOURCE_DIR}/test_sim_cli.py LABELS sim)
+bluefoot_add_pytest(sim.stop_signals ${CMAKE_CURRENT_SOURCE_DIR}/test_sim_signals.py LABELS sim)

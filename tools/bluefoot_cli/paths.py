@@ -5,7 +5,8 @@ REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 TOOLS = os.path.join(REPO, "tools")
 VENV = os.path.join(REPO, ".venv")
 VENV_PYTHON = os.path.join(VENV, "bin", "python")
-BUILD = os.path.join(REPO, "build")
+# BLUEFOOT_BUILD_ROOT: another root of the preset build trees (tests use stand-in trees there).
+BUILD = os.environ.get("BLUEFOOT_BUILD_ROOT") or os.path.join(REPO, "build")
 PRESETS = ("host", "host-asan", "tm4c123", "rm48")
 
 
