@@ -9,23 +9,23 @@ sys.path.insert(0, os.path.join(REPO, "tools", "bluefoot_cli"))
 
 import qemu  # noqa: E402
 
+sys.path.insert(0, os.path.join(REPO, "tools", "bluefoot_cli", "tests"))
+from elf_images import tiny_image  # noqa: E402
+
 
 def _flash(*args):
     return subprocess.run([sys.executable, BLUEFOOT, "flash", *args], capture_output=True, text=True)
 
 
 def test_tm4c_dry_run_prints_the_lm4flash_command_for_the_raw_image(tmp_path):
-    elf = tmp_path / "app.elf"
-    elf.write_bytes(b"\x7fELF")
-    (tmp_path / "app.bin").write_bytes(b"\0" * 8)
+    elf = tiny_image(tmp_path, "tm4c")
     r = _flash("tm4c", "--dry-run", "--image-file", str(elf))
     assert r.returncode == 0, r.stderr
     assert r.stdout.splitlines()[0] == f"lm4flash -v {tmp_path / 'app.bin'}"
 
 
 def test_tm4c_openocd_uses_the_ek_board_file_and_the_elf(tmp_path):
-    elf = tmp_path / "app.elf"
-    elf.write_bytes(b"\x7fELF")
+    elf = tiny_image(tmp_path, "tm4c")
     r = _flash("tm4c", "--dry-run", "--tool", "openocd", "--image-file", str(elf))
     assert r.returncode == 0, r.stderr
     assert "board/ti_ek-tm4c123gxl.cfg" in r.stdout
@@ -39,11 +39,12 @@ def test_missing_image_is_a_clear_error(tmp_path):
 
 
 def test_rm48_uses_dslite_and_refuses_openocd(tmp_path):
-    elf = tmp_path / "m.elf"
-    elf.write_bytes(b"\x7fELF")
-    r = _flash("rm48", "--dry-run", "--image-file", str(elf), "--ccxml", "x.ccxml")
+    elf = tiny_image(tmp_path, "rm48", "m")
+    ccxml = tmp_path / "x.ccxml"
+    ccxml.write_text("<configurations/>")
+    r = _flash("rm48", "--dry-run", "--image-file", str(elf), "--ccxml", str(ccxml))
     assert r.returncode == 0, r.stderr
-    assert "--mode flash -c x.ccxml -e -f -v" in r.stdout
+    assert f"--mode flash -c {ccxml} -e -f -v" in r.stdout
     r = _flash("rm48", "--dry-run", "--tool", "openocd", "--image-file", str(elf))
     assert r.returncode != 0
     assert "OpenOCD cannot program the RM48" in r.stderr
@@ -129,8 +130,7 @@ def test_heap_check_fails_on_an_elf_that_calls_malloc_and_passes_one_that_does_n
 def test_rm48_real_run_needs_a_ccxml_and_never_runs_the_placeholder(tmp_path):
     # A stand-in dslite.sh that records being run: without --ccxml (or with a missing one) the
     # command must refuse before calling it.
-    elf = tmp_path / "m.elf"
-    elf.write_bytes(b"\x7fELF")
+    elf = tiny_image(tmp_path, "rm48", "m")
     marker = tmp_path / "ran"
     fake = tmp_path / "bin" / "dslite.sh"
     fake.parent.mkdir()
@@ -148,3 +148,41 @@ def test_rm48_real_run_needs_a_ccxml_and_never_runs_the_placeholder(tmp_path):
                         "--ccxml", str(ccxml)], capture_output=True, text=True, env=env)
     assert r.returncode == 0, r.stderr
     assert marker.exists()
+
+
+# Issue 13: a dry run checks everything but running the tool; the wrong chip's image, a non-ELF,
+# a missing --ccxml and a tool that cannot program the chip are errors that say what is wrong.
+def test_dry_run_refuses_the_other_chips_image_and_non_elf_files(tmp_path):
+    tm4c = tiny_image(tmp_path, "tm4c", "t")
+    rm48 = tiny_image(tmp_path, "rm48", "r")
+    r = _flash("tm4c", "--dry-run", "--image-file", rm48)
+    assert r.returncode == 2 and "image for the RM48" in r.stderr, r.stderr
+    r = _flash("tm4c", "--dry-run", "--tool", "openocd", "--image-file", rm48)
+    assert r.returncode == 2 and "image for the RM48" in r.stderr, r.stderr
+    r = _flash("rm48", "--dry-run", "--image-file", tm4c)
+    assert r.returncode == 2 and "image for the TM4C123" in r.stderr, r.stderr
+    for junk in ("/etc/passwd", sys.executable):  # not an ELF; an ELF for another machine
+        for chip in ("tm4c", "rm48"):
+            r = _flash(chip, "--dry-run", "--tool", "openocd" if chip == "tm4c" else "dslite",
+                       "--image-file", junk)
+            assert r.returncode == 2 and junk in r.stderr, (chip, junk, r.stderr)
+    assert _flash("tm4c", "--dry-run", "--image-file", tm4c).returncode == 0
+
+
+def test_dry_run_refuses_a_missing_ccxml_and_names_the_wrong_tool(tmp_path):
+    rm48 = tiny_image(tmp_path, "rm48")
+    r = _flash("rm48", "--dry-run", "--image-file", rm48, "--ccxml", str(tmp_path / "no.ccxml"))
+    assert r.returncode == 1 and "no.ccxml: no such file" in r.stderr, r.stderr
+    r = _flash("rm48", "--dry-run", "--tool", "lm4flash", "--image-file", rm48)
+    assert r.returncode == 2 and "lm4flash cannot program the RM48" in r.stderr, r.stderr
+    assert "OpenOCD" not in r.stderr
+    r = _flash("tm4c", "--dry-run", "--tool", "dslite", "--image-file", rm48)
+    assert r.returncode == 2 and "dslite cannot program the TM4C123" in r.stderr, r.stderr
+    r = _flash("tm4c", "--dry-run", "--ccxml", str(tmp_path / "app.c"))
+    assert r.returncode == 2 and "--ccxml is for the RM48" in r.stderr, r.stderr
+
+
+def test_empty_path_arguments_are_errors_not_left_out(tmp_path):
+    for opt in ("--image-file", "--image", "--ccxml"):
+        r = _flash("rm48", "--dry-run", opt, "")
+        assert r.returncode == 2 and "empty path" in r.stderr, (opt, r.stderr)

@@ -17,3 +17,12 @@ def build_dir(preset: str) -> str:
 
 def in_venv() -> bool:
     return os.path.realpath(os.sys.prefix) == os.path.realpath(VENV)
+
+
+def path_arg(text: str) -> str:
+    """argparse type of every path argument: an empty one ("") is an error, never "not given"."""
+    if text == "":
+        import argparse
+
+        raise argparse.ArgumentTypeError("an empty path names no file")
+    return text

@@ -1,6 +1,6 @@
 """`tools/bluefoot exi`: encode, decode and list EXI packets (docs/protocol.md).
 
-    exi decode [--hex] [FILE]          bytes (raw, or hex text with --hex) from FILE or stdin ->
+    exi decode [--hex] [FILE|-]        bytes (raw, or hex text with --hex) from FILE or stdin ->
                                        one JSON line per packet, then one line of counters
     exi encode TYPE [--seq N] [--FIELD VALUE ...]
                                        the frame as hex; fields left out are zero / empty;
@@ -13,6 +13,7 @@ import math
 import sys
 
 from .. import exi_path  # noqa: F401  (puts exi_protocol/python on sys.path)
+from .. import paths
 
 import bluefoot_exi as exi  # noqa: E402
 from bluefoot_exi import codec  # noqa: E402
@@ -28,7 +29,8 @@ def add_arguments(parser):
                        description="Find every EXI packet in a byte stream (garbage allowed) and print "
                                    "each as a JSON line {type, seq, fields}, then a line {counters}.")
     d.add_argument("--hex", action="store_true", help="input is hex text (any whitespace allowed)")
-    d.add_argument("file", nargs="?", help="input file (default: stdin)")
+    d.add_argument("file", nargs="?", type=paths.path_arg,
+                   help="input file; - or none: stdin")
     e = sub.add_parser("encode", help="encode one packet and print its bytes as hex",
                        description="Encode one packet; `exi encode TYPE --help` lists its fields.",
                        add_help=False)
@@ -48,7 +50,7 @@ def _fail(msg, code=2):
 
 
 def _read_input(args):
-    if args.file:
+    if args.file and args.file != "-":
         try:
             with open(args.file, "rb") as fh:
                 data = fh.read()

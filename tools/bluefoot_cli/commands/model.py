@@ -2,7 +2,7 @@
 import json
 import sys
 
-from .. import kin_tool, urdf
+from .. import kin_tool, paths, urdf
 
 NAME = "model"
 HELP = "the robot model: `model json` (every constant) or `model urdf [--out FILE]`"
@@ -13,7 +13,7 @@ def add_arguments(parser):
     sub = parser.add_subparsers(dest="model_command", metavar="json|urdf", required=True)
     sub.add_parser("json", help="print the RobotModel as JSON")
     u = sub.add_parser("urdf", help="write a URDF of the robot (links, joints, limits, inertias)")
-    u.add_argument("--out", help="file to write (default: stdout)")
+    u.add_argument("--out", type=paths.path_arg, help="file to write (default: stdout)")
 
 
 def run(args):

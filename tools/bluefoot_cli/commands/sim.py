@@ -9,7 +9,7 @@ import os
 import sys
 import tempfile
 
-from .. import procs
+from .. import paths, procs
 from ..simtools import plots, runner
 
 NAME = "sim"
@@ -23,11 +23,11 @@ KEYS = ["sim_time_s", "wall_time_s", "real_time_factor", "distance_m", "mean_spe
 
 
 def add_arguments(parser):
-    parser.add_argument("--scenario", help="scenario name in sim/scenarios/ or a YAML/JSON file "
+    parser.add_argument("--scenario", type=paths.path_arg, help="scenario name in sim/scenarios/ or a YAML/JSON file "
                         f"(default: {runner.DEFAULT_SCENARIO})")
     parser.add_argument("--duration", type=float, help="simulated seconds (default: the scenario's)")
     parser.add_argument("--seed", type=int, help="random seed (default: the scenario's)")
-    parser.add_argument("--out", help="directory for the LCM log (run.lcmlog), summary.json and plots")
+    parser.add_argument("--out", type=paths.path_arg, help="directory for the LCM log (run.lcmlog), summary.json and plots")
     parser.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     parser.add_argument("--gait", choices=["walk", "trot"], help="override the commanded gait")
     parser.add_argument("--speed", type=float, metavar="MPS", help="override the commanded speed")
