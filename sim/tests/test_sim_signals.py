@@ -26,6 +26,8 @@ SCENARIO = os.path.join(REPO, "sim", "scenarios", "stand_flat.yaml")
 @pytest.fixture(autouse=True)
 def _subreaper():
     pt.become_subreaper()
+    yield
+    pt.kill_leftovers()
 
 
 def _events(path):

@@ -29,6 +29,17 @@ def become_subreaper():
     assert ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0) == 0
 
 
+def kill_leftovers():
+    """SIGKILL whatever a failed test left running (so one failure does not leak processes)."""
+    for pid in live_tree():
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except OSError:
+            pass
+    time.sleep(0.05)
+    _reap_orphans()
+
+
 def _cmdline(pid):
     try:
         with open(f"/proc/{pid}/cmdline", "rb") as f:
@@ -96,9 +107,11 @@ def wait_for_process(word, timeout_s=60):
                     f"a process '{word}'; tree: {live_tree()}")
 
 
-def stop_and_check(p, signum, expect_line=True, within_s=2.0):
-    """Sends `signum` to `p`; asserts exit 128+signum within `within_s`, one stop line on stderr
-    and no traceback, and that no process of its tree is alive `within_s` after the signal."""
+def stop_and_check(p, signum, expect_line=True, within_s=2.0, first=None):
+    """Sends `signum` to `p`; asserts exit 128+signum (or 128+`first`, a signal sent before)
+    within `within_s`, one stop line on stderr and no traceback, and that no process of its tree
+    is alive `within_s` after the signal."""
+    reported = first or signum
     t0 = time.monotonic()
     os.kill(p.pid, signum)
     try:
@@ -116,11 +129,11 @@ def stop_and_check(p, signum, expect_line=True, within_s=2.0):
         time.sleep(0.05)
     err = open(p.err_path, errors="replace").read()
     assert not left, f"left running {within_s} s after the signal: {left}"
-    assert rc == 128 + signum, (rc, err)
+    assert rc == 128 + reported, (rc, err)
     assert took < within_s, f"exit took {took:.2f} s"
     assert "Traceback" not in err, err
     if expect_line:
-        name = signal.Signals(signum).name
+        name = signal.Signals(reported).name
         lines = [ln for ln in err.splitlines() if "stopped by" in ln]
         assert len(lines) == 1 and name in lines[0], err
     return err
