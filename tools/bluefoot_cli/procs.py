@@ -15,6 +15,7 @@ remove temporary files on the way out. A second signal SIGKILLs the children at 
 """
 import contextlib
 import ctypes
+import itertools
 import os
 import signal
 import subprocess
@@ -29,7 +30,9 @@ _PR_SET_PDEATHSIG = 1
 _children = {}  # pid -> Popen, the processes this command started and has not reaped
 _tree = {}  # pid -> start time (/proc/PID/stat field 22), every descendant seen at the signal
 _state = {"signum": None, "defer": 0, "installed": False}
-_lock = threading.Lock()
+# Reentrant: a signal handler runs in the main thread, maybe while the main thread holds it.
+_lock = threading.RLock()
+_signals_seen = itertools.count()
 
 
 class Interrupted(BaseException):
@@ -86,7 +89,8 @@ def deferred():
 
 
 def _on_signal(signum, _frame):
-    first = _state["signum"] is None
+    # next() is one call, so atomic even against a second signal's handler nested in this one.
+    first = next(_signals_seen) == 0
     if first:
         _state["signum"] = signum
         _signal_trees(signum)
@@ -130,8 +134,10 @@ def descendants(root):
 
 
 def _signal_trees(signum):
+    found = descendants(os.getpid())
     with _lock:
-        _tree.update(descendants(os.getpid()))
+        for pid, start in found.items():
+            _tree.setdefault(pid, start)
         groups = list(_children)
         tree = dict(_tree)
     for pid in groups:

@@ -6,7 +6,9 @@ a grandchild in a session of its own, which only the /proc walk of procs.py reac
 simulator is tested in sim/tests/test_sim_signals.py."""
 import os
 import signal
+import subprocess
 import sys
+import time
 
 import pytest
 
@@ -110,16 +112,13 @@ def test_a_second_signal_kills_at_once(tmp_path, bindir):
                  tmp=str(tmp_path))
     pt.wait_for_process("sleep 300")
     os.kill(p.pid, signal.SIGINT)
-    pt.wait_for(lambda: True, 0.1, "")
+    time.sleep(0.1)
     # Gone before the 1 s grace time; the first signal is the one reported.
     pt.stop_and_check(p, signal.SIGTERM, within_s=0.9, first=signal.SIGINT)
 
 
 def test_procs_run_kills_the_tree_on_timeout(tmp_path, bindir):
     prog = pt.fake_program(bindir, "slow", pt.SLOW)
-    import subprocess
-    import time
-
     t0 = time.monotonic()
     with pytest.raises(subprocess.TimeoutExpired):
         pt.procs.run([prog], timeout=0.5)
