@@ -36,7 +36,11 @@ def run_text(*args):
     """Runs the tool with `args` and returns its JSON output as text."""
     r = procs.run([executable(), *[str(a) for a in args]], capture_output=True, text=True)
     if r.returncode != 0:
-        raise KinToolError(r.stderr.strip() or f"{TARGET} failed with code {r.returncode}")
+        # Its first line says what is wrong; its usage lines name the tool's own syntax, not the
+        # command's, so they are left out (issue 13).
+        first = r.stderr.strip().splitlines()[0] if r.stderr.strip() else ""
+        first = first.replace(TARGET + ": ", "", 1)
+        raise KinToolError(first or f"{TARGET} failed with code {r.returncode}")
     return r.stdout
 
 

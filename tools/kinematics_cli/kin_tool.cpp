@@ -6,8 +6,17 @@
 //   bluefoot_kin_tool cog --q q1 .. q16 [--trunk ...]
 // Legs are numbered 1..4 as in the thesis (front-left, rear-left, rear-right, front-right).
 // Output is JSON on stdout; usage errors go to stderr with exit code 2.
+// Exit codes (the rule of `tools/bluefoot kin`, docs/running.md): 0 = a result was printed; 2 =
+// the command line was refused and nothing printed: a usage error, or for fk and cog a number that
+// is not finite in float32 (NaN, inf, or beyond +-3.4e38 such as 1e39). ik prints a result for
+// every number: one it cannot use (not finite in float32, |gamma| > kGammaLimit_rad) gives the
+// status invalid_input, and "ok" is true only when the status is clean AND the foot, by forward
+// kinematics of the angles returned, is within kOnTargetTol_m of the target.
+#include <cfloat>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -21,6 +30,19 @@ using namespace bluefoot;
 using namespace bluefoot::cli;
 
 const char* const kLegNames[kLegCount] = {"front_left", "rear_left", "rear_right", "front_right"};
+
+// gamma is wrapped into (-pi, pi] in double before the float32 IK: beyond this the wrapped angle
+// (error about |gamma| * 2.4e-16 / (2 pi)) would no longer be the angle the user meant, and a
+// float32 gamma of that size has no fractional part left at all.
+constexpr double kGammaLimit_rad = 1e6;
+// "ok" needs the foot within this of the target: 0.1 mm, about 1000 float32 round-offs of a leg
+// chain, plus the float32 resolution of a far-away target.
+constexpr double kOnTargetTol_m = 1e-4;
+
+// A number as float32; false if it is not finite there (NaN, inf, or a double beyond FLT_MAX).
+bool finite_f32(double v) {
+  return std::isfinite(v) && std::fabs(v) <= static_cast<double>(FLT_MAX);
+}
 
 int usage(const std::string& why) {
   std::fprintf(stderr,
@@ -36,8 +58,8 @@ int usage(const std::string& why) {
 
 struct Args {
   std::vector<std::string> words;
-  // The n numbers after option `name`; false (and a message) if absent or malformed.
-  bool numbers(const char* name, int n, float* out, bool required, std::string& err) const {
+  // The n numbers after option `name` (as double); false (and a message) if absent or malformed.
+  bool numbers(const char* name, int n, double* out, bool required, std::string& err) const {
     for (size_t k = 0; k < words.size(); ++k) {
       if (words[k] != name) {
         continue;
@@ -49,7 +71,7 @@ struct Args {
         }
         const std::string& w = words[k + 1 + i];
         char* end = nullptr;
-        out[i] = std::strtof(w.c_str(), &end);
+        out[i] = std::strtod(w.c_str(), &end);
         if (w.empty() || *end != '\0') {
           err = std::string(name) + ": '" + w + "' is not a number";
           return false;
@@ -76,8 +98,32 @@ struct Args {
   }
 };
 
+// The n numbers after `name` as float32. With `finite`, a value that is not finite in float32
+// is an error; without, it is passed on (as NaN or inf) for the library to report.
+bool floats(const Args& a, const char* name, int n, float* out, bool required, bool finite,
+            std::string& err) {
+  double v[kJointCount] = {};
+  if (!a.numbers(name, n, v, required, err)) {
+    return false;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (finite && !finite_f32(v[i])) {
+      char got[32];
+      std::snprintf(got, sizeof got, "%g", v[i]);
+      err = std::string(name) + " needs numbers finite in float32 (|x| <= 3.4e38), got " + got;
+      return false;
+    }
+    const float inf = std::numeric_limits<float>::infinity();
+    out[i] = finite_f32(v[i])   ? static_cast<float>(v[i])
+             : std::isnan(v[i]) ? std::numeric_limits<float>::quiet_NaN()
+             : v[i] > 0         ? inf
+                                : -inf;
+  }
+  return true;
+}
+
 bool parse_leg(const Args& a, int& leg, std::string& err) {
-  float v = 0;
+  double v = 0;
   if (!a.numbers("--leg", 1, &v, true, err)) {
     return false;
   }
@@ -89,9 +135,9 @@ bool parse_leg(const Args& a, int& leg, std::string& err) {
   return true;
 }
 
-bool parse_trunk(const Args& a, TrunkPose& t, std::string& err) {
+bool parse_trunk(const Args& a, TrunkPose& t, bool finite, std::string& err) {
   float v[6] = {0, 0, 0, 0, 0, 0};
-  if (!a.numbers("--trunk", 6, v, false, err)) {
+  if (!floats(a, "--trunk", 6, v, false, finite, err)) {
     return false;
   }
   t.position_m = Vec3f(v[0], v[1], v[2]);
@@ -117,8 +163,8 @@ int cmd_fk(const Args& a) {
   int leg = 0;
   float q[kJointsPerLeg];
   TrunkPose trunk;
-  if (!parse_leg(a, leg, err) || !a.numbers("--q", 4, q, true, err) ||
-      !parse_trunk(a, trunk, err)) {
+  if (!parse_leg(a, leg, err) || !floats(a, "--q", 4, q, true, true, err) ||
+      !parse_trunk(a, trunk, true, err)) {
     return usage(err);
   }
   LegPoints hip, world;
@@ -154,12 +200,18 @@ int cmd_ik(const Args& a) {
   const RobotModel& m = bluefoot_default_model();
   std::string err;
   int leg = 0;
-  float p[3], gamma = 0;
+  float p[3];
+  double gamma_in = 0;
   TrunkPose trunk;
-  if (!parse_leg(a, leg, err) || !a.numbers("--p", 3, p, true, err) ||
-      !a.numbers("--gamma", 1, &gamma, true, err) || !parse_trunk(a, trunk, err)) {
+  if (!parse_leg(a, leg, err) || !floats(a, "--p", 3, p, true, false, err) ||
+      !a.numbers("--gamma", 1, &gamma_in, true, err) || !parse_trunk(a, trunk, false, err)) {
     return usage(err);
   }
+  // Wrapped in double (exact for |gamma| <= kGammaLimit_rad); beyond: no usable angle (NaN, which
+  // the IK reports as invalid_input).
+  const float gamma = std::fabs(gamma_in) <= kGammaLimit_rad
+                          ? static_cast<float>(std::remainder(gamma_in, 2.0 * M_PI))
+                          : std::numeric_limits<float>::quiet_NaN();
   const std::string frame = a.text("--frame", "world");
   if (frame != "world" && frame != "hip") {
     return usage("--frame must be world or hip");
@@ -167,15 +219,22 @@ int cmd_ik(const Args& a) {
   const Vec3f target(p[0], p[1], p[2]);
   const IkResult r = frame == "hip" ? leg_ik_hip<float>(m, target, gamma)
                                     : leg_ik_world<float>(m, leg, trunk, target, gamma);
+  // r.foot_m is the forward kinematics of r.q_rad: "ok" only if it is where it was asked to be.
+  const double error_m = static_cast<double>((r.foot_m - target).norm());
+  const double far_m = static_cast<double>(target.cwiseAbs().maxCoeff());
+  const bool on_target = std::isfinite(error_m) &&
+                         error_m <= kOnTargetTol_m + 8.0 * static_cast<double>(FLT_EPSILON) * far_m;
+  const bool ok = r.status == kIkOk && on_target;
   std::printf(
-      "{%s%d, %s\"%s\", %s\"%s\", %s%s, %s%s, %s%s,\n %s%s, %s%d, %s%s, %s%s,\n %s%s, %s%s}\n",
+      "{%s%d, %s\"%s\", %s\"%s\", %s%s, %s%s, %s%s,\n %s%s, %s%d, %s%s, %s%s, %s%s,\n %s%s, "
+      "%s%s}\n",
       key("leg").c_str(), leg + 1, key("leg_name").c_str(), kLegNames[leg], key("frame").c_str(),
       frame.c_str(), key("target_m").c_str(), vec(target).c_str(), key("gamma_rad").c_str(),
       num(gamma).c_str(), key("trunk").c_str(), trunk_json(trunk).c_str(), key("q_rad").c_str(),
       arr(r.q_rad, 4).c_str(), key("status").c_str(), r.status, key("status_flags").c_str(),
-      status_json(r.status).c_str(), key("ok").c_str(), r.status == kIkOk ? "true" : "false",
-      key("foot_m").c_str(), vec(r.foot_m).c_str(), key("error_m").c_str(),
-      num((r.foot_m - target).norm()).c_str());
+      status_json(r.status).c_str(), key("on_target").c_str(), on_target ? "true" : "false",
+      key("ok").c_str(), ok ? "true" : "false", key("foot_m").c_str(), vec(r.foot_m).c_str(),
+      key("error_m").c_str(), num(error_m).c_str());
   return 0;
 }
 
@@ -184,7 +243,7 @@ int cmd_cog(const Args& a) {
   std::string err;
   float q[kJointCount];
   TrunkPose trunk;
-  if (!a.numbers("--q", kJointCount, q, true, err) || !parse_trunk(a, trunk, err)) {
+  if (!floats(a, "--q", kJointCount, q, true, true, err) || !parse_trunk(a, trunk, true, err)) {
     return usage(err);
   }
   float total = 0;

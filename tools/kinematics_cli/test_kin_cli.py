@@ -127,3 +127,67 @@ def test_ik_in_the_hip_frame_refuses_a_trunk_pose_it_would_ignore():
     r = kin("ik", "--leg", 1, "--p", 0.13, 0, -0.13, "--gamma", -1.5708, "--frame", "hip",
             "--trunk", 0, 0, 0.1, 0, 0, 0, ok=False)
     assert r.returncode == 2 and "--trunk has no effect with --frame hip" in r.stderr, r.stderr
+
+
+# Issue 13: "ok" means the foot is where it was asked to be; numbers beyond float32 are refused
+# like NaN; one exit-code rule (0 = result printed, 2 = refused, nothing printed).
+def test_ok_means_the_foot_is_on_target_for_any_gamma():
+    rng = random.Random(13)
+    for mag in (0.0, 3.0, 10.0, 5e3, 1e5, 9.9e5, 1.1e6, 1e7, 1e15, 1e30, 3e38):
+        leg = rng.randint(1, 4)
+        q = [rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6), rng.uniform(-1.8, -0.4),
+             rng.uniform(-0.6, 0.6)]
+        fk = kin("fk", "--leg", leg, "--q", *q)
+        # the same direction of link 4, plus whole turns (or an absurd angle)
+        gamma = fk["gamma_rad"] + 2 * math.pi * round(mag / (2 * math.pi)) * rng.choice([-1, 1])
+        ik = kin("ik", "--leg", leg, "--p", *fk["world"]["foot_m"], "--gamma", gamma)
+        assert ik["ok"] == (ik["status"] == 0 and ik["on_target"]), ik
+        if ik["ok"]:
+            assert ik["error_m"] <= 1e-4, (mag, ik)
+        if abs(gamma) <= 1e6:  # wrapped in double: whole turns change nothing
+            assert ik["ok"] and ik["error_m"] < 1e-5 and close(ik["q_rad"], q, 1e-3), (mag, ik)
+            assert -math.pi <= ik["gamma_rad"] <= math.pi
+        else:
+            assert not ik["ok"] and ik["status_flags"] == ["invalid_input"], (mag, ik)
+
+
+def test_gamma_1e30_is_not_ok():
+    ik = kin("ik", "--leg", 1, "--p", 0.2, 0.1, -0.1, "--gamma", 1e30)
+    assert not ik["ok"] and "invalid_input" in ik["status_flags"] and not ik["on_target"], ik
+
+
+def test_numbers_beyond_float32_are_refused_like_nan():
+    for args in (["fk", "--leg", 1, "--q", 1e39, 0, 0, 0],
+                 ["fk", "--leg", 1, "--q", 0, 0, 0, 0, "--trunk", 0, 0, 0, 0, 0, "-1e39"],
+                 ["cog", "--q", *([0] * 15), 1e39],
+                 ["cog", "--q", *([0] * 16), "--trunk", 3.5e38, 0, 0, 0, 0, 0]):
+        r = kin(*args, ok=False)
+        assert r.returncode == 2 and r.stdout == "", (args, r.stdout)
+        assert "needs finite numbers" in r.stderr and "3.4e38" in r.stderr, r.stderr
+    # the C++ tool itself, too (it is the one rule, not only the wrapper's)
+    exe = os.path.join(os.environ.get("BLUEFOOT_BUILD_DIR", os.path.join(REPO, "build", "host")),
+                       "tools", "kinematics_cli", "bluefoot_kin_tool")
+    for args in (["fk", "--leg", "1", "--q", "1e39", "0", "0", "0"],
+                 ["cog", "--q", *(["0"] * 15), "-1e39"]):
+        r = subprocess.run([exe, *args], capture_output=True, text=True)
+        assert r.returncode == 2 and r.stdout == "" and "float32" in r.stderr, r
+    # ik reports them as a status (exit 0, a result printed), like NaN
+    ik = kin("ik", "--leg", 1, "--p", 1e39, 0, -0.1, "--gamma", -1.5)
+    assert ik["status_flags"] == ["invalid_input"] and not ik["ok"] and not ik["on_target"]
+    assert 3.4e38 < 3.4028234663852886e38  # the float32 limit itself is still a number
+    fk = kin("fk", "--leg", 1, "--q", 0, 0, 0, 0, "--trunk", 3.4e38, 0, 0, 0, 0, 0)
+    assert fk["trunk"]["position_m"][0] > 3e38
+
+
+def test_errors_of_the_tool_do_not_print_its_usage_lines():
+    import sys
+
+    sys.path.insert(0, os.path.join(REPO, "tools"))
+    from bluefoot_cli import kin_tool
+
+    try:
+        kin_tool.run_text("fk", "--leg", 9, "--q", 0, 0, 0, 0)
+    except kin_tool.KinToolError as e:
+        assert "--leg must be" in str(e) and "usage" not in str(e), str(e)
+    else:
+        raise AssertionError("leg 9 accepted")

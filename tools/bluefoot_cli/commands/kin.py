@@ -2,6 +2,13 @@
 
 Runs the firmware's float32 kinematics (bluefoot_kin_tool). Legs 1..4 = front-left, rear-left,
 rear-right, front-right; metres and radians; trunk = x y z roll pitch yaw in the world frame.
+
+Exit codes, one rule for fk, ik and cog (docs/running.md): 0 = the JSON result was printed; 2 = the
+command line was refused and nothing printed (a usage error; for fk and cog a number not finite
+in float32: NaN, inf, or beyond +-3.4e38 such as 1e39). ik prints a result for every number; one
+it cannot use (not finite in float32, |gamma| > 1e6 rad) gives status_flags ["invalid_input"], and
+"ok" is true only when the status is clean and the forward kinematics of the angles it returns
+put the foot within 0.1 mm of the target ("on_target"). gamma is wrapped into (-pi, pi].
 """
 import sys
 
@@ -38,13 +45,17 @@ def _trunk(args):
     return ["--trunk", *args.trunk] if args.trunk else []
 
 
+FLOAT32_MAX = 3.4028234663852886e38
+
+
 def _non_finite(args):
-    """The first option holding NaN or inf, for fk and cog (ik reports it as a status)."""
+    """The first option holding a number not finite in float32 (NaN, inf, |x| > FLOAT32_MAX), for
+    fk and cog (ik reports it as a status)."""
     import math
 
     for name in ("q", "trunk"):
         vals = getattr(args, name, None) or []
-        if any(not math.isfinite(v) for v in vals):
+        if any(not math.isfinite(v) or abs(v) > FLOAT32_MAX for v in vals):
             return name
     return None
 
@@ -59,7 +70,8 @@ def run(args):
     if args.kin_command in ("fk", "cog"):
         bad = _non_finite(args)
         if bad:
-            sys.stderr.write(f"kin {args.kin_command}: --{bad} needs finite numbers (got "
+            sys.stderr.write(f"kin {args.kin_command}: --{bad} needs finite numbers, within "
+                             f"+-3.4e38 as the float32 kinematics computes (got "
                              f"{' '.join(str(v) for v in getattr(args, bad))})\n")
             return 2
     try:
