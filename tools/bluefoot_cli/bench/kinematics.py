@@ -17,6 +17,11 @@ def add_arguments(parser):
 
 
 def run(args):
+    # NaN, inf, 0 and negative times would be passed to Google Benchmark as they are (issue 13).
+    if not 0 < args.min_time < float("inf"):
+        sys.stderr.write("bench kinematics: --min-time must be a finite number of seconds > 0 "
+                         f"(got {args.min_time})\n")
+        return 2
     exe = os.path.join(paths.build_dir("host"), "firmware", "lib", "kinematics",
                        "bluefoot_kinematics_benchmark")
     r = procs.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",

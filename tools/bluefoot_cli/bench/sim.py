@@ -29,7 +29,7 @@ def _stepper(iters):
 
 
 def run(args):
-    if not args.min_time > 0 or not args.duration > 0 or args.duration == float("inf"):
+    if not 0 < args.min_time < float("inf") or not 0 < args.duration < float("inf"):
         sys.stderr.write("bench sim: --min-time and --duration must be finite and > 0\n")
         return 2
     exe = os.path.join(paths.build_dir("host"), "sim", "bluefoot_sim_benchmark")
