@@ -76,6 +76,39 @@ TEST(Determinism, SameScenarioAndSeedGiveByteIdenticalLogs) {
   EXPECT_FALSE(logs[0] == logs[2]);
 }
 
+// Issue 14: a stop request ends the run at a step boundary; what is logged up to there is exactly
+// what a run of that length logs (the summary message included), so nothing is cut or lost.
+TEST(Stop, AStoppedRunLogsWhatARunOfThatLengthLogs) {
+  Scenario s = scenario("stand_flat");
+  s.duration_s = 300.0;
+  RunOptions o;
+  o.log_path = temp_path("stopped.lcmlog");
+  int polls = 0;
+  o.stop = [&polls] { return ++polls > 1500; };
+  RunSummary stopped;
+  {
+    Simulation sim(s, o);
+    stopped = sim.run();
+  }
+  EXPECT_TRUE(stopped.interrupted);
+  EXPECT_EQ(stopped.steps, 1500);
+  EXPECT_NEAR(stopped.metrics.sim_time_s, 1.5, 1e-9);
+  s.duration_s = 1.5;
+  o.log_path = temp_path("full.lcmlog");
+  o.stop = nullptr;
+  RunSummary full;
+  {
+    Simulation sim(s, o);
+    full = sim.run();
+  }
+  EXPECT_FALSE(full.interrupted);
+  EXPECT_EQ(full.steps, 1500);
+  EXPECT_EQ(full.log_events, stopped.log_events);
+  const std::string a = read_file(temp_path("stopped.lcmlog"));
+  ASSERT_GT(a.size(), 10000u);
+  EXPECT_TRUE(a == read_file(temp_path("full.lcmlog")));
+}
+
 TEST(Disturbance, APushMovesTheTrunkAndItRecovers) {
   Scenario s = scenario("stand_push");
   s.duration_s = 8.0;
