@@ -1,8 +1,9 @@
 """Starting other programs so that stopping a command stops everything it started (issue 14).
 
 Every `tools/bluefoot` command (and tools/bluefoot_cli/qemu.py run as a script) starts its
-children through popen() / run() here. Each child runs in its own process group with the
-parent-death signal set (SIGHUP on Linux), so nothing it started outlives it. install() makes
+children through popen() / run() here. Each child runs in its own process group (unless the
+command is in a terminal's foreground: see popen()) with the parent-death signal set (SIGHUP on
+Linux), so nothing it started outlives it. install() makes
 SIGTERM, SIGINT and SIGHUP to the command:
   1. forward the same signal to every process of every child's tree (its process group and every
      descendant found in /proc, so also grandchildren that made their own group);
@@ -28,6 +29,7 @@ GRACE_S = 1.0  # from the forwarded signal to SIGKILL
 _PR_SET_PDEATHSIG = 1
 
 _children = {}  # pid -> Popen, the processes this command started and has not reaped
+_groups = {}  # pid -> whether that child leads a process group of its own
 _tree = {}  # pid -> start time (/proc/PID/stat field 22), every descendant seen at the signal
 _state = {"signum": None, "defer": 0, "installed": False}
 # Reentrant: a signal handler runs in the main thread, maybe while the main thread holds it.
@@ -138,7 +140,7 @@ def _signal_trees(signum):
     with _lock:
         for pid, start in found.items():
             _tree.setdefault(pid, start)
-        groups = list(_children)
+        groups = [pid for pid in _children if _groups.get(pid)]
         tree = dict(_tree)
     for pid in groups:
         with contextlib.suppress(OSError):
@@ -163,16 +165,29 @@ def _child_setup():
         ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, int(signal.SIGHUP), 0, 0, 0)
 
 
+def _in_terminal_foreground():
+    try:
+        return os.isatty(0) and os.tcgetpgrp(0) == os.getpgrp()
+    except OSError:
+        return False
+
+
 def popen(cmd, **kw):
-    """subprocess.Popen in a process group of its own, known to the signal handlers."""
+    """subprocess.Popen known to the signal handlers, in a process group of its own, except when
+    this command runs in the foreground of a terminal: there the child stays in the terminal's
+    foreground group, so that Ctrl-C reaches it as usual and a password prompt (sudo apt-get in
+    `setup`) can read the terminal instead of being stopped by SIGTTIN."""
     if _state["signum"] is not None:
         raise Interrupted(_state["signum"])
+    if not _in_terminal_foreground():
+        kw.setdefault("process_group", 0)
     # Blocked while the child is made and registered, so a signal in between reaches it too.
     old = signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS)
     try:
-        proc = subprocess.Popen(cmd, process_group=0, preexec_fn=_child_setup, **kw)
+        proc = subprocess.Popen(cmd, preexec_fn=_child_setup, **kw)
         with _lock:
             _children[proc.pid] = proc
+            _groups[proc.pid] = kw.get("process_group") == 0
     finally:
         signal.pthread_sigmask(signal.SIG_SETMASK, old)
     return proc
@@ -213,10 +228,13 @@ def run(cmd, input=None, timeout=None, capture_output=False, check=False, **kw):
 
 
 def kill_tree(proc):
-    """SIGKILL `proc`, its process group and its descendants."""
+    """SIGKILL `proc`, its process group (if it leads one) and its descendants."""
     tree = descendants(proc.pid)
     with contextlib.suppress(OSError):
-        os.killpg(proc.pid, signal.SIGKILL)
+        if _groups.get(proc.pid):
+            os.killpg(proc.pid, signal.SIGKILL)
+        else:
+            os.kill(proc.pid, signal.SIGKILL)
     for pid in tree:
         with contextlib.suppress(OSError):
             os.kill(pid, signal.SIGKILL)
