@@ -104,6 +104,10 @@ def run(args):
         if err_text:
             sys.stderr.write(err_text)
         ordered = _ordered(summary)
+        if args.out and not os.path.isfile(log_path):
+            # Never report a log that is not there (issue 13).
+            sys.stderr.write(f"sim: the simulator wrote no log at {log_path}\n")
+            return 1
         if args.out:
             with open(os.path.join(args.out, "summary.json"), "w") as f:
                 json.dump(ordered, f, indent=2)
