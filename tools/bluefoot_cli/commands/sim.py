@@ -141,15 +141,18 @@ def _interrupted(args, scenario, summary, log_path, progress):
     if summary is None:  # the simulator ended before it could write one
         summary = {"scenario": scenario, "interrupted": True, "stopped_by": signame,
                    "sim_time_s": None}
-    summary["interrupted"] = True
     detail = ""
-    if summary.get("sim_time_s") is not None:
+    if summary.get("interrupted") is False:
+        # The signal came after the last step: the run and its summary are complete.
+        detail = "the run had finished (summary complete, no plots)"
+    elif summary.get("sim_time_s") is not None:
         detail = f"the run reached {summary['sim_time_s']:.3f} s of {summary.get('duration_s')} s"
     if args.out:
         summary["log"] = log_path
         with open(os.path.join(args.out, "summary.json"), "w") as f:
             json.dump(_ordered(summary), f, indent=2)
-        detail += ("; " if detail else "") + f"log and summary (interrupted) in {args.out}"
+        what = "summary (interrupted)" if summary.get("interrupted") else "summary"
+        detail += ("; " if detail else "") + f"log and {what} in {args.out}"
     if progress is not None:
         sys.stderr.write("\n")  # end the progress bar's line
     raise procs.Interrupted(procs.stop_signal(), detail)
