@@ -71,15 +71,28 @@ def test_sigint_without_out_leaves_no_temporary_file(tmp_path):
 def test_sigkill_of_the_command_the_simulator_stops_by_itself(tmp_path):
     tmp = tmp_path / "tmp"
     tmp.mkdir()
-    p = pt.start(pt.bluefoot("sim", "--duration", "300"), env=dict(os.environ, TMPDIR=str(tmp)),
-                 tmp=str(tmp_path))
-    pt.wait_for_process("bluefoot_sim")
-    time.sleep(0.3)
+    out = tmp_path / "run"
+    p = pt.start(pt.bluefoot("sim", "--duration", "300", "--out", str(out)),
+                 env=dict(os.environ, TMPDIR=str(tmp)), tmp=str(tmp_path))
+    _wait_for_log(str(out / "run.lcmlog"))  # the run is under way (past the simulator's start)
     t0 = time.monotonic()
     p.kill()
     p.wait()
     pt.wait_for(lambda: not pt.live_tree(), 2.0, "the simulator to notice its parent died")
     assert time.monotonic() - t0 < 2.0
+    assert os.listdir(tmp) == []
+    assert _events(str(out / "run.lcmlog"))[-1][0] == "RUN_METRICS"  # closed, not cut
+
+
+def test_sigkill_without_out_leaves_no_temporary_file(tmp_path):
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    p = pt.start(pt.bluefoot("sim", "--duration", "300"), env=dict(os.environ, TMPDIR=str(tmp)),
+                 tmp=str(tmp_path))
+    pt.wait_for_process("bluefoot_sim")
+    p.kill()
+    p.wait()
+    pt.wait_for(lambda: not pt.live_tree(), 2.0, "the simulator to stop")
     assert os.listdir(tmp) == []  # the log was an unnamed file: nothing to leave behind
 
 
@@ -129,14 +142,28 @@ def _netns_ok():
 MULTI = os.path.join(HERE, "multiprocess_test.sh")
 
 
+def _has_socket(pid):
+    try:
+        return any(os.readlink(f"/proc/{pid}/fd/{fd}").startswith("socket:")
+                   for fd in os.listdir(f"/proc/{pid}/fd"))
+    except OSError:
+        return False
+
+
+def _wait_for_three_demos():
+    # Running and past their start (LCM's socket is opened after the parent-death signal is set).
+    pt.wait_for(lambda: len([pid for pid, c in pt.live_tree().items()
+                             if c.startswith(DEMO) and _has_socket(pid)]) == 3, 30,
+                "the clock and two nodes")
+
+
 @pytest.mark.skipif(not _netns_ok(), reason="no network namespaces (unshare -n) here")
 def test_multiprocess_run_stops_all_three_processes_and_cleans_up(tmp_path):
     tmp = tmp_path / "tmp"
     tmp.mkdir()
     p = pt.start([MULTI, DEMO, "600000"], env=dict(os.environ, TMPDIR=str(tmp)),
                  tmp=str(tmp_path))
-    pt.wait_for(lambda: len([c for c in pt.live_tree().values()
-                             if c.startswith(DEMO)]) == 3, 30, "the clock and two nodes")
+    _wait_for_three_demos()
     pt.stop_and_check(p, signal.SIGTERM)
     assert os.listdir(tmp) == []
 
@@ -147,8 +174,7 @@ def test_multiprocess_nodes_end_when_the_script_is_killed(tmp_path):
     tmp.mkdir()
     p = pt.start([MULTI, DEMO, "600000"], env=dict(os.environ, TMPDIR=str(tmp)),
                  tmp=str(tmp_path))
-    pt.wait_for(lambda: len([c for c in pt.live_tree().values()
-                             if c.startswith(DEMO)]) == 3, 30, "the clock and two nodes")
+    _wait_for_three_demos()
     p.kill()
     p.wait()
     pt.wait_for(lambda: not pt.live_tree(), 2.0, "the SIL programs to end with their parent")
