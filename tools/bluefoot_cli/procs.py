@@ -27,6 +27,10 @@ import time
 SIGNALS = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)
 GRACE_S = 1.0  # from the forwarded signal to SIGKILL
 _PR_SET_PDEATHSIG = 1
+try:  # loaded here, not between fork and exec
+    _libc = ctypes.CDLL(None, use_errno=True)
+except OSError:
+    _libc = None
 
 _children = {}  # pid -> Popen, the processes this command started and has not reaped
 _groups = {}  # pid -> whether that child leads a process group of its own
@@ -161,8 +165,8 @@ def _child_setup():
     # In the child between fork and exec: start with no blocked signal, and be told (SIGHUP) if
     # this command dies without a chance to forward a signal (SIGKILL).
     signal.pthread_sigmask(signal.SIG_SETMASK, [])
-    with contextlib.suppress(Exception):
-        ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, int(signal.SIGHUP), 0, 0, 0)
+    if _libc is not None:
+        _libc.prctl(_PR_SET_PDEATHSIG, int(signal.SIGHUP), 0, 0, 0)
 
 
 def _in_terminal_foreground():
