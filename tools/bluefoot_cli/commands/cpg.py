@@ -13,7 +13,7 @@ import os
 import subprocess
 import sys
 
-from .. import paths
+from .. import paths, procs
 
 NAME = "cpg"
 HELP = "run the CPG alone from a seeded random start: phase offsets, lock time, amplitude, period"
@@ -40,10 +40,10 @@ def executable(build=True):
     exe = os.path.join(build_dir, "tools", "cpg_cli", TARGET)
     if not os.path.exists(exe) and build:
         if not os.path.exists(os.path.join(build_dir, "CMakeCache.txt")):
-            subprocess.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO,
-                           stdout=subprocess.DEVNULL, check=False)
-        subprocess.run(["cmake", "--build", build_dir, "-j", "2", "--target", TARGET],
-                       cwd=paths.REPO, stdout=subprocess.DEVNULL, check=False)
+            procs.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO,
+                      stdout=subprocess.DEVNULL, check=False)
+        procs.run(["cmake", "--build", build_dir, "-j", "2", "--target", TARGET],
+                  cwd=paths.REPO, stdout=subprocess.DEVNULL, check=False)
     if not os.path.exists(exe):
         raise FileNotFoundError(f"{exe} not found (tools/bluefoot build host)")
     return exe
@@ -81,7 +81,7 @@ def report(args):
            "--duration", repr(args.duration), "--speed", repr(args.speed)]
     if args.switch_at is not None:
         cmd += ["--switch-at", repr(args.switch_at), "--to", args.to]
-    r = subprocess.run(cmd, capture_output=True, text=True)
+    r = procs.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         raise ValueError(r.stderr.strip().replace("bluefoot_cpg_tool: ", "").splitlines()[0])
     raw = json.loads(r.stdout)

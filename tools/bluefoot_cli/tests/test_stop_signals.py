@@ -88,12 +88,15 @@ def test_qemu_runner_script_stops_qemu(tmp_path, bindir):
     assert "qemu.py: stopped by SIGTERM" in err
 
 
-@pytest.mark.parametrize("command", [["kin", "fk", "--leg", "1", "--q", "0", "0", "0", "0"],
-                                     ["model", "json"]])
-def test_kin_and_model_stop_the_kinematics_tool(tmp_path, command):
+@pytest.mark.parametrize("command,tool", [
+    (["kin", "fk", "--leg", "1", "--q", "0", "0", "0", "0"], "kinematics_cli/bluefoot_kin_tool"),
+    (["model", "json"], "kinematics_cli/bluefoot_kin_tool"),
+    (["cpg", "--gait", "trot"], "cpg_cli/bluefoot_cpg_tool")])
+def test_kin_model_and_cpg_stop_their_host_tool(tmp_path, command, tool):
     build = tmp_path / "build"
-    (build / "tools" / "kinematics_cli").mkdir(parents=True)
-    pt.fake_program(str(build / "tools" / "kinematics_cli"), "bluefoot_kin_tool", pt.SLOW)
+    folder, name = tool.split("/")
+    (build / "tools" / folder).mkdir(parents=True)
+    pt.fake_program(str(build / "tools" / folder), name, pt.SLOW)
     env = dict(os.environ, BLUEFOOT_BUILD_DIR=str(build))
     _run_and_stop(pt.bluefoot(*command), env, tmp_path, signal.SIGHUP)
 
