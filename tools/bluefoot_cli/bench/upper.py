@@ -13,7 +13,7 @@ import subprocess
 import sys
 import tempfile
 
-from .. import paths
+from .. import paths, procs
 from ..commands import upper as upper_cmd
 
 NAME = "upper"
@@ -38,17 +38,17 @@ def add_arguments(parser):
 
 
 def run(args):
-    if not args.min_time > 0 or not args.sil_seconds >= 0:
+    if not 0 < args.min_time < float("inf") or not 0 <= args.sil_seconds < float("inf"):
         sys.stderr.write("bench upper: --min-time must be > 0 and --sil-seconds >= 0\n")
         return 2
     exe = os.path.join(paths.build_dir("host"), "upper_brain", "upper_benchmark")
-    if not upper_cmd.build() or subprocess.run(
+    if not upper_cmd.build() or procs.run(
             ["cmake", "--build", "--preset", "host", "-j", "2", "--target", "upper_benchmark"],
             cwd=paths.REPO, stdout=subprocess.DEVNULL).returncode != 0:
         sys.stderr.write("bench upper: building failed\n")
         return 1
-    out = subprocess.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
-                         capture_output=True, text=True)
+    out = procs.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
+                    capture_output=True, text=True)
     if out.returncode != 0:
         sys.stderr.write(out.stderr)
         return out.returncode
@@ -73,8 +73,8 @@ def run(args):
     if args.sil_seconds > 0:
         with tempfile.TemporaryDirectory() as d:
             before = resource.getrusage(resource.RUSAGE_CHILDREN)
-            r = subprocess.run([upper_cmd.exe_path(), "--sil", "--duration", repr(args.sil_seconds),
-                                "--lcm", "memq://", "--out", d], capture_output=True, text=True)
+            r = procs.run([upper_cmd.exe_path(), "--sil", "--duration", repr(args.sil_seconds),
+                           "--lcm", "memq://", "--out", d], capture_output=True, text=True)
             after = resource.getrusage(resource.RUSAGE_CHILDREN)
             if r.returncode != 0:
                 sys.stderr.write(r.stderr)

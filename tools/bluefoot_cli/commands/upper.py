@@ -10,7 +10,7 @@ import os
 import subprocess
 import sys
 
-from .. import paths
+from .. import paths, procs
 
 NAME = "upper"
 HELP = "run the upper brain on a serial port (--port) or in SIL (--sil); JSON summary"
@@ -33,7 +33,7 @@ def add_arguments(parser):
                         help="seconds to run (default: until Ctrl-C on the robot, 12 in SIL)")
     parser.add_argument("--goal", type=float, nargs=2, metavar=("X", "Y"),
                         help="goal position in the world frame, m (SIL default 1.2 0)")
-    parser.add_argument("--out", metavar="DIR", help="write elevation_map.png and summary.json here")
+    parser.add_argument("--out", type=paths.path_arg, metavar="DIR", help="write elevation_map.png and summary.json here")
     parser.add_argument("--lcm", metavar="URL", default="udpm://239.255.76.67:7667?ttl=0",
                         help="LCM URL for the map (lcmt_elevation_map on UPPER_ELEVATION_MAP); "
                              "multicast stays on this machine (ttl=0)")
@@ -46,11 +46,11 @@ def exe_path():
 def build(quiet=True):
     out = subprocess.DEVNULL if quiet else None
     if not os.path.exists(os.path.join(paths.build_dir("host"), "build.ninja")):
-        if subprocess.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO,
-                          stdout=out).returncode != 0:
+        if procs.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO,
+                     stdout=out).returncode != 0:
             return False
-    r = subprocess.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
-                        "bluefoot_upper"], cwd=paths.REPO, stdout=out)
+    r = procs.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
+                   "bluefoot_upper"], cwd=paths.REPO, stdout=out)
     return r.returncode == 0 and os.path.exists(exe_path())
 
 
@@ -86,7 +86,5 @@ def run(args):
     if args.out:
         cmd += ["--out", args.out]
     cmd += ["--lcm", args.lcm]
-    try:
-        return subprocess.run(cmd).returncode
-    except KeyboardInterrupt:
-        return 130
+    # SIGTERM, SIGINT, SIGHUP reach bluefoot_upper through procs (exit 128 + signal, one line).
+    return procs.run(cmd).returncode

@@ -20,6 +20,7 @@ def bluefoot(*args, stdin=None):
 
 @pytest.mark.parametrize("args", [["sim", "--out", ""], ["sim", "--scenario", ""],
                                   ["model", "urdf", "--out", ""], ["exi", "decode", ""],
+                                  ["upper", "--sil", "--out", ""],
                                   ["flash", "tm4c", "--dry-run", "--image-file", ""]])
 def test_an_empty_path_is_an_error(args):
     r = bluefoot(*args)
@@ -38,7 +39,7 @@ def test_exi_decode_dash_reads_stdin():
     assert json.loads(dash.stdout.splitlines()[-1])["counters"]["delivered"] == 1
 
 
-@pytest.mark.parametrize("bench", ["kinematics", "sim"])
+@pytest.mark.parametrize("bench", ["kinematics", "sim", "upper"])
 @pytest.mark.parametrize("value", ["nan", "inf", "-1", "0"])
 def test_benchmark_min_time_must_be_finite_and_positive(bench, value):
     r = bluefoot("bench", bench, "--min-time", value)

@@ -71,6 +71,17 @@ def test_bench_stops_the_benchmark_program(tmp_path, bindir):
     _run_and_stop(pt.bluefoot("bench", "kinematics"), env, tmp_path, signal.SIGINT)
 
 
+def test_upper_stops_the_upper_brain_program(tmp_path, bindir):
+    _ok_cmake(bindir, build="exit 0")
+    root = tmp_path / "build"
+    (root / "host" / "upper_brain").mkdir(parents=True)
+    (root / "host" / "build.ninja").write_text("")
+    pt.fake_program(str(root / "host" / "upper_brain"), "bluefoot_upper", pt.SLOW)
+    env = pt.env_with_path(bindir, BLUEFOOT_BUILD_ROOT=str(root))
+    _run_and_stop(pt.bluefoot("upper", "--sil", "--duration", "100"), env, tmp_path,
+                  signal.SIGTERM)
+
+
 def test_flash_kills_a_tool_that_ignores_the_signal(tmp_path, bindir):
     # lm4flash stand-in ignoring SIGTERM: the SIGKILL after the grace time must end it.
     pt.fake_program(bindir, "lm4flash", pt.STUBBORN)
