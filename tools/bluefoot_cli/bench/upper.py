@@ -9,11 +9,10 @@ devices: ray casting the LIDAR and the camera, which the robot does not do).
 import json
 import os
 import resource
-import subprocess
 import sys
 import tempfile
 
-from .. import paths, procs
+from .. import cmake_build, paths, procs
 from ..commands import upper as upper_cmd
 
 NAME = "upper"
@@ -42,9 +41,13 @@ def run(args):
         sys.stderr.write("bench upper: --min-time must be > 0 and --sil-seconds >= 0\n")
         return 2
     exe = os.path.join(paths.build_dir("host"), "upper_brain", "upper_benchmark")
-    if not upper_cmd.build() or procs.run(
-            ["cmake", "--build", "--preset", "host", "-j", "2", "--target", "upper_benchmark"],
-            cwd=paths.REPO, stdout=subprocess.DEVNULL).returncode != 0:
+    built = upper_cmd.build()
+    try:
+        if built:
+            cmake_build.build("host", ["upper_benchmark"])
+    except cmake_build.BuildError:
+        built = False
+    if not built or not os.path.exists(exe):
         sys.stderr.write("bench upper: building failed\n")
         return 1
     out = procs.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],

@@ -7,10 +7,9 @@ ray-cast LIDAR, an RM48 peer sending state packets) and the camera rendered by r
 Prints a JSON summary; `--out DIR` also writes the elevation map as a PNG.
 """
 import os
-import subprocess
 import sys
 
-from .. import paths, procs
+from .. import cmake_build, paths, procs
 
 NAME = "upper"
 HELP = "run the upper brain on a serial port (--port) or in SIL (--sil); JSON summary"
@@ -44,14 +43,11 @@ def exe_path():
 
 
 def build(quiet=True):
-    out = subprocess.DEVNULL if quiet else None
-    if not os.path.exists(os.path.join(paths.build_dir("host"), "build.ninja")):
-        if procs.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO,
-                     stdout=out).returncode != 0:
-            return False
-    r = procs.run(["cmake", "--build", "--preset", "host", "-j", "2", "--target",
-                   "bluefoot_upper"], cwd=paths.REPO, stdout=out)
-    return r.returncode == 0 and os.path.exists(exe_path())
+    try:
+        cmake_build.build("host", ["bluefoot_upper"], quiet=quiet)
+    except cmake_build.BuildError:
+        return False
+    return os.path.exists(exe_path())
 
 
 def run(args):
