@@ -9,7 +9,7 @@ else x along the start heading. Details: docs/attitude.md.
 import math
 import sys
 
-from .. import attitude_tool
+from .. import attitude_tool, paths
 
 NAME = "ekf"
 HELP = "attitude EKF on a recorded IMU CSV: --csv IN --out OUT [--rate HZ] [--no-mag]"
@@ -17,8 +17,10 @@ NEEDS_VENV = False
 
 
 def add_arguments(parser):
-    parser.add_argument("--csv", required=True, metavar="IN", help="recording (CSV with header)")
-    parser.add_argument("--out", required=True, metavar="OUT", help="estimate: t,roll,pitch,yaw")
+    parser.add_argument("--csv", required=True, type=paths.path_arg, metavar="IN",
+                        help="recording (CSV with header)")
+    parser.add_argument("--out", required=True, type=paths.path_arg, metavar="OUT",
+                        help="estimate: t,roll,pitch,yaw")
     parser.add_argument("--rate", type=float, metavar="HZ",
                         help="sample rate; without it the rate comes from the t column")
     parser.add_argument("--no-mag", action="store_true", help="ignore the magnetometer columns")

@@ -21,6 +21,7 @@ def bluefoot(*args, stdin=None):
 @pytest.mark.parametrize("args", [["sim", "--out", ""], ["sim", "--scenario", ""],
                                   ["model", "urdf", "--out", ""], ["exi", "decode", ""],
                                   ["upper", "--sil", "--out", ""],
+                                  ["ekf", "--csv", "", "--out", "x.csv"],
                                   ["flash", "tm4c", "--dry-run", "--image-file", ""]])
 def test_an_empty_path_is_an_error(args):
     r = bluefoot(*args)

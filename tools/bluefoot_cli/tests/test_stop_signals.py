@@ -102,8 +102,9 @@ def test_qemu_runner_script_stops_qemu(tmp_path, bindir):
 @pytest.mark.parametrize("command,tool", [
     (["kin", "fk", "--leg", "1", "--q", "0", "0", "0", "0"], "kinematics_cli/bluefoot_kin_tool"),
     (["model", "json"], "kinematics_cli/bluefoot_kin_tool"),
-    (["cpg", "--gait", "trot"], "cpg_cli/bluefoot_cpg_tool")])
-def test_kin_model_and_cpg_stop_their_host_tool(tmp_path, command, tool):
+    (["cpg", "--gait", "trot"], "cpg_cli/bluefoot_cpg_tool"),
+    (["ekf", "--csv", "in.csv", "--out", "out.csv"], "attitude_cli/bluefoot_attitude_tool")])
+def test_kin_model_cpg_and_ekf_stop_their_host_tool(tmp_path, command, tool):
     build = tmp_path / "build"
     folder, name = tool.split("/")
     (build / "tools" / folder).mkdir(parents=True)
