@@ -1,9 +1,8 @@
 """Runs bluefoot_attitude_tool, the host build of the firmware's attitude EKF (C++), so that the
 Python tools run the same float32 filter as the RM48."""
 import os
-import subprocess
 
-from . import cmake_build
+from . import cmake_build, procs
 
 TARGET = "bluefoot_attitude_tool"
 
@@ -16,7 +15,7 @@ def executable(build=True):
     """Path of the tool in the host build tree (BLUEFOOT_BUILD_DIR overrides); built if missing."""
     try:
         return cmake_build.host_executable(os.path.join("tools", "attitude_cli"), TARGET,
-                                           build_if_missing=build)
+                                            build_if_missing=build)
     except cmake_build.BuildError as e:
         raise AttitudeToolError(str(e)) from None
 
@@ -29,5 +28,5 @@ def run(csv_in, csv_out, rate_hz=None, no_mag=False, extra=()):
     if no_mag:
         cmd.append("--no-mag")
     cmd += list(extra)
-    r = subprocess.run(cmd, capture_output=True, text=True)
+    r = procs.run(cmd, capture_output=True, text=True)
     return r.returncode, r.stderr

@@ -6,10 +6,9 @@ whole 60 s default run of bluefoot_sim with where its time goes.
 """
 import json
 import os
-import subprocess
 import sys
 
-from .. import cmake_build, paths
+from .. import cmake_build, paths, procs
 from ..simtools import runner
 
 NAME = "sim"
@@ -78,7 +77,7 @@ def run(args):
     if err or not os.path.exists(exe):
         sys.stderr.write(f"bench sim: {err or 'building the simulator benchmark failed'}\n")
         return 1
-    out = subprocess.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
+    out = procs.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
                          capture_output=True, text=True)
     if out.returncode != 0:
         sys.stderr.write(out.stderr)

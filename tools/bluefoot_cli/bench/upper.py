@@ -9,11 +9,10 @@ devices: ray casting the LIDAR and the camera, which the robot does not do).
 import json
 import os
 import resource
-import subprocess
 import sys
 import tempfile
 
-from .. import cmake_build, paths
+from .. import cmake_build, paths, procs
 from ..commands import upper as upper_cmd
 
 NAME = "upper"
@@ -38,17 +37,21 @@ def add_arguments(parser):
 
 
 def run(args):
-    if not args.min_time > 0 or not args.sil_seconds >= 0:
+    if not 0 < args.min_time < float("inf") or not 0 <= args.sil_seconds < float("inf"):
         sys.stderr.write("bench upper: --min-time must be > 0 and --sil-seconds >= 0\n")
         return 2
     exe = os.path.join(paths.build_dir("host"), "upper_brain", "upper_benchmark")
+    built = upper_cmd.build()
     try:
-        cmake_build.build("host", ["bluefoot_upper", "upper_benchmark"])
-    except cmake_build.BuildError as e:
-        sys.stderr.write(f"bench upper: {e}\n")
+        if built:
+            cmake_build.build("host", ["upper_benchmark"])
+    except cmake_build.BuildError:
+        built = False
+    if not built or not os.path.exists(exe):
+        sys.stderr.write("bench upper: building failed\n")
         return 1
-    out = subprocess.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
-                         capture_output=True, text=True)
+    out = procs.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
+                    capture_output=True, text=True)
     if out.returncode != 0:
         sys.stderr.write(out.stderr)
         return out.returncode
@@ -73,8 +76,8 @@ def run(args):
     if args.sil_seconds > 0:
         with tempfile.TemporaryDirectory() as d:
             before = resource.getrusage(resource.RUSAGE_CHILDREN)
-            r = subprocess.run([upper_cmd.exe_path(), "--sil", "--duration", repr(args.sil_seconds),
-                                "--lcm", "memq://", "--out", d], capture_output=True, text=True)
+            r = procs.run([upper_cmd.exe_path(), "--sil", "--duration", repr(args.sil_seconds),
+                           "--lcm", "memq://", "--out", d], capture_output=True, text=True)
             after = resource.getrusage(resource.RUSAGE_CHILDREN)
             if r.returncode != 0:
                 sys.stderr.write(r.stderr)
