@@ -13,7 +13,7 @@ import subprocess
 import sys
 import tempfile
 
-from .. import cmake_build, paths
+from .. import paths
 from ..commands import upper as upper_cmd
 
 NAME = "upper"
@@ -42,10 +42,8 @@ def run(args):
         sys.stderr.write("bench upper: --min-time must be > 0 and --sil-seconds >= 0\n")
         return 2
     exe = os.path.join(paths.build_dir("host"), "upper_brain", "upper_benchmark")
-    try:
-        cmake_build.build("host", ["bluefoot_upper", "upper_benchmark"])
-    except cmake_build.BuildError as e:
-        sys.stderr.write(f"bench upper: {e}\n")
+    if not upper_cmd.build(targets=("bluefoot_upper", "upper_benchmark")):
+        sys.stderr.write("bench upper: building failed\n")
         return 1
     out = subprocess.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
                          capture_output=True, text=True)
