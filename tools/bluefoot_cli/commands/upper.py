@@ -43,10 +43,9 @@ def exe_path():
     return os.path.join(paths.build_dir("host"), "upper_brain", "bluefoot_upper")
 
 
-def build(quiet=True, targets=("bluefoot_upper",)):
-    """Builds `targets` of the host preset (configuring it first if needed); False on failure."""
+def build(quiet=True):
     try:
-        cmake_build.build("host", list(targets), quiet=quiet)
+        cmake_build.build("host", ["bluefoot_upper"], quiet=quiet)
     except cmake_build.BuildError as e:
         sys.stderr.write(f"upper: {e}\n")
         return False
