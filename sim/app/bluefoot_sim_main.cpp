@@ -14,6 +14,7 @@
 #include "bluefoot/kinematics/types.h"
 #include "run/simulation.h"
 #include "scenario/scenario.h"
+#include "support/stop_request.h"
 
 namespace {
 
@@ -54,6 +55,9 @@ nlohmann::ordered_json ik_flags(uint8_t status) {
 
 int main(int argc, char** argv) {
   using namespace bluefoot::sim;
+  // SIGTERM/SIGINT/SIGHUP or the parent's death end the run at the next step: the log is closed
+  // complete up to there and the summary says "interrupted" (issue 14, docs/running.md).
+  install_stop_handlers();
   std::string scenario_path, log_path;
   // The overrides are kept as typed and checked by the scenario keys' own readers.
   ScenarioOverrides over;
@@ -115,6 +119,7 @@ int main(int argc, char** argv) {
   RunOptions opt;
   opt.log_path = log_path;
   opt.sensors = sensors;
+  opt.stop = stop_requested;
   if (progress) {
     opt.progress = [](double t, double total) {
       std::fprintf(stderr, "progress %.3f %.3f\n", t, total);
@@ -139,6 +144,11 @@ int main(int argc, char** argv) {
   const auto& m = r.metrics;
   nlohmann::ordered_json j;
   j["scenario"] = sc.name;
+  j["interrupted"] = r.interrupted;
+  if (r.interrupted) {
+    j["stopped_by"] = stop_reason();
+    j["duration_s"] = sc.duration_s;  // asked for; sim_time_s says how far the run got
+  }
   j["sim_time_s"] = m.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["real_time_factor"] = r.wall_time_s > 0 ? m.sim_time_s / r.wall_time_s : 0.0;
@@ -190,5 +200,10 @@ int main(int argc, char** argv) {
   const auto replace = nlohmann::ordered_json::error_handler_t::replace;
   std::cout << (json ? j.dump(-1, ' ', false, replace) : j.dump(2, ' ', false, replace))
             << std::endl;
+  if (r.interrupted) {
+    std::fprintf(stderr, "bluefoot_sim: stopped by %s at %.3f s of %.3f s; log closed there\n",
+                 stop_reason(), m.sim_time_s, sc.duration_s);
+    return stop_exit_code();
+  }
   return 0;
 }

@@ -4,7 +4,7 @@ yet, then `cmake --build` of the named targets (everything if none). Used by `bu
 import os
 import subprocess
 
-from . import paths
+from . import paths, procs
 
 
 class BuildError(RuntimeError):
@@ -21,14 +21,14 @@ def build(preset="host", targets=(), jobs=2, quiet=True, build_dir=None):
     output except errors."""
     out = subprocess.DEVNULL if quiet else None
     if not configured(preset, build_dir):
-        r = subprocess.run(["cmake", "--preset", preset, "-Wno-dev"], cwd=paths.REPO, stdout=out)
+        r = procs.run(["cmake", "--preset", preset, "-Wno-dev"], cwd=paths.REPO, stdout=out)
         if r.returncode != 0:
             raise BuildError(f"configuring the {preset} preset failed")
     where = ["--build", build_dir] if build_dir else ["--build", "--preset", preset]
     cmd = ["cmake", *where, "-j", str(jobs)]
     if targets:
         cmd += ["--target", *targets]
-    r = subprocess.run(cmd, cwd=paths.REPO, stdout=out)
+    r = procs.run(cmd, cwd=paths.REPO, stdout=out)
     if r.returncode != 0:
         what = ", ".join(targets) if targets else f"the {preset} preset"
         raise BuildError(f"building {what} failed (see the compiler output above)")

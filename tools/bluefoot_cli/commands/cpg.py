@@ -10,10 +10,9 @@ gait (its lock time counted from S). docs/gait.md explains the measurement.
 import json
 import math
 import os
-import subprocess
 import sys
 
-from .. import cmake_build
+from .. import cmake_build, procs
 
 NAME = "cpg"
 HELP = "run the CPG alone from a seeded random start: phase offsets, lock time, amplitude, period"
@@ -75,7 +74,7 @@ def report(args):
            "--duration", repr(args.duration), "--speed", repr(args.speed)]
     if args.switch_at is not None:
         cmd += ["--switch-at", repr(args.switch_at), "--to", args.to]
-    r = subprocess.run(cmd, capture_output=True, text=True)
+    r = procs.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         raise ValueError(r.stderr.strip().replace("bluefoot_cpg_tool: ", "").splitlines()[0])
     raw = json.loads(r.stdout)
