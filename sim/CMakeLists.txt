@@ -4,7 +4,7 @@ add_subdirectory(sensors/lidar_wire)  # LIDAR serial emulators (no ODE), also us
 
 # Links, harness and logging (no physics): what a SIL node needs.
 add_library(bluefoot_sim_link STATIC
-  support/rng.cpp support/event_log.cpp
+  support/rng.cpp support/event_log.cpp support/stop_request.cpp
   link/uart_line.cpp link/lcm_uart.cpp link/half_duplex.cpp
   harness/sil_harness.cpp harness/lockstep.cpp harness/hal_demo_setup.cpp)
 target_include_directories(bluefoot_sim_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -37,7 +37,8 @@ bluefoot_add_gtest(bluefoot_sim_world_test
 # Scenarios, the test controller, one run, the command-line program.
 find_package(yaml-cpp REQUIRED)
 add_library(bluefoot_sim_run STATIC
-  scenario/scenario.cpp control/stand_controller.cpp run/metrics.cpp run/simulation.cpp
+  scenario/scenario.cpp scenario/map_reader.cpp control/stand_controller.cpp run/metrics.cpp
+  run/simulation.cpp
   run/sim_messages.cpp
   run/servo_bus_endpoint.cpp run/attitude_metrics.cpp firmware/firmware_rig.cpp
   firmware/tm4c_standin.cpp firmware/gait_metrics.cpp)
@@ -63,7 +64,9 @@ if(TARGET bluefoot_attitude_sil_test)
 endif()
 
 bluefoot_add_gtest(bluefoot_sim_run_test
-  SOURCES scenario/scenario_test.cpp run/simulation_test.cpp harness/hal_demo_test.cpp
+  SOURCES scenario/scenario_test.cpp scenario/scenario_fuzz_test.cpp run/simulation_test.cpp
+          run/run_failures_test.cpp
+          harness/hal_demo_test.cpp
           world/sticking_contact_test.cpp run/servo_bus_endpoint_test.cpp
   LIBS bluefoot_sim_run)
 if(TARGET bluefoot_sim_run_test)
