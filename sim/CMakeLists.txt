@@ -55,7 +55,7 @@ bluefoot_project_flags(bluefoot_sil_demo)
 
 # Attitude EKF in SIL on the simulator's IMU (issue 9; docs/attitude.md).
 bluefoot_add_gtest(bluefoot_attitude_sil_test SOURCES run/attitude_sil_test.cpp
-                   LIBS bluefoot_sim_run bluefoot_attitude_hal bluefoot_host_check)
+                   LIBS bluefoot_sim_run bluefoot_attitude bluefoot_host_check)
 if(TARGET bluefoot_attitude_sil_test)
   target_compile_definitions(bluefoot_attitude_sil_test PRIVATE
                              BLUEFOOT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")

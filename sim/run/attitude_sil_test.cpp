@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "bluefoot/attitude/attitude_model.h"
-#include "bluefoot/attitude/hal_input.h"
+#include "bluefoot/attitude/sample_input.h"
 #include "run/attitude_metrics.h"
 #include "run/simulation.h"
 

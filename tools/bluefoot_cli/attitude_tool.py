@@ -3,7 +3,7 @@ Python tools run the same float32 filter as the RM48."""
 import os
 import subprocess
 
-from . import paths
+from . import cmake_build
 
 TARGET = "bluefoot_attitude_tool"
 
@@ -14,21 +14,11 @@ class AttitudeToolError(RuntimeError):
 
 def executable(build=True):
     """Path of the tool in the host build tree (BLUEFOOT_BUILD_DIR overrides); built if missing."""
-    build_dir = os.environ.get("BLUEFOOT_BUILD_DIR") or paths.build_dir("host")
-    exe = os.path.join(build_dir, "tools", "attitude_cli", TARGET)
-    if not os.path.exists(exe) and build:
-        if not os.path.exists(os.path.join(build_dir, "CMakeCache.txt")):
-            r = subprocess.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO,
-                               stdout=subprocess.DEVNULL)
-            if r.returncode != 0:
-                raise AttitudeToolError("configuring the host preset failed")
-        r = subprocess.run(["cmake", "--build", build_dir, "-j", "2", "--target", TARGET],
-                           cwd=paths.REPO, stdout=subprocess.DEVNULL)
-        if r.returncode != 0:
-            raise AttitudeToolError(f"building {TARGET} failed")
-    if not os.path.exists(exe):
-        raise AttitudeToolError(f"{exe} not found (tools/bluefoot build host)")
-    return exe
+    try:
+        return cmake_build.host_executable(os.path.join("tools", "attitude_cli"), TARGET,
+                                           build_if_missing=build)
+    except cmake_build.BuildError as e:
+        raise AttitudeToolError(str(e)) from None
 
 
 def run(csv_in, csv_out, rate_hz=None, no_mag=False, extra=()):

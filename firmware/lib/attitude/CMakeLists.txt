@@ -8,10 +8,6 @@ bluefoot_add_gtest(bluefoot_attitude_test
                            src/lever_arm_test.cpp src/mag_calibration_test.cpp
                    LIBS bluefoot_attitude)
 
-# The motion brain's adapter from hal::ImuSample (header only; keeps the filter HAL-free).
-add_library(bluefoot_attitude_hal INTERFACE)
-target_link_libraries(bluefoot_attitude_hal INTERFACE bluefoot_attitude bluefoot_hal)
-
 # The same float32 filter on the chips under QEMU (and natively), compared value by value; its
 # instructions per update (BENCH). The chip ELF links no heap.
 bluefoot_add_target_test(NAME attitude SOURCES src/attitude_target_test.cpp LIBS bluefoot_attitude

@@ -1,4 +1,4 @@
-// The filter on simulated consumer-grade IMU data (imu_test_signals.h): fast start, accuracy
+// The filter on simulated consumer-grade IMU data (imu_signals_test.h): fast start, accuracy
 // through rotations, translations and pauses, bias learning, accelerometer gating, magnetometer
 // rejection (norm, dip) and the heading-only property, NIS consistency, gaps, repeated and
 // backward time stamps, NaN/inf inputs, any magnetometer unit; float32 against double.
@@ -11,7 +11,7 @@
 
 #include "bluefoot/attitude/attitude_model.h"
 #include "bluefoot/attitude/ekf_core.h"
-#include "imu_test_signals.h"
+#include "imu_signals_test.h"
 
 namespace bluefoot::attitude {
 namespace {

@@ -1,6 +1,7 @@
-// The motion brain's entry to the attitude filter: a hal::ImuSample (the port's driver output,
-// SI units, body frame) as the filter's input. Kept apart from the filter (target
-// bluefoot_attitude_hal) so the algorithm itself includes no HAL header.
+// The motion brain's entry to the attitude filter: an IMU sample with the fields of
+// hal::ImuSample (stamp_us, gyro_radps, accel1_mps2, accel2_mps2, mag_T, valid; the port's driver
+// output, SI units, body frame) as the filter's input. A template over the sample type, so the
+// algorithm layer includes no HAL header (docs/architecture.md, Layers).
 //
 //   AttitudeState state;                       // once
 //   const AttitudeModel model = attitude_default_model(bluefoot_default_model());
@@ -9,17 +10,17 @@
 //   attitude_rpy(state), state.rate_radps      // -> Rm48ToOdroid orientation_rad, rates
 #pragma once
 
-#include "bluefoot/attitude/attitude_filter.h"
-#include "bluefoot/hal/imu.h"
-
 #include <limits>
+
+#include "bluefoot/attitude/attitude_filter.h"
 
 namespace bluefoot::attitude {
 
 /// The filter input of one HAL sample: both accelerometers and the magnetometer (tesla; the
 /// filter uses only its direction and norm ratio). An invalid sample (failed bus transaction)
 /// carries no fresh data: every channel is marked NaN so the filter counts and drops it.
-inline AttitudeInput attitude_input_from(const hal::ImuSample& s) {
+template <typename ImuSample>
+AttitudeInput attitude_input_from(const ImuSample& s) {
   AttitudeInput in;
   in.stamp_us = s.stamp_us;
   for (int i = 0; i < 3; ++i) {
