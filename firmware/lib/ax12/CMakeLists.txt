@@ -25,3 +25,6 @@ if(BLUEFOOT_TARGET STREQUAL "host")
   add_test(NAME ax12.status_fuzz COMMAND ax12_status_fuzz 200000 1)
   set_tests_properties(ax12.status_fuzz PROPERTIES TIMEOUT 120 LABELS "fuzz")
 endif()
+
+# tools/bluefoot ax12 against the same golden vectors (Python codec and command line).
+bluefoot_add_pytest(ax12.cli ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/tests/test_ax12_cli.py)
