@@ -3,9 +3,16 @@ bluefoot_firmware_library(bluefoot_ax12
   SOURCES src/protocol.cpp src/parser.cpp src/bus_model.cpp src/bus_scheduler.cpp
   PUBLIC_LIBS bluefoot_robot_model)
 
+# The fake servos of the host tests (header only; also used by the lower brain's tests).
+if(BLUEFOOT_TARGET STREQUAL "host")
+  add_library(bluefoot_ax12_fake_servos INTERFACE)
+  target_include_directories(bluefoot_ax12_fake_servos INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/testing)
+  target_link_libraries(bluefoot_ax12_fake_servos INTERFACE bluefoot_ax12)
+endif()
+
 bluefoot_add_gtest(bluefoot_ax12_test
   SOURCES src/protocol_test.cpp src/parser_test.cpp src/bus_scheduler_test.cpp src/golden_test.cpp
-  LIBS bluefoot_ax12)
+  LIBS bluefoot_ax12 bluefoot_ax12_fake_servos)
 if(TARGET bluefoot_ax12_test)
   target_compile_definitions(bluefoot_ax12_test PRIVATE
     AX12_GOLDEN_FILE="${CMAKE_CURRENT_SOURCE_DIR}/golden/vectors.txt")

@@ -252,12 +252,19 @@ size_t BusScheduler::step(uint64_t now_us, const uint8_t* rx, size_t rx_len, uin
 
   // 2. The next transaction, closing and opening cycles on the way.
   size_t n = 0;
+  if (in_cycle_ && !torque_on_ && torque_sent_on_) {
+    // Torque off does not wait for the cycle to end: it goes out before the next request.
+    const uint8_t off = 0;
+    n = encode_write(kBroadcastId, kTorqueEnable, &off, 1, tx, cap);
+    counters_.torque_writes += n != 0 ? 1U : 0U;
+    torque_sent_on_ = n == 0;
+  }
   if (!in_cycle_) {
     if (model_.min_cycle_us != 0U && counters_.full_cycles + cycle_index_ != 0U &&
         now_us < cycle_start_us_ + model_.min_cycle_us) {
-      return 0;
+      return n;
     }
-    n = begin_cycle(now_us, tx, cap);
+    n += begin_cycle(now_us, tx + n, cap - n);
   }
   if (!next_servo()) {
     ++counters_.full_cycles;
