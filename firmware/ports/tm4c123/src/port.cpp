@@ -9,6 +9,7 @@
 #include "bluefoot/tm4c123/sysctl.h"
 #include "bluefoot/tm4c123/systick_clock.h"
 #include "bluefoot/tm4c123/uart_driver.h"
+#include "bluefoot/tm4c123/watchdog_driver.h"
 #include "safe_state.h"
 
 namespace bluefoot::tm4c123 {
@@ -24,7 +25,9 @@ Tm4cGpio g_gpio(board::kGpio);
 Tm4cAdc g_adc(board::kAdc);
 SysTickClock g_clock;
 Tm4cSafeState g_safe(board::kGpio);
+Tm4cWatchdog g_watchdog;
 PortHealth g_health{};
+uint32_t g_event_tick = 0;
 ports::PeriodSchedule g_period(board::kControlPeriod_us / (1000000U / board::kTick_Hz));
 
 hal::Hal g_hal{
@@ -73,6 +76,33 @@ uint32_t port_wait_period() {
         asm volatile("wfi");
       },
       [] { g_safe.enter(hal::PanicReason::kWatchdog); });
+}
+
+bool port_wait_event() {
+  asm volatile("wfi");
+  const uint32_t now = g_clock.ticks();
+  if (now == g_event_tick) {
+    return false;
+  }
+  g_event_tick = now;
+  g_adc.service();  // once per tick: collect the conversion, start the next
+  return true;
+}
+
+bool port_watchdog_start(uint32_t timeout_us) {
+  if (!g_watchdog.start(g_clock_hz, timeout_us)) {
+    g_safe.enter(hal::PanicReason::kWatchdog);
+    return false;
+  }
+  return true;
+}
+
+void port_watchdog_feed() {
+  g_watchdog.feed();
+}
+
+bool port_reset_was_watchdog() {
+  return Tm4cWatchdog::take_reset_cause();
 }
 
 uint32_t port_uart_rx_errors(int uart_index) {

@@ -27,6 +27,21 @@ const PortHealth& port_health();
 /// application's step fitted its period).
 uint32_t port_wait_period();
 
+/// Sleep (WFI) until the next interrupt. Returns true if a SysTick tick (board::kTick_Hz) began
+/// since the last call (the ADC is serviced then), false for any other wake-up (a UART). For
+/// applications with work on every interrupt (the lower brain's servo bus) and a step per tick.
+bool port_wait_event();
+
+/// Watchdog time-out used by the lower brain image: 100 ms per time-out (power off at the first,
+/// reset at the second), 100 of its 1 ms steps.
+constexpr uint32_t kWatchdogTimeout_us = 100000U;
+/// Starts Watchdog Timer 0 (it cannot be stopped but by a reset). False: safe state entered.
+bool port_watchdog_start(uint32_t timeout_us);
+/// Reloads the watchdog; call after each completed step.
+void port_watchdog_feed();
+/// True if the last reset was the watchdog's (read once at start-up).
+bool port_reset_was_watchdog();
+
 /// Extra counters for the bring-up application.
 uint32_t port_uart_rx_errors(int uart_index);
 
