@@ -1,7 +1,7 @@
 # Dynamixel AX-12A, Protocol 1.0: packets, parser and the non-blocking bus master (docs/lower_brain.md).
 bluefoot_firmware_library(bluefoot_ax12
   SOURCES src/protocol.cpp src/parser.cpp src/bus_model.cpp src/bus_scheduler.cpp
-  PUBLIC_LIBS bluefoot_robot_model)
+  PUBLIC_LIBS bluefoot_robot_model bluefoot_params)
 
 # The fake servos of the host tests (header only; also used by the lower brain's tests).
 if(BLUEFOOT_TARGET STREQUAL "host")
@@ -25,7 +25,7 @@ if(BLUEFOOT_TARGET STREQUAL "host")
   add_executable(ax12_status_fuzz src/status_fuzz.cpp src/protocol.cpp src/parser.cpp
                                   src/bus_model.cpp src/bus_scheduler.cpp)
   target_include_directories(ax12_status_fuzz PRIVATE include)
-  target_link_libraries(ax12_status_fuzz PRIVATE bluefoot_robot_model)
+  target_link_libraries(ax12_status_fuzz PRIVATE bluefoot_robot_model bluefoot_params)
   target_compile_options(ax12_status_fuzz PRIVATE ${AX12_SANITIZE} -O1 -g)
   target_link_options(ax12_status_fuzz PRIVATE ${AX12_SANITIZE})
   bluefoot_project_flags(ax12_status_fuzz)

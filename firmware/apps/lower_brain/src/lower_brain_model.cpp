@@ -2,26 +2,28 @@
 
 namespace bluefoot::apps {
 
-LowerBrainModel lower_brain_default_model() {
+LowerBrainModel lower_brain_model_from(const params::LowerBrainParams& p,
+                                       const params::Ax12Params& bus) {
   LowerBrainModel m{};
-  m.tick_us = 1000U;
-  m.rm48_feedback_us = 10000U;  // 100 Hz, the RM48's loop (Tm4cToRm48 rate in the schema)
-  m.gs_feedback_us = 100000U;   // 10 Hz (Tm4cToGs rate)
-  // The ground station sends at 10 Hz over an XBee link that loses packets: 5 in a row (0.5 s).
-  m.gs_link_timeout_us = 500000U;
-  // The RM48 sends at 100 Hz: 5 missed packets (50 ms) is a stopped motion brain, not noise.
-  m.rm48_link_timeout_us = 50000U;
-  // Torque off must reach the servos before their power goes: two worst-case bus cycles.
-  m.power_off_delay_us = 20000U;
-  m.adc_divider = 0.25f;  // board divider [U]: the simulator's, until the board file defines it
-  m.battery_filter_tau_s = 0.5f;
-  m.battery_low_V = 10.5f;      // 3.5 V per cell under load
-  m.battery_recover_V = 11.1f;  // 3.7 V per cell
-  m.battery_trip_us = 1000000U;
-  m.foot_debounce_us = 5000U;
-  m.power_fault_debounce_us = 2000U;
-  m.bus = ax12::ax12_default_bus_model();
+  m.tick_us = p.tick_us;
+  m.rm48_feedback_us = p.rm48_feedback_us;
+  m.gs_feedback_us = p.gs_feedback_us;
+  m.gs_link_timeout_us = p.gs_link_timeout_us;
+  m.rm48_link_timeout_us = p.rm48_link_timeout_us;
+  m.power_off_delay_us = p.power_off_delay_us;
+  m.adc_divider = p.adc_divider;
+  m.battery_filter_tau_s = p.battery_filter_tau_s;
+  m.battery_low_V = p.battery_low_v;
+  m.battery_recover_V = p.battery_recover_v;
+  m.battery_trip_us = p.battery_trip_us;
+  m.foot_debounce_us = p.foot_debounce_us;
+  m.power_fault_debounce_us = p.power_fault_debounce_us;
+  m.bus = ax12::ax12_bus_model_from(bus);
   return m;
+}
+
+LowerBrainModel lower_brain_default_model() {
+  return lower_brain_model_from(params::kLowerBrainDefaults, params::kAx12Defaults);
 }
 
 }  // namespace bluefoot::apps

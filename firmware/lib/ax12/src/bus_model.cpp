@@ -2,23 +2,29 @@
 
 namespace bluefoot::ax12 {
 
-BusModel ax12_default_bus_model() {
+namespace {
+uint8_t u8(uint32_t v) {
+  return static_cast<uint8_t>(v > 255U ? 255U : v);
+}
+}  // namespace
+
+BusModel ax12_bus_model_from(const params::Ax12Params& p) {
   BusModel m{};
-  m.first_id = 1;
-  m.servo_count = kMaxServos;
-  m.baud_bps = 1000000U;
-  // 10 units = 20 us: over the TM4C's turn-around (EOT interrupt, a few us at 80 MHz) with margin;
-  // the 500 us default would cap the cycle at 90 Hz (docs/lower_brain.md).
-  m.return_delay_units = 10;
-  // 20 us delay + the longest reply (14 B = 140 us) + 140 us margin for the servo's own latency.
-  m.reply_timeout_us = 300;
-  // An unconfigured servo may still wait the 500 us default before its reply.
-  m.first_reply_timeout_us = 800;
-  m.lost_after_misses = 5;
-  m.lost_poll_every = 10;
-  m.torque_refresh_every = 20;
-  m.min_cycle_us = 0;
+  m.first_id = u8(p.first_id);
+  m.servo_count = u8(p.servo_count > kMaxServos ? kMaxServos : p.servo_count);
+  m.baud_bps = p.baud_bps;
+  m.return_delay_units = u8(p.return_delay_units);
+  m.reply_timeout_us = p.reply_timeout_us;
+  m.first_reply_timeout_us = p.first_reply_timeout_us;
+  m.lost_after_misses = u8(p.lost_after_misses);
+  m.lost_poll_every = u8(p.lost_poll_every);
+  m.torque_refresh_every = u8(p.torque_refresh_every);
+  m.min_cycle_us = p.min_cycle_us;
   return m;
+}
+
+BusModel ax12_default_bus_model() {
+  return ax12_bus_model_from(params::kAx12Defaults);
 }
 
 }  // namespace bluefoot::ax12

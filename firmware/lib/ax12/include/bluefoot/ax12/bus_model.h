@@ -1,11 +1,11 @@
 // Constants of the AX-12A bus master (docs/lower_brain.md "Bus timing budget"): ids, the Return
 // Delay Time written at start-up, reply timeouts, when a servo counts as lost, the slow rotation.
-// Plain data, built once; the scheduler never changes it.
+// Plain data, built once from the parameter table; the scheduler never changes it.
 #pragma once
 
 #include <cstdint>
 
-#include "bluefoot/robot_model/robot_model.h"
+#include "bluefoot/params/ax12_params.h"
 
 namespace bluefoot::ax12 {
 
@@ -24,7 +24,10 @@ struct BusModel {
   uint32_t min_cycle_us;            ///< 0: cycles back to back; else at most one per this period
 };
 
-/// The defaults (docs/lower_brain.md gives the derivation of each).
+/// The model of parameter group `ax12` (firmware/lib/params/schema/ax12.toml: value, unit and
+/// source of each).
+BusModel ax12_bus_model_from(const params::Ax12Params& p);
+/// ax12_bus_model_from(params::kAx12Defaults).
 BusModel ax12_default_bus_model();
 
 /// Wire time of `bytes` bytes at `baud_bps` (10 bits each), microseconds, rounded up.

@@ -1,11 +1,13 @@
 // Every constant of the lower brain application (docs/lower_brain.md "Safety limits" and "Link
-// timeouts" give value, unit and source of each): rates, link timeouts, 3S battery thresholds,
-// debounce times. Plain data, built once; tests build other values without touching defaults.
+// timeouts"): rates, link timeouts, 3S battery thresholds,
+// debounce times. Plain data, built once from the parameter table (schema/lower_brain.toml holds
+// value, unit and source of each); tests build other values without touching the defaults.
 #pragma once
 
 #include <cstdint>
 
 #include "bluefoot/ax12/bus_model.h"
+#include "bluefoot/params/lower_brain_params.h"
 
 namespace bluefoot::apps {
 
@@ -26,7 +28,10 @@ struct LowerBrainModel {
   ax12::BusModel bus;
 };
 
-/// The defaults (docs/lower_brain.md).
+/// The model of parameter groups `lower_brain` and `ax12` (firmware/lib/params/schema).
+LowerBrainModel lower_brain_model_from(const params::LowerBrainParams& p,
+                                       const params::Ax12Params& bus);
+/// lower_brain_model_from() of the defaults.
 LowerBrainModel lower_brain_default_model();
 
 }  // namespace bluefoot::apps
