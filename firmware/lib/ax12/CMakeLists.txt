@@ -35,3 +35,10 @@ endif()
 
 # tools/bluefoot ax12 against the same golden vectors (Python codec and command line).
 bluefoot_add_pytest(ax12.cli ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/tests/test_ax12_cli.py)
+
+# The achieved bus cycle against the fake servos, as a table (docs/lower_brain.md); not a test.
+if(BLUEFOOT_TARGET STREQUAL "host")
+  add_executable(ax12_cycle_table src/cycle_table.cpp)
+  target_link_libraries(ax12_cycle_table PRIVATE bluefoot_ax12_fake_servos)
+  bluefoot_project_flags(ax12_cycle_table)
+endif()
