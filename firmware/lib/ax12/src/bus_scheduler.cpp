@@ -33,6 +33,18 @@ BusScheduler::BusScheduler(const BusModel& model, const ServoModel& servo)
   if (model_.torque_refresh_every == 0) {
     model_.torque_refresh_every = 1;
   }
+  if (model_.baud_bps == 0) {
+    model_.baud_bps = 1000000U;  // wire_time_us divides by it
+  }
+  // A timeout shorter than the delay it configures would miss every reply: at least the delay,
+  // the longest reply (14 B) and 100 us.
+  const uint32_t least = 2U * model_.return_delay_units + wire_time_us(14, model_.baud_bps) + 100U;
+  if (model_.reply_timeout_us < least) {
+    model_.reply_timeout_us = least;
+  }
+  if (model_.first_reply_timeout_us < model_.reply_timeout_us) {
+    model_.first_reply_timeout_us = model_.reply_timeout_us;
+  }
   for (int k = 0; k < kMaxServos; ++k) {
     goal_[k] = static_cast<uint16_t>(servo_model_.center_step);
     servos_[k].position = static_cast<uint16_t>(servo_model_.center_step);

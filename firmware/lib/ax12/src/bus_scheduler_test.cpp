@@ -99,7 +99,7 @@ TEST(Ax12Bus, TorqueOffGoesOutBeforeTheNextRequestNotAtTheCycleEnd) {
   Rig r;
   r.bus.set_goal_rad(0, 0.5f);
   r.bus.set_torque(true);
-  r.run(60000, 10);  // configured: replies within 0.3 ms
+  r.run(60000, 10);            // configured: replies within 0.3 ms
   r.run(r.now_us + 1500, 10);  // somewhere inside a cycle (3.9 ms long)
   ASSERT_EQ(r.fake.servo[15].table[kTorqueEnable], 1);
   r.bus.set_torque(false);

@@ -20,7 +20,7 @@ double limit_us(int rdt_units) {
 void row(uint32_t call_us, uint8_t rdt) {
   BusModel m = ax12_default_bus_model();
   m.return_delay_units = rdt;
-  m.reply_timeout_us = 2U * rdt + 300U;  // the timeout must cover the delay it configures
+
   BusScheduler bus(m, bluefoot::bluefoot_default_model().servo);
   testing::FakeBus fake;
   bus.set_torque(true);
