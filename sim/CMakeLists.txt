@@ -70,3 +70,8 @@ target_link_libraries(bluefoot_sim_benchmark PRIVATE bluefoot_sim_run bluefoot_s
 target_compile_definitions(bluefoot_sim_benchmark PRIVATE
   BLUEFOOT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 bluefoot_project_flags(bluefoot_sim_benchmark)
+
+# The lower brain in SIL (issue 11): the `faults:` scenario key.
+target_sources(bluefoot_sim_run PRIVATE scenario/faults.cpp)
+bluefoot_add_gtest(bluefoot_sim_lower_brain_test SOURCES scenario/faults_test.cpp
+                   LIBS bluefoot_sim_run bluefoot_sim_check)

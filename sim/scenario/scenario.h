@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "link/uart_line.h"
+#include "scenario/faults.h"
 #include "sensors/battery_model.h"
 #include "sensors/imu_sensor.h"
 #include "sensors/lidar_sensor.h"
@@ -54,6 +55,7 @@ struct Scenario {
   BatteryConfig battery;
   double truth_rate_hz = 100.0;   ///< lcmt_sim_truth in the log
   double feedback_rate_hz = 0.0;  ///< lcmt_joint_feedback; 0: the servo bus rate of the model
+  FaultsConfig faults;            ///< `faults:` (scenario/faults.h)
 };
 
 /// Loads `path`; throws ScenarioError("<path>: key '<a.b>': expected <what>, got <value>").
