@@ -215,6 +215,8 @@ TEST(LowerBrain, GroundStationCutTorqueOffWithinTheTimeoutThenPowerOffAndStaysOf
   // The last packet came at most 100 ms before the cut; torque off within the timeout + 1 tick.
   ASSERT_GT(t_off, cut);
   EXPECT_LE(t_off, cut + m.gs_link_timeout_us + m.tick_us);
+  RecordProperty("gs_cut_to_torque_off_us", static_cast<int>(t_off - cut));
+  RecordProperty("gs_last_packet_to_torque_off_us", static_cast<int>(t_off - (cut - 100000)));
   EXPECT_EQ(r.event_time(kCauseGsLinkLost, SafetyAction::kPowerOff), t_off + m.power_off_delay_us);
   EXPECT_EQ(r.torque_servos(), 0);
   EXPECT_FALSE(r.legs_powered());
@@ -239,6 +241,10 @@ TEST(LowerBrain, Rm48CutTheSame) {
   const uint64_t t_off = r.event_time(kCauseRm48LinkLost, SafetyAction::kTorqueOff);
   ASSERT_GT(t_off, cut);
   EXPECT_LE(t_off, cut + m.rm48_link_timeout_us + m.tick_us);
+  RecordProperty("rm48_last_packet_to_torque_off_us", static_cast<int>(t_off - (cut - 10000)));
+  RecordProperty(
+      "rm48_torque_off_to_power_off_us",
+      static_cast<int>(r.event_time(kCauseRm48LinkLost, SafetyAction::kPowerOff) - t_off));
   EXPECT_EQ(r.torque_servos(), 0);
   EXPECT_FALSE(r.legs_powered());
   r.rm48_cut = false;
@@ -249,9 +255,12 @@ TEST(LowerBrain, Rm48CutTheSame) {
 TEST(LowerBrain, BatterySagCutsPowerUntilRecoveredAndCommanded) {
   Rig r;
   r.enable();
+  const uint64_t sag = r.now_us;
   r.set_battery(10.0f);
   r.run(r.now_us + 3000000);
   EXPECT_NE(r.event_time(kCauseLowBattery, SafetyAction::kPowerOff), 0u);
+  RecordProperty("battery_sag_to_torque_off_us",
+                 static_cast<int>(r.event_time(kCauseLowBattery, SafetyAction::kTorqueOff) - sag));
   EXPECT_FALSE(r.legs_powered());
   EXPECT_NE(r.last_gs.status.power_faults & 0x40, 0);
   r.enable();  // refused: the cause is still there
@@ -326,8 +335,11 @@ TEST(LowerBrain, ScriptsAreRoutedToTheRm48AsTheyCame) {
 TEST(LowerBrain, SilentServoIsReportedLostTheOthersHoldNoNan) {
   Rig r;
   r.enable();
+  const uint64_t silent = r.now_us;
   r.servos.servo[6].fault = ax12::testing::Fault::kSilent;
   r.run(r.now_us + 200000);
+  RecordProperty("servo_silent_to_lost_us",
+                 static_cast<int>(r.event_time(kCauseServoLost, SafetyAction::kReport) - silent));
   EXPECT_TRUE(r.app.bus().servo(6).lost);
   EXPECT_NE(r.event_time(kCauseServoLost, SafetyAction::kReport), 0u);
   EXPECT_EQ(r.last_rm48.joint_position_100urad[6], kJointLost);
@@ -359,8 +371,12 @@ TEST(LowerBrain, FootContactsAreDebouncedIntoTheStatusVector) {
 TEST(LowerBrain, PowerFaultStopsLikeTheOthers) {
   Rig r;
   r.enable();
+  const uint64_t fault = r.now_us;
   r.board.gpio.set_input(hal::DigitalIn::kPowerFault, true);
   r.run(r.now_us + 100000);
+  RecordProperty(
+      "power_fault_to_torque_off_us",
+      static_cast<int>(r.event_time(kCausePowerFault, SafetyAction::kTorqueOff) - fault));
   EXPECT_NE(r.event_time(kCausePowerFault, SafetyAction::kPowerOff), 0u);
   EXPECT_FALSE(r.legs_powered());
   EXPECT_EQ(r.last_rm48.status.power_faults & 0x3F, 0x3F);
