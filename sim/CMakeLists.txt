@@ -71,7 +71,12 @@ target_compile_definitions(bluefoot_sim_benchmark PRIVATE
   BLUEFOOT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 bluefoot_project_flags(bluefoot_sim_benchmark)
 
-# The lower brain in SIL (issue 11): the `faults:` scenario key.
-target_sources(bluefoot_sim_run PRIVATE scenario/faults.cpp)
-bluefoot_add_gtest(bluefoot_sim_lower_brain_test SOURCES scenario/faults_test.cpp
+# The lower brain in SIL (issue 11): the `faults:` scenario key, the TM4C board running the
+# lower brain with its simulated peers, the bus cycles counted on the wire.
+target_sources(bluefoot_sim_run PRIVATE scenario/faults.cpp run/lower_brain_sil.cpp
+                                        run/sil_peers.cpp run/servo_wire_monitor.cpp
+                                        run/servo_bus_substeps.cpp)
+target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_lower_brain)
+bluefoot_add_gtest(bluefoot_sim_lower_brain_test
+                   SOURCES scenario/faults_test.cpp run/lower_brain_sil_test.cpp
                    LIBS bluefoot_sim_run bluefoot_sim_check)

@@ -26,7 +26,10 @@ struct SimProcessor {
   bool local = true;             ///< stepped in this process
   ports::host::HostBoard board;  ///< its drivers
   std::function<void()> step;    ///< one period of the application
-  int64_t steps = 0;             ///< how often it has stepped
+  /// Work the chip does on every interrupt between its steps (the lower brain's servo bus); the
+  /// servo-bus phase calls it at its sub-step times when the processor is the bus master.
+  std::function<void()> poll;
+  int64_t steps = 0;  ///< how often it has stepped
 };
 
 /// A UART connection between two processors: one channel per direction.

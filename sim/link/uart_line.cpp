@@ -22,8 +22,18 @@ UartLine::UartLine(const LineConfig& config)
 
 bool UartLine::in_cut(double start_ns, double end_ns) const {
   const LineFaults& f = config_.faults;
-  return f.cut_end_ns > f.cut_start_ns && start_ns < static_cast<double>(f.cut_end_ns) &&
-         end_ns > static_cast<double>(f.cut_start_ns);
+  const auto overlaps = [&](int64_t a, int64_t b) {
+    return b > a && start_ns < static_cast<double>(b) && end_ns > static_cast<double>(a);
+  };
+  if (overlaps(f.cut_start_ns, f.cut_end_ns)) {
+    return true;
+  }
+  for (const auto& w : f.more_cuts_ns) {
+    if (overlaps(w.first, w.second)) {
+      return true;
+    }
+  }
+  return false;
 }
 
 void UartLine::transmit(uint8_t b, std::vector<LineByte>& out) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "bluefoot/ports/host/host_uart.h"
@@ -16,6 +17,7 @@ struct LineFaults {
   double drop_probability = 0.0;  ///< probability that a byte vanishes
   int64_t cut_start_ns = 0;       ///< bytes whose transmission overlaps [start, end) are lost
   int64_t cut_end_ns = 0;         ///< no cut when end <= start
+  std::vector<std::pair<int64_t, int64_t>> more_cuts_ns;  ///< further [start, end) windows
 };
 
 struct LineConfig {

@@ -9,6 +9,7 @@
 #include "bluefoot/lcmt_lidar_scan.hpp"
 #include "bluefoot/lcmt_sim_truth.hpp"
 #include "link/table2_links.h"
+#include "run/servo_bus_substeps.h"
 #include "support/rng.h"
 #include "world/servo_model.h"
 
@@ -296,6 +297,8 @@ ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& 
   ServoBusEndpoint* ep = servo_bus_.get();
   ends.from_device->set_gate([ep](const LineByte& b) { return ep->reaches_master(b); });
   servo_bus_master_rx_ = ends.from_device;
+  servo_bus_master_tx_ = ends.to_device;
+  servo_bus_master_ = &p;
   if (turnaround == ServoBusTurnaround::kUartDriver) {
     p.board.uart_at(hal::UartId::kServoBus)
         .set_half_duplex(&p.board.gpio, hal::DigitalOut::kServoBusTxEnable);
@@ -316,7 +319,12 @@ ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& 
       world_->set_joint_enabled(k, bus.torque_enabled(k));
       bus.set_present(k, world_->q(k), world_->qd(k), world_->tau(k), volts);
     }
-    servo_bus_->pump(t_us * 1000, (t_us + step_us_) * 1000);
+    if (servo_bus_master_->poll) {
+      exchange_servo_bus_substeps(*lcm_, *servo_bus_, *servo_bus_master_tx_, *servo_bus_master_rx_,
+                                  *servo_bus_master_, t_us, step_us_);
+    } else {
+      servo_bus_->pump(t_us * 1000, (t_us + step_us_) * 1000);
+    }
   });
   return *servo_bus_;
 }

@@ -112,6 +112,8 @@ class Simulation {
   std::vector<ports::host::HostBoard*> imu_boards_;
   std::unique_ptr<ServoBusEndpoint> servo_bus_;
   LcmUartReceiver* servo_bus_master_rx_ = nullptr;
+  LcmUartSender* servo_bus_master_tx_ = nullptr;
+  SimProcessor* servo_bus_master_ = nullptr;
   RunSummary summary_;
 };
 

@@ -1,0 +1,126 @@
+#include "run/lower_brain_sil.h"
+
+#include <cmath>
+
+#include "support/rng.h"
+
+namespace bluefoot::sim {
+
+namespace {
+constexpr int64_t kTm4cPeriod_us = 1000;   // the application's tick
+constexpr int64_t kGsPeriod_us = 100000;   // GsToTm4c at 10 Hz
+constexpr int64_t kRm48Period_us = 10000;  // Rm48ToTm4c at 100 Hz
+
+StandControllerConfig stand_config(const ControllerConfig& c) {
+  StandControllerConfig s;
+  s.sit_s = c.sit_s;
+  s.rise_s = c.rise_s;
+  s.sit_height_m = c.sit_height_m;
+  s.stand_height_m = c.stand_height_m;
+  s.foot_radius_m = c.foot_radius_m;
+  return s;
+}
+
+int64_t ns(double s) {
+  return static_cast<int64_t>(std::llround(s * 1e9));
+}
+}  // namespace
+
+LineConfig LowerBrainSil::line(const char* channel, uint32_t baud, const char* fault_name) const {
+  LineConfig c;
+  c.baud_bps = baud;
+  c.seed = derive_seed(sim_.scenario().seed, channel);
+  if (const LinkFaults* f = sim_.scenario().faults.link(fault_name)) {
+    c.faults.bit_error_rate = f->bit_error_rate;
+    c.faults.drop_probability = f->drop_rate;
+    for (size_t i = 0; i < f->cut_s.size(); ++i) {
+      const int64_t a = ns(f->cut_s[i].first);
+      const int64_t b = ns(f->cut_s[i].second);
+      if (i == 0) {
+        c.faults.cut_start_ns = a;
+        c.faults.cut_end_ns = b;
+      } else {
+        c.faults.more_cuts_ns.emplace_back(a, b);
+      }
+    }
+  }
+  return c;
+}
+
+void LowerBrainSil::connect(const char* channel, const char* from, hal::UartId from_uart,
+                            const char* to, hal::UartId to_uart, uint32_t baud,
+                            const char* fault_name) {
+  sim_.harness().connect(channel, from, from_uart, to, to_uart, line(channel, baud, fault_name));
+}
+
+LowerBrainSil::LowerBrainSil(Simulation& sim, double enable_at_s) : sim_(sim) {
+  const RobotModel& model = bluefoot_default_model();
+  SilHarness& h = sim.harness();
+  SimProcessor& gs = h.add_processor("ground_station", kGsPeriod_us);
+  SimProcessor& tm4c = h.add_processor("tm4c", kTm4cPeriod_us);
+  SimProcessor& rm48 = h.add_processor("rm48", kRm48Period_us);
+  tm4c_ = &tm4c;
+  // Table 2: the XBee pair at 57 600 baud, the TM4C-RM48 pair at 223 400 baud.
+  connect("UART_GS_TO_TM4C", "ground_station", hal::UartId::kGroundStation, "tm4c",
+          hal::UartId::kGroundStation, 57600, "gs_tm4c");
+  connect("UART_TM4C_TO_GS", "tm4c", hal::UartId::kGroundStation, "ground_station",
+          hal::UartId::kGroundStation, 57600, "tm4c_gs");
+  connect("UART_TM4C_TO_RM48", "tm4c", hal::UartId::kMotionBrain, "rm48", hal::UartId::kLowerBrain,
+          223400, "tm4c_rm48");
+  connect("UART_RM48_TO_TM4C", "rm48", hal::UartId::kLowerBrain, "tm4c", hal::UartId::kMotionBrain,
+          223400, "rm48_tm4c");
+  sim.wire_lower_brain(tm4c);
+  // The servo bus, turned around by the UART at the last stop bit as the chip's driver does.
+  servo_bus_ = &sim.wire_servo_bus(tm4c, line("UART_TM4C_TO_SERVOS", 1000000, "servo_bus"),
+                                   ServoBusTurnaround::kUartDriver);
+  monitor_ = std::make_unique<ServoWireMonitor>(sim.lcm(), "UART_TM4C_TO_SERVOS");
+  app_ = std::make_unique<apps::LowerBrainApp>(tm4c.board.hal(), apps::lower_brain_default_model(),
+                                               model);
+  tm4c.step = [this] { app_->step(); };
+  tm4c.poll = [this] { app_->poll_bus(); };
+  gs_ = std::make_unique<GroundStationPeer>(gs.board.hal(), sim.scenario().commands, enable_at_s);
+  gs.step = [this] { gs_->step(); };
+  rm48_ = std::make_unique<Rm48StandIn>(rm48.board.hal(), model,
+                                        stand_config(sim.scenario().controller));
+  rm48.step = [this] { rm48_->step(); };
+}
+
+std::vector<LinkReport> LowerBrainSil::links() const {
+  std::vector<LinkReport> out;
+  const auto exi_link = [&out](const char* name, int64_t bytes, const exi::DecoderCounters& d,
+                               int64_t sent) {
+    LinkReport r;
+    r.name = name;
+    r.bytes = bytes;
+    r.packets = d.delivered;
+    r.crc_errors = static_cast<int64_t>(d.bad_crc) + d.bad_header_crc;
+    r.drops = d.seq_gaps;
+    r.sent = sent;
+    out.push_back(r);
+  };
+  const apps::LowerBrainCounters& c = app_->counters();
+  exi_link("gs_tm4c", c.gs.bytes, app_->gs_decoder(), gs_->sent());
+  exi_link("tm4c_gs", gs_->rx().bytes, gs_->decoder(), c.feedback_gs);
+  exi_link("tm4c_rm48", rm48_->rx().bytes, rm48_->decoder(),
+           static_cast<int64_t>(c.feedback_rm48) + c.scripts_routed);
+  exi_link("rm48_tm4c", c.rm48.bytes, app_->rm48_decoder(), rm48_->sent());
+  // The servo bus as its two receivers counted: the bus master (status replies) and the servos
+  // (instruction packets).
+  LinkReport bus;
+  bus.name = "servo_bus";
+  for (int k = 0; k < kJointCount; ++k) {
+    const ax12::ServoCounters& sc = app_->bus().servo(k).counters;
+    bus.packets += sc.ok;
+    bus.crc_errors += static_cast<int64_t>(sc.bad_checksum) + sc.wrong_id + sc.wrong_length;
+    bus.drops += static_cast<int64_t>(sc.no_reply) + sc.short_reply;
+  }
+  bus.bytes = servo_bus_->line().stats().bytes_sent;
+  const Ax12Counters& servos = servo_bus_->bus().counters();
+  bus.device_packets = servos.packets;
+  bus.device_crc_errors = servos.bad_checksum;
+  bus.sent = monitor_->packets() + monitor_->bad_packets();
+  out.push_back(bus);
+  return out;
+}
+
+}  // namespace bluefoot::sim

@@ -1,0 +1,59 @@
+// The lower brain application in SIL (docs/lower_brain.md, docs/simulator.md): a simulated TM4C
+// board running LowerBrainApp, wired to the robot (feet, battery nets, leg power) and to the 16
+// emulated AX-12A servos (only its AX-12 bytes move the joints), a simulated ground station and
+// an RM48 stand-in on the Table 2 links, with the scenario's `faults:` on each line.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bluefoot/apps/lower_brain/lower_brain_app.h"
+#include "run/servo_wire_monitor.h"
+#include "run/sil_peers.h"
+#include "run/simulation.h"
+
+namespace bluefoot::sim {
+
+/// What one receiver counted on one link (for `sim --json` "links").
+struct LinkReport {
+  std::string name;     ///< kFaultLinkNames entry
+  int64_t bytes = 0;    ///< bytes the receiver got
+  int64_t packets = 0;  ///< packets it accepted
+  int64_t crc_errors = 0;
+  int64_t drops = 0;           ///< packets known missing (EXI sequence gaps; servo bus: no reply)
+  int64_t sent = 0;            ///< packets the sender sent (0 where not known)
+  int64_t device_packets = 0;  ///< servo bus only: instruction packets the servos accepted
+  int64_t device_crc_errors = 0;  ///< servo bus only: the servos' bad checksums
+};
+
+class LowerBrainSil {
+ public:
+  /// Adds the processors "ground_station", "tm4c" and "rm48" to `sim`'s harness and wires them.
+  /// `enable_at_s`: when the ground station commands online (the explicit enable).
+  explicit LowerBrainSil(Simulation& sim, double enable_at_s = 0.2);
+
+  const apps::LowerBrainApp& app() const { return *app_; }
+  const GroundStationPeer& ground_station() const { return *gs_; }
+  const Rm48StandIn& rm48() const { return *rm48_; }
+  const ServoWireMonitor& wire() const { return *monitor_; }
+  ServoBusEndpoint& servo_bus() { return *servo_bus_; }
+  /// Full bus cycles per second counted on the wire.
+  double servo_cycle_hz() const { return monitor_->cycle_hz(); }
+  std::vector<LinkReport> links() const;
+
+ private:
+  void connect(const char* channel, const char* from, hal::UartId from_uart, const char* to,
+               hal::UartId to_uart, uint32_t baud, const char* fault_name);
+  LineConfig line(const char* channel, uint32_t baud, const char* fault_name) const;
+
+  Simulation& sim_;
+  SimProcessor* tm4c_ = nullptr;
+  std::unique_ptr<apps::LowerBrainApp> app_;
+  std::unique_ptr<GroundStationPeer> gs_;
+  std::unique_ptr<Rm48StandIn> rm48_;
+  std::unique_ptr<ServoWireMonitor> monitor_;
+  ServoBusEndpoint* servo_bus_ = nullptr;
+};
+
+}  // namespace bluefoot::sim
