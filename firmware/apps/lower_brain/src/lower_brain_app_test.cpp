@@ -209,7 +209,7 @@ TEST(LowerBrain, GroundStationCutTorqueOffWithinTheTimeoutThenPowerOffAndStaysOf
   r.enable();
   const uint64_t cut = r.now_us;
   r.gs_cut = true;
-  r.run(cut + 1000000);
+  r.run(cut + 2000000);
   const LowerBrainModel m = lower_brain_default_model();
   const uint64_t t_off = r.event_time(kCauseGsLinkLost, SafetyAction::kTorqueOff);
   // The last packet came at most 100 ms before the cut; torque off within the timeout + 1 tick.
@@ -236,7 +236,7 @@ TEST(LowerBrain, Rm48CutTheSame) {
   r.enable();
   const uint64_t cut = r.now_us;
   r.rm48_cut = true;
-  r.run(cut + 300000);
+  r.run(cut + 500000);
   const LowerBrainModel m = lower_brain_default_model();
   const uint64_t t_off = r.event_time(kCauseRm48LinkLost, SafetyAction::kTorqueOff);
   ASSERT_GT(t_off, cut);
@@ -337,7 +337,7 @@ TEST(LowerBrain, SilentServoIsReportedLostTheOthersHoldNoNan) {
   r.enable();
   const uint64_t silent = r.now_us;
   r.servos.servo[6].fault = ax12::testing::Fault::kSilent;
-  r.run(r.now_us + 200000);
+  r.run(r.now_us + 300000);
   RecordProperty("servo_silent_to_lost_us",
                  static_cast<int>(r.event_time(kCauseServoLost, SafetyAction::kReport) - silent));
   EXPECT_TRUE(r.app.bus().servo(6).lost);

@@ -125,7 +125,7 @@ TEST(Ax12Bus, SilentServoIsLostKeepsItsLastValueAndComesBack) {
   r.fake.servo[5].fault = Fault::kSilent;
   r.fake.set_position(5, 900);
   const uint32_t c0 = r.bus.counters().full_cycles;
-  r.run(60000, 10);
+  r.run(30000 + 20000 + 4000 * r.model.lost_after_misses, 10);  // N cycles of about 4 ms
   const ServoState& s = r.bus.servo(5);
   EXPECT_TRUE(s.lost);
   EXPECT_TRUE(s.stale);
