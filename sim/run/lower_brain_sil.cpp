@@ -53,7 +53,8 @@ void LowerBrainSil::connect(const char* channel, const char* from, hal::UartId f
   sim_.harness().connect(channel, from, from_uart, to, to_uart, line(channel, baud, fault_name));
 }
 
-LowerBrainSil::LowerBrainSil(Simulation& sim, double enable_at_s) : sim_(sim) {
+LowerBrainSil::LowerBrainSil(Simulation& sim, double enable_at_s)
+    : sim_(sim), fault_rng_(derive_seed(sim.scenario().seed, "servo_faults")) {
   const RobotModel& model = bluefoot_default_model();
   SilHarness& h = sim.harness();
   SimProcessor& gs = h.add_processor("ground_station", kGsPeriod_us);
@@ -73,6 +74,26 @@ LowerBrainSil::LowerBrainSil(Simulation& sim, double enable_at_s) : sim_(sim) {
   // The servo bus, turned around by the UART at the last stop bit as the chip's driver does.
   servo_bus_ = &sim.wire_servo_bus(tm4c, line("UART_TM4C_TO_SERVOS", 1000000, "servo_bus"),
                                    ServoBusTurnaround::kUartDriver);
+  if (!sim.scenario().faults.servos.empty()) {
+    servo_bus_->set_reply_filter([this](uint8_t id, std::vector<uint8_t>& bytes, int64_t t_ns) {
+      const ServoFaults* f = sim_.scenario().faults.servo(id);
+      if (f == nullptr) {
+        return true;
+      }
+      if (in_window(f->silent_s, static_cast<double>(t_ns) * 1e-9)) {
+        ++silenced_;
+        return false;
+      }
+      if (f->corrupt_rate > 0.0 && fault_rng_.uniform() < f->corrupt_rate) {
+        // One bit of one byte after the header: the checksum (or the id) no longer fits.
+        const size_t at =
+            2 + static_cast<size_t>(fault_rng_.uniform() * static_cast<double>(bytes.size() - 2));
+        bytes[at < bytes.size() ? at : bytes.size() - 1] ^= 0x10;
+        ++corrupted_;
+      }
+      return true;
+    });
+  }
   monitor_ = std::make_unique<ServoWireMonitor>(sim.lcm(), "UART_TM4C_TO_SERVOS");
   app_ = std::make_unique<apps::LowerBrainApp>(tm4c.board.hal(), apps::lower_brain_default_model(),
                                                model);

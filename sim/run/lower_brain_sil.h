@@ -12,6 +12,7 @@
 #include "run/servo_wire_monitor.h"
 #include "run/sil_peers.h"
 #include "run/simulation.h"
+#include "support/rng.h"
 
 namespace bluefoot::sim {
 
@@ -41,6 +42,9 @@ class LowerBrainSil {
   /// Full bus cycles per second counted on the wire.
   double servo_cycle_hz() const { return monitor_->cycle_hz(); }
   std::vector<LinkReport> links() const;
+  /// Replies the scenario's servo faults suppressed (silent windows) and damaged (corrupt_rate).
+  int64_t replies_silenced() const { return silenced_; }
+  int64_t replies_corrupted() const { return corrupted_; }
 
  private:
   void connect(const char* channel, const char* from, hal::UartId from_uart, const char* to,
@@ -54,6 +58,8 @@ class LowerBrainSil {
   std::unique_ptr<Rm48StandIn> rm48_;
   std::unique_ptr<ServoWireMonitor> monitor_;
   ServoBusEndpoint* servo_bus_ = nullptr;
+  Rng fault_rng_;
+  int64_t silenced_ = 0, corrupted_ = 0;
 };
 
 }  // namespace bluefoot::sim

@@ -45,7 +45,11 @@ void ServoBusEndpoint::on_bytes(const lcm::ReceiveBuffer*, const std::string&,
 void ServoBusEndpoint::release_responses(int64_t before_ns) {
   auto& q = bus_.responses();
   while (!q.empty() && q.front().release_ns < before_ns) {
-    const Ax12Bus::Response& r = q.front();
+    Ax12Bus::Response& r = q.front();
+    if (filter_ && r.bytes.size() > 2 && !filter_(r.bytes[2], r.bytes, r.release_ns)) {
+      q.pop_front();
+      continue;
+    }
     const size_t first = batch_.size();
     line_.send_at(r.bytes.data(), r.bytes.size(), r.release_ns, batch_);
     for (size_t i = first; i < batch_.size(); ++i) {

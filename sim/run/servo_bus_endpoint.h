@@ -7,6 +7,7 @@
 #pragma once
 
 #include <deque>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,12 @@ class ServoBusEndpoint {
   /// reaches its RX through the direction pin.
   bool reaches_master(const LineByte& b);
 
+  /// Fault injection (scenario `faults.servos`): called with the servo id, the status packet's
+  /// bytes and its release time before it goes on the line; false drops it (the servo is
+  /// silent), and the bytes may be changed (a corrupted reply).
+  using ReplyFilter = std::function<bool(uint8_t id, std::vector<uint8_t>& bytes, int64_t t_ns)>;
+  void set_reply_filter(ReplyFilter f) { filter_ = std::move(f); }
+
   Ax12Bus& bus() { return bus_; }
   const UartLine& line() const { return line_; }
   const HalfDuplexWire& wire() const { return wire_; }
@@ -64,6 +71,7 @@ class ServoBusEndpoint {
   std::deque<LineByte> from_master_;  ///< on the wire, fate not decided yet
   std::vector<LineByte> batch_;
   int64_t seq_ = 0;
+  ReplyFilter filter_;
 };
 
 }  // namespace bluefoot::sim
