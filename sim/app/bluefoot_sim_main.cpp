@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "run/lower_brain_sil.h"
 #include "run/simulation.h"
 #include "scenario/scenario.h"
 
@@ -177,11 +179,21 @@ int main(int argc, char** argv) {
   RunSummary r;
   int64_t sticking_steps = 0;
   int64_t redone_steps = 0;
+  nlohmann::ordered_json lower_brain = LowerBrainSil::empty_report();
   {
     Simulation sim(sc, opt);
+    // controller type lower_brain: the lower brain application on the simulated TM4C moves the
+    // servos (docs/lower_brain.md), fed by the simulated ground station and RM48.
+    std::unique_ptr<LowerBrainSil> lb;
+    if (sc.controller.type == "lower_brain") {
+      lb = std::make_unique<LowerBrainSil>(sim);
+    }
     r = sim.run();
     sticking_steps = sim.world().sticking_steps();
     redone_steps = sim.world().redone_steps();
+    if (lb) {
+      lower_brain = lb->report();
+    }
   }  // the log is closed here
   const auto& m = r.metrics;
   nlohmann::ordered_json j;
@@ -228,6 +240,9 @@ int main(int argc, char** argv) {
                     {"speed_mps", sc.commands.front().speed_mps},
                     {"turn_radps", sc.commands.front().turn_radps}};
   }
+  j["servo_cycle_hz"] = lower_brain["servo_cycle_hz"];
+  j["safety_events"] = lower_brain["safety_events"];
+  j["links"] = lower_brain["links"];
   if (json) {
     std::cout << j.dump() << std::endl;
   } else {

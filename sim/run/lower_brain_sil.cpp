@@ -144,4 +144,48 @@ std::vector<LinkReport> LowerBrainSil::links() const {
   return out;
 }
 
+nlohmann::ordered_json LowerBrainSil::empty_report() {
+  nlohmann::ordered_json j;
+  j["servo_cycle_hz"] = nullptr;
+  j["safety_events"] = nlohmann::ordered_json::array();
+  j["links"] = nlohmann::ordered_json::object();
+  return j;
+}
+
+nlohmann::ordered_json LowerBrainSil::report() const {
+  nlohmann::ordered_json j;
+  j["servo_cycle_hz"] = servo_cycle_hz();
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  const apps::Safety& s = app_->safety();
+  for (int i = 0; i < s.event_count(); ++i) {
+    const apps::SafetyEvent& e = s.event(i);
+    nlohmann::ordered_json ev;
+    ev["time_s"] = static_cast<double>(e.time_us) * 1e-6;
+    ev["cause"] =
+        e.action == apps::SafetyAction::kEnable ? "command" : apps::safety_cause_name(e.cause);
+    ev["action"] = apps::safety_action_name(e.action);
+    events.push_back(ev);
+  }
+  j["safety_events"] = events;
+  if (s.events_total() > static_cast<uint32_t>(s.event_count())) {
+    j["safety_events_dropped"] = s.events_total() - static_cast<uint32_t>(s.event_count());
+  }
+  nlohmann::ordered_json links = nlohmann::ordered_json::object();
+  for (const LinkReport& r : this->links()) {
+    nlohmann::ordered_json l;
+    l["bytes"] = r.bytes;
+    l["packets"] = r.packets;
+    l["crc_errors"] = r.crc_errors;
+    l["drops"] = r.drops;
+    l["sent"] = r.sent;
+    if (r.name == "servo_bus") {
+      l["servo_packets"] = r.device_packets;
+      l["servo_crc_errors"] = r.device_crc_errors;
+    }
+    links[r.name] = l;
+  }
+  j["links"] = links;
+  return j;
+}
+
 }  // namespace bluefoot::sim

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <memory>
+
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,11 @@ class LowerBrainSil {
   /// Full bus cycles per second counted on the wire.
   double servo_cycle_hz() const { return monitor_->cycle_hz(); }
   std::vector<LinkReport> links() const;
+  /// The `sim --json` fields: servo_cycle_hz, safety_events [{time_s, cause, action}], links
+  /// {name: {bytes, packets, crc_errors, drops, sent}}.
+  nlohmann::ordered_json report() const;
+  /// The same fields for a run without the lower brain (null, [], {}).
+  static nlohmann::ordered_json empty_report();
   /// Replies the scenario's servo faults suppressed (silent windows) and damaged (corrupt_rate).
   int64_t replies_silenced() const { return silenced_; }
   int64_t replies_corrupted() const { return corrupted_; }

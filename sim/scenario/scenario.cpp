@@ -335,7 +335,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
   {
     MapReader c = top.map("controller");
     ControllerConfig& k = s.controller;
-    k.type = c.choice("type", k.type, {"stand"});
+    k.type = c.choice("type", k.type, {"stand", "lower_brain"});
     k.sit_s = c.number("sit_s", k.sit_s, 0.0, 60.0, "s");
     k.rise_s = c.number("rise_s", k.rise_s, 0.1, 60.0, "s");
     k.sit_height_m = c.number("sit_height_m", k.sit_height_m, 0.02, 0.3, "m");
