@@ -16,7 +16,7 @@ bluefoot_chip_app(lower_brain CHIP tm4c123 SOURCES src/main_tm4c123.cpp LIBS blu
 if(BLUEFOOT_TARGET STREQUAL "host")
   set(LB_SANITIZE -fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all)
   # The application's and the bus master's sources built again, instrumented.
-  add_executable(lower_brain_routing_fuzz src/routing_fuzz.cpp src/lower_brain_model.cpp
+  add_executable(lower_brain_routing_fuzz fuzz/routing_fuzz.cpp src/lower_brain_model.cpp
     src/inputs.cpp src/safety.cpp src/lower_brain_app.cpp src/lower_brain_links.cpp
     ../../lib/ax12/src/protocol.cpp ../../lib/ax12/src/parser.cpp ../../lib/ax12/src/bus_model.cpp
     ../../lib/ax12/src/bus_scheduler.cpp)

@@ -6,7 +6,7 @@ bluefoot_firmware_library(bluefoot_ax12
 # The fake servos of the host tests (header only; also used by the lower brain's tests).
 if(BLUEFOOT_TARGET STREQUAL "host")
   add_library(bluefoot_ax12_fake_servos INTERFACE)
-  target_include_directories(bluefoot_ax12_fake_servos INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/testing)
+  target_include_directories(bluefoot_ax12_fake_servos INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(bluefoot_ax12_fake_servos INTERFACE bluefoot_ax12)
 endif()
 
@@ -22,7 +22,7 @@ endif()
 # `ax12_status_fuzz [inputs] [seed]`; ctest runs a short 200 000, docs/lower_brain.md reports 1e7.
 if(BLUEFOOT_TARGET STREQUAL "host")
   set(AX12_SANITIZE -fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all)
-  add_executable(ax12_status_fuzz src/status_fuzz.cpp src/protocol.cpp src/parser.cpp
+  add_executable(ax12_status_fuzz fuzz/status_fuzz.cpp src/protocol.cpp src/parser.cpp
                                   src/bus_model.cpp src/bus_scheduler.cpp)
   target_include_directories(ax12_status_fuzz PRIVATE include)
   target_link_libraries(ax12_status_fuzz PRIVATE bluefoot_robot_model bluefoot_params)
@@ -38,7 +38,7 @@ bluefoot_add_pytest(ax12.cli ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/tests/test_a
 
 # The achieved bus cycle against the fake servos, as a table (docs/lower_brain.md); not a test.
 if(BLUEFOOT_TARGET STREQUAL "host")
-  add_executable(ax12_cycle_table src/cycle_table.cpp)
+  add_executable(ax12_cycle_table bench/cycle_table.cpp)
   target_link_libraries(ax12_cycle_table PRIVATE bluefoot_ax12_fake_servos)
   bluefoot_project_flags(ax12_cycle_table)
 endif()
