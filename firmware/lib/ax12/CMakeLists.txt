@@ -34,7 +34,9 @@ if(BLUEFOOT_TARGET STREQUAL "host")
 endif()
 
 # tools/bluefoot ax12 against the same golden vectors (Python codec and command line).
-bluefoot_add_pytest(ax12.cli ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/tests/test_ax12_cli.py)
+if(BLUEFOOT_TARGET STREQUAL "host")
+  bluefoot_add_pytest(ax12.cli ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/tests/test_ax12_cli.py)
+endif()
 
 # The achieved bus cycle against the fake servos, as a table (docs/lower_brain.md); not a test.
 if(BLUEFOOT_TARGET STREQUAL "host")
@@ -42,3 +44,7 @@ if(BLUEFOOT_TARGET STREQUAL "host")
   target_link_libraries(ax12_cycle_table PRIVATE bluefoot_ax12_fake_servos)
   bluefoot_project_flags(ax12_cycle_table)
 endif()
+
+# The same code on the chips under QEMU (and natively), compared count by count; heap-free ELF.
+bluefoot_add_target_test(NAME ax12 SOURCES src/ax12_target_test.cpp LIBS bluefoot_ax12)
+bluefoot_add_heap_free_test(ax12.heap_free target_test_ax12)
