@@ -185,7 +185,7 @@ int main(int argc, char** argv) {
     // controller type lower_brain: the lower brain application on the simulated TM4C moves the
     // servos (docs/lower_brain.md), fed by the simulated ground station and RM48.
     std::unique_ptr<LowerBrainSil> lb;
-    if (sc.controller.type == "lower_brain") {
+    if (sc.controller_type == "lower_brain") {
       lb = std::make_unique<LowerBrainSil>(sim);
     }
     r = sim.run();
@@ -227,7 +227,7 @@ int main(int argc, char** argv) {
       r.steps > 0 ? 1e6 * r.sensors_wall_s / static_cast<double>(r.steps) : 0.0;
   j["harness_log_us_per_step"] =
       r.steps > 0 ? 1e6 * r.publish_wall_s / static_cast<double>(r.steps) : 0.0;
-  j["controller"] = sc.controller.type;
+  j["controller"] = sc.controller_type;
   j["ik_status"] = r.ik_status;
   j["friction"] = sc.world.physics.friction;
   j["terrain"] = terrain_type_name(sc.world.terrain.type);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "link/table2_links.h"
 #include "support/rng.h"
 
 namespace bluefoot::sim {
@@ -10,16 +11,6 @@ namespace {
 constexpr int64_t kTm4cPeriod_us = 1000;   // the application's tick
 constexpr int64_t kGsPeriod_us = 100000;   // GsToTm4c at 10 Hz
 constexpr int64_t kRm48Period_us = 10000;  // Rm48ToTm4c at 100 Hz
-
-StandControllerConfig stand_config(const ControllerConfig& c) {
-  StandControllerConfig s;
-  s.sit_s = c.sit_s;
-  s.rise_s = c.rise_s;
-  s.sit_height_m = c.sit_height_m;
-  s.stand_height_m = c.stand_height_m;
-  s.foot_radius_m = c.foot_radius_m;
-  return s;
-}
 
 int64_t ns(double s) {
   return static_cast<int64_t>(std::llround(s * 1e9));
@@ -61,18 +52,21 @@ LowerBrainSil::LowerBrainSil(Simulation& sim, double enable_at_s)
   SimProcessor& tm4c = h.add_processor("tm4c", kTm4cPeriod_us);
   SimProcessor& rm48 = h.add_processor("rm48", kRm48Period_us);
   tm4c_ = &tm4c;
-  // Table 2: the XBee pair at 57 600 baud, the TM4C-RM48 pair at 223 400 baud.
-  connect("UART_GS_TO_TM4C", "ground_station", hal::UartId::kGroundStation, "tm4c",
-          hal::UartId::kGroundStation, 57600, "gs_tm4c");
-  connect("UART_TM4C_TO_GS", "tm4c", hal::UartId::kGroundStation, "ground_station",
-          hal::UartId::kGroundStation, 57600, "tm4c_gs");
-  connect("UART_TM4C_TO_RM48", "tm4c", hal::UartId::kMotionBrain, "rm48", hal::UartId::kLowerBrain,
-          223400, "tm4c_rm48");
-  connect("UART_RM48_TO_TM4C", "rm48", hal::UartId::kLowerBrain, "tm4c", hal::UartId::kMotionBrain,
-          223400, "rm48_tm4c");
+  // Table 2 (rates from hal::kUartRates): the XBee pair, the TM4C-RM48 pair.
+  const Table2Link& xbee = table2_link(hal::UartId::kGroundStation);
+  const Table2Link& rm48_link = table2_link(hal::UartId::kMotionBrain);
+  connect(xbee.b_to_a, "ground_station", hal::UartId::kGroundStation, "tm4c",
+          hal::UartId::kGroundStation, xbee.baud_bps, "gs_tm4c");
+  connect(xbee.a_to_b, "tm4c", hal::UartId::kGroundStation, "ground_station",
+          hal::UartId::kGroundStation, xbee.baud_bps, "tm4c_gs");
+  connect(rm48_link.a_to_b, "tm4c", hal::UartId::kMotionBrain, "rm48", hal::UartId::kLowerBrain,
+          rm48_link.baud_bps, "tm4c_rm48");
+  connect(rm48_link.b_to_a, "rm48", hal::UartId::kLowerBrain, "tm4c", hal::UartId::kMotionBrain,
+          rm48_link.baud_bps, "rm48_tm4c");
   sim.wire_lower_brain(tm4c);
   // The servo bus, turned around by the UART at the last stop bit as the chip's driver does.
-  servo_bus_ = &sim.wire_servo_bus(tm4c, line("UART_TM4C_TO_SERVOS", 1000000, "servo_bus"),
+  const Table2Link& bus = table2_link(hal::UartId::kServoBus);
+  servo_bus_ = &sim.wire_servo_bus(tm4c, line(bus.a_to_b, bus.baud_bps, "servo_bus"),
                                    ServoBusTurnaround::kUartDriver);
   if (!sim.scenario().faults.servos.empty()) {
     servo_bus_->set_reply_filter([this](uint8_t id, std::vector<uint8_t>& bytes, int64_t t_ns) {
@@ -94,15 +88,14 @@ LowerBrainSil::LowerBrainSil(Simulation& sim, double enable_at_s)
       return true;
     });
   }
-  monitor_ = std::make_unique<ServoWireMonitor>(sim.lcm(), "UART_TM4C_TO_SERVOS");
+  monitor_ = std::make_unique<ServoWireMonitor>(sim.lcm(), bus.a_to_b);
   app_ = std::make_unique<apps::LowerBrainApp>(tm4c.board.hal(), apps::lower_brain_default_model(),
                                                model);
   tm4c.step = [this] { app_->step(); };
   tm4c.poll = [this] { app_->poll_bus(); };
   gs_ = std::make_unique<GroundStationPeer>(gs.board.hal(), sim.scenario().commands, enable_at_s);
   gs.step = [this] { gs_->step(); };
-  rm48_ = std::make_unique<Rm48StandIn>(rm48.board.hal(), model,
-                                        stand_config(sim.scenario().controller));
+  rm48_ = std::make_unique<Rm48StandIn>(rm48.board.hal(), model, sim.scenario().controller);
   rm48.step = [this] { rm48_->step(); };
 }
 

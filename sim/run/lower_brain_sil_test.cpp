@@ -25,7 +25,7 @@ RunOptions quiet() {
 void run_for(Simulation& sim, double seconds) {
   const int64_t ticks = static_cast<int64_t>(std::llround(seconds * 1000.0));
   for (int64_t i = 0; i < ticks; ++i) {
-    sim.step();
+    sim.tick();
   }
 }
 
@@ -36,7 +36,7 @@ TEST(LowerBrainSil, StandsUpThroughTheWholeChain) {
   EXPECT_EQ(lb.app().safety().state(), apps::SafetyState::kArmed);
   EXPECT_GT(lb.app().bus().counters().full_cycles, 50u);
   // The joints follow the stand controller's pose, delivered as AX-12 goal positions only.
-  const StandController pose(bluefoot_default_model(), StandControllerConfig{});
+  const StandController pose(bluefoot_default_model(), sim.scenario().controller);
   const auto q = pose.goals(4.0);
   for (int k = 0; k < kJointCount; ++k) {
     EXPECT_NEAR(sim.world().q(k), q[static_cast<size_t>(k)], 0.05) << k;
@@ -86,7 +86,7 @@ bool any_torque(Simulation& sim, LowerBrainSil& lb) {
 double run_watching_torque(Simulation& sim, LowerBrainSil& lb, double after_s, double until_s) {
   double off = -1.0;
   while (static_cast<double>(sim.now_us()) * 1e-6 < until_s) {
-    sim.step();
+    sim.tick();
     const double t = static_cast<double>(sim.now_us()) * 1e-6;
     if (off < 0.0 && t > after_s && !any_torque(sim, lb)) {
       off = t;

@@ -7,7 +7,7 @@ bluefoot_firmware_library(bluefoot_lower_brain
 
 bluefoot_add_gtest(bluefoot_lower_brain_test
   SOURCES src/inputs_test.cpp src/safety_test.cpp src/lower_brain_app_test.cpp
-  LIBS bluefoot_lower_brain bluefoot_port_host bluefoot_ax12_fake_servos bluefoot_sim_check)
+  LIBS bluefoot_lower_brain bluefoot_port_host bluefoot_ax12_fake_servos)
 
 bluefoot_chip_app(lower_brain CHIP tm4c123 SOURCES src/main_tm4c123.cpp LIBS bluefoot_lower_brain)
 
@@ -22,8 +22,7 @@ if(BLUEFOOT_TARGET STREQUAL "host")
     ../../lib/ax12/src/bus_scheduler.cpp)
   target_include_directories(lower_brain_routing_fuzz PRIVATE include ../../lib/ax12/include)
   target_link_libraries(lower_brain_routing_fuzz PRIVATE bluefoot_exi bluefoot_params
-                        bluefoot_robot_model bluefoot_hal bluefoot_common bluefoot_port_host
-                        bluefoot_sim_check)
+                        bluefoot_robot_model bluefoot_hal bluefoot_common bluefoot_port_host)
   target_compile_options(lower_brain_routing_fuzz PRIVATE ${LB_SANITIZE} -g)
   target_link_options(lower_brain_routing_fuzz PRIVATE ${LB_SANITIZE})
   bluefoot_project_flags(lower_brain_routing_fuzz)

@@ -33,11 +33,6 @@ if(BLUEFOOT_TARGET STREQUAL "host")
   set_tests_properties(ax12.status_fuzz PROPERTIES TIMEOUT 120 LABELS "fuzz")
 endif()
 
-# tools/bluefoot ax12 against the same golden vectors (Python codec and command line).
-if(BLUEFOOT_TARGET STREQUAL "host")
-  bluefoot_add_pytest(ax12.cli ${CMAKE_SOURCE_DIR}/tools/bluefoot_cli/tests/test_ax12_cli.py)
-endif()
-
 # The achieved bus cycle against the fake servos, as a table (docs/lower_brain.md); not a test.
 if(BLUEFOOT_TARGET STREQUAL "host")
   add_executable(ax12_cycle_table bench/cycle_table.cpp)

@@ -3,10 +3,11 @@
 // the application on every 1 ms SysTick tick; the watchdog is fed after each tick's step, so a
 // hung step resets the chip, which comes back in the safe state (power off, torque off).
 #include "bluefoot/apps/lower_brain/lower_brain_app.h"
+#include "bluefoot/hal/port.h"
 #include "bluefoot/tm4c123/port.h"
 
 int main() {
-  const bluefoot::hal::Hal& hal = bluefoot::tm4c123::port_init();
+  const bluefoot::hal::Hal& hal = bluefoot::port::port_init();
   const bool after_watchdog = bluefoot::tm4c123::port_reset_was_watchdog();
   static bluefoot::apps::LowerBrainApp app(hal, bluefoot::apps::lower_brain_default_model(),
                                            bluefoot::bluefoot_default_model(), after_watchdog);

@@ -45,7 +45,8 @@ TEST(Ax12Protocol, RefusesWhatDoesNotFit) {
 }
 
 TEST(Ax12Protocol, SixteenGoalsAreFiftySixBytes) {
-  // thesis 2.3.1 / hardware.md 1: one SYNC_WRITE of 16 goal positions is 56 bytes, 560 us.
+  // thesis 2.3.1, docs/lower_brain.md "Bus timing budget": one SYNC_WRITE of 16 goal positions is
+  // 56 bytes, 560 us.
   uint8_t ids[16];
   uint8_t goals[32] = {};
   for (int i = 0; i < 16; ++i) {

@@ -1,5 +1,6 @@
 #include "bluefoot/tm4c123/gpio_driver.h"
 
+#include "bluefoot/common/check.h"
 #include "bluefoot/mmio/mmio.h"
 #include "bluefoot/tm4c123/regs/gpio.h"
 #include "bluefoot/tm4c123/regs/sysctl.h"
@@ -21,7 +22,8 @@ bool enable_port(uint32_t base) {
 
 }  // namespace
 
-/// PD7 and PF0 are locked (NMI / JTAG-safe pins): GPIOLOCK key, then GPIOCR (hardware.md 2).
+/// PD7 and PF0 are locked (NMI / JTAG-safe pins): GPIOLOCK key, then GPIOCR (docs/hardware_facts.md
+/// 2).
 void gpio_pin_unlock_if_needed(uint32_t port_base, uint8_t pin) {
   const bool locked =
       (port_base == GPIO_PORTD_BASE && pin == 7U) || (port_base == GPIO_PORTF_BASE && pin == 0U);
@@ -83,8 +85,9 @@ bool Tm4cGpio::init() {
 
 void Tm4cGpio::write(hal::DigitalOut pin, bool value) {
   const int i = static_cast<int>(pin);
+  BF_CHECK(i >= 0 && i < kNumOutputs);  // a hal::DigitalOut of this board
   if (i < 0 || i >= kNumOutputs) {
-    return;  // not a pin of this board: nothing to drive
+    return;  // not reached on the chip (the check enters the safe state)
   }
   gpio_pin_write(map_.outputs[i], value);
   state_[i] = value;

@@ -39,6 +39,16 @@ constexpr uint32_t kMaxWakeupsPerPeriod = 1000000U;
 
 }  // namespace
 
+const PortHealth& port_health() {
+  return g_health;
+}
+
+}  // namespace bluefoot::tm4c123
+
+namespace bluefoot::port {
+
+using namespace bluefoot::tm4c123;  // NOLINT: the port's own statics
+
 const hal::Hal& port_init() {
   g_health.clock_80mhz = sysctl_clock_80mhz();
   // GPIO first: servo power is driven off before anything else can fail.
@@ -60,10 +70,6 @@ const hal::Hal& port_init() {
   return g_hal;
 }
 
-const PortHealth& port_health() {
-  return g_health;
-}
-
 uint32_t port_wait_period() {
   uint32_t last_tick = g_clock.ticks();
   return ports::wait_period(
@@ -77,6 +83,10 @@ uint32_t port_wait_period() {
       },
       [] { g_safe.enter(hal::PanicReason::kWatchdog); });
 }
+
+}  // namespace bluefoot::port
+
+namespace bluefoot::tm4c123 {
 
 bool port_wait_event() {
   asm volatile("wfi");
@@ -103,19 +113,6 @@ void port_watchdog_feed() {
 
 bool port_reset_was_watchdog() {
   return Tm4cWatchdog::take_reset_cause();
-}
-
-uint32_t port_uart_rx_errors(int uart_index) {
-  switch (uart_index) {
-    case 0:
-      return g_uart0.rx_errors();
-    case 1:
-      return g_uart1.rx_errors();
-    case 2:
-      return g_uart2.rx_errors();
-    default:
-      return 0U;
-  }
 }
 
 }  // namespace bluefoot::tm4c123

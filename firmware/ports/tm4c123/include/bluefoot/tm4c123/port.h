@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "bluefoot/hal/hal.h"
+#include "bluefoot/hal/port.h"
 
 namespace bluefoot::tm4c123 {
 
@@ -17,15 +18,13 @@ struct PortHealth {
   bool tick;
 };
 
-/// Clock to 80 MHz, then GPIO (servo power off), UARTs, ADC, SysTick. Any failure enters the
-/// safe state; the HAL is returned either way so the application can report it.
-const hal::Hal& port_init();
-const PortHealth& port_health();
+// port::port_init() (bluefoot/hal/port.h) here: clock to 80 MHz, then GPIO (servo power off),
+// UARTs, ADC, SysTick. port::port_wait_period(): sleep (WFI) until the next control period
+// (board::kControlPeriod_us), servicing the ADC on every tick. UART receive errors are
+// hal::Uart::rx_errors().
 
-/// Sleep (WFI) until the next control period starts (board::kControlPeriod_us), servicing the ADC
-/// on every tick. Returns how many whole periods were missed since the previous call (0 if the
-/// application's step fitted its period).
-uint32_t port_wait_period();
+/// What port_init() found.
+const PortHealth& port_health();
 
 /// Sleep (WFI) until the next interrupt. Returns true if a SysTick tick (board::kTick_Hz) began
 /// since the last call (the ADC is serviced then), false for any other wake-up (a UART). For
@@ -41,8 +40,5 @@ bool port_watchdog_start(uint32_t timeout_us);
 void port_watchdog_feed();
 /// True if the last reset was the watchdog's (read once at start-up).
 bool port_reset_was_watchdog();
-
-/// Extra counters for the bring-up application.
-uint32_t port_uart_rx_errors(int uart_index);
 
 }  // namespace bluefoot::tm4c123
