@@ -9,3 +9,6 @@ bluefoot_add_pytest(ax12.cli ${CMAKE_CURRENT_SOURCE_DIR}/bluefoot_cli/tests/test
 # Negative numbers as values, no private argparse attributes, one build helper.
 bluefoot_add_pytest(cli.argv ${CMAKE_CURRENT_SOURCE_DIR}/bluefoot_cli/tests/test_argv.py)
 bluefoot_add_pytest(cli.bench_doc ${CMAKE_CURRENT_SOURCE_DIR}/bluefoot_cli/tests/test_bench_doc.py)
+# Stopping a command stops everything it started (issue 14; tools/bluefoot_cli/procs.py).
+bluefoot_add_pytest(tools.stop_signals ${CMAKE_CURRENT_SOURCE_DIR}/bluefoot_cli/tests/test_stop_signals.py)
+bluefoot_add_pytest(tools.cli_input ${CMAKE_CURRENT_SOURCE_DIR}/bluefoot_cli/tests/test_cli_input.py)

@@ -1,1 +1,98 @@
-# The ODROID "upper brain" (LIDAR, camera goal tracking, point clouds, navigation): not started yet.
+# The ODROID "upper brain" (thesis chapter VI): LIDAR drivers, terrain from point clouds (PCL),
+# goal tracking (OpenCV), footholds and navigation. Linux only (host preset). docs/upper_brain.md.
+
+# Under ASan, Eigen stops trusting glibc's 16-byte aligned malloc (Memory.h checks
+# __SANITIZE_ADDRESS__) and pads its own allocations, while Debian's PCL, built without ASan, frees
+# them with plain free(): a bad free in host-asan. glibc's malloc is 16-byte aligned on x86-64 and
+# Eigen's default alignment is 16 here, so tell Eigen so in every upper-brain target.
+add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+
+# LIDAR drivers: parsers as byte-in state machines, the serial port behind a small interface.
+add_library(bluefoot_upper_drivers STATIC
+  drivers/scip_parser.cpp drivers/urg_driver.cpp drivers/xv11_parser.cpp drivers/time_sync.cpp
+  drivers/termios_port.cpp drivers/custom_baud.cpp)
+target_include_directories(bluefoot_upper_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+bluefoot_project_flags(bluefoot_upper_drivers)
+
+# Test support: a simulated device behind a pseudo-terminal; the fuzz harness.
+add_library(bluefoot_upper_testing STATIC drivers/testing/pty_device.cpp drivers/lidar_fuzz.cpp)
+target_link_libraries(bluefoot_upper_testing PUBLIC bluefoot_upper_drivers bluefoot_lidar_wire util
+                                                    pthread)
+bluefoot_project_flags(bluefoot_upper_testing)
+
+bluefoot_add_gtest(upper_drivers_test
+  SOURCES drivers/scip_parser_test.cpp drivers/xv11_parser_test.cpp drivers/time_sync_test.cpp
+          drivers/urg_driver_pty_test.cpp drivers/lidar_fuzz_test.cpp
+  LIBS bluefoot_upper_testing)
+
+add_executable(upper_lidar_fuzz drivers/lidar_fuzz_main.cpp)
+target_link_libraries(upper_lidar_fuzz PRIVATE bluefoot_upper_testing)
+bluefoot_project_flags(upper_lidar_fuzz)
+
+# Terrain: scans to points (pose per beam), the moving elevation map, PCL filters and planes.
+# No bluefoot_exi here: it carries EIGEN_NO_MALLOC (firmware rule), which PCL's Eigen use breaks.
+# PCL linked by component (docs: toolchain notes; ${PCL_LIBRARIES} drags VTK and Qt in).
+find_package(PCL 1.10 REQUIRED COMPONENTS common filters sample_consensus segmentation search kdtree)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs video)
+add_library(bluefoot_upper_terrain STATIC
+  terrain/pose_history.cpp terrain/scan_projection.cpp terrain/elevation_map.cpp
+  terrain/pcl_terrain.cpp terrain/terrain_mapper.cpp)
+target_include_directories(bluefoot_upper_terrain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(bluefoot_upper_terrain SYSTEM PUBLIC ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(bluefoot_upper_terrain PUBLIC bluefoot::eigen bluefoot_lcmtypes
+  ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
+  ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
+  opencv_core opencv_imgproc opencv_imgcodecs)
+bluefoot_project_flags(bluefoot_upper_terrain)
+
+bluefoot_add_gtest(upper_terrain_test SOURCES terrain/terrain_test.cpp LIBS bluefoot_upper_terrain)
+
+# The RM48 link (EXI Tables 7-8). bluefoot_exi is PRIVATE: its EIGEN_NO_MALLOC stays in here.
+add_library(bluefoot_upper_link STATIC link/rm48_link.cpp)
+target_include_directories(bluefoot_upper_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bluefoot_upper_link PRIVATE bluefoot_exi)
+bluefoot_project_flags(bluefoot_upper_link)
+bluefoot_add_gtest(upper_link_test SOURCES link/rm48_link_test.cpp LIBS bluefoot_upper_link)
+
+# Footholds on the map and potential-field navigation.
+add_library(bluefoot_upper_nav STATIC nav/foothold_cost.cpp nav/potential_field.cpp)
+target_link_libraries(bluefoot_upper_nav PUBLIC bluefoot_upper_terrain)
+bluefoot_project_flags(bluefoot_upper_nav)
+bluefoot_add_gtest(upper_nav_test SOURCES nav/nav_test.cpp LIBS bluefoot_upper_nav)
+
+# Goal tracking (OpenCV) and the ray-cast camera renderer of the scene.
+add_library(bluefoot_upper_vision STATIC vision/scene_renderer.cpp vision/goal_tracker.cpp)
+# The ray caster's per-pixel loop, optimised in every preset (the host-asan test renders 300 frames).
+set_source_files_properties(vision/scene_renderer.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+target_include_directories(bluefoot_upper_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(bluefoot_upper_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(bluefoot_upper_vision PUBLIC bluefoot::eigen opencv_core opencv_imgproc
+                                                   opencv_video)
+bluefoot_project_flags(bluefoot_upper_vision)
+bluefoot_add_gtest(upper_vision_test SOURCES vision/vision_test.cpp LIBS bluefoot_upper_vision)
+
+# Per-call costs (tools/bluefoot bench upper).
+add_executable(upper_benchmark bench/upper_benchmark.cpp)
+target_link_libraries(upper_benchmark PRIVATE bluefoot_upper_nav bluefoot_upper_vision
+                                              bluefoot_upper_drivers bluefoot_lidar_wire
+                                              benchmark::benchmark)
+bluefoot_project_flags(upper_benchmark)
+
+# The terrain pipeline on the simulator's stairs (ray-cast URG model -> SCIP bytes -> map).
+# sil/sil_world carries the simulator's world (and with it the firmware's EIGEN_NO_MALLOC): its
+# headers expose no Eigen allocation and it is kept apart from the PCL libraries.
+add_library(bluefoot_upper_sil STATIC sil/sil_world.cpp)
+target_include_directories(bluefoot_upper_sil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bluefoot_upper_sil PUBLIC bluefoot::eigen PRIVATE bluefoot_sim_world)
+bluefoot_project_flags(bluefoot_upper_sil)
+bluefoot_add_gtest(upper_stairs_sil_test SOURCES sil/stairs_terrain_test.cpp
+  LIBS bluefoot_upper_terrain bluefoot_upper_link bluefoot_upper_drivers bluefoot_lidar_wire
+       bluefoot_upper_sil)
+
+# The program (tools/bluefoot upper).
+add_executable(bluefoot_upper app/upper_main.cpp app/upper_node.cpp)
+target_link_libraries(bluefoot_upper PRIVATE bluefoot_upper_nav bluefoot_upper_vision
+  bluefoot_upper_link bluefoot_upper_testing bluefoot_upper_sil opencv_videoio)
+target_include_directories(bluefoot_upper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+bluefoot_project_flags(bluefoot_upper)
+bluefoot_add_pytest(upper.cli ${CMAKE_CURRENT_SOURCE_DIR}/tests)

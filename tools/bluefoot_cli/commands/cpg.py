@@ -10,10 +10,9 @@ gait (its lock time counted from S). docs/gait.md explains the measurement.
 import json
 import math
 import os
-import subprocess
 import sys
 
-from .. import paths
+from .. import cmake_build, procs
 
 NAME = "cpg"
 HELP = "run the CPG alone from a seeded random start: phase offsets, lock time, amplitude, period"
@@ -36,17 +35,11 @@ def add_arguments(parser):
 
 def executable(build=True):
     """The tool in the host build tree (BLUEFOOT_BUILD_DIR overrides); built if missing."""
-    build_dir = os.environ.get("BLUEFOOT_BUILD_DIR") or paths.build_dir("host")
-    exe = os.path.join(build_dir, "tools", "cpg_cli", TARGET)
-    if not os.path.exists(exe) and build:
-        if not os.path.exists(os.path.join(build_dir, "CMakeCache.txt")):
-            subprocess.run(["cmake", "--preset", "host", "-Wno-dev"], cwd=paths.REPO,
-                           stdout=subprocess.DEVNULL, check=False)
-        subprocess.run(["cmake", "--build", build_dir, "-j", "2", "--target", TARGET],
-                       cwd=paths.REPO, stdout=subprocess.DEVNULL, check=False)
-    if not os.path.exists(exe):
-        raise FileNotFoundError(f"{exe} not found (tools/bluefoot build host)")
-    return exe
+    try:
+        return cmake_build.host_executable(os.path.join("tools", "cpg_cli"), TARGET,
+                                            build_if_missing=build)
+    except cmake_build.BuildError as e:
+        raise FileNotFoundError(str(e)) from None
 
 
 def _error(msg):
@@ -55,8 +48,8 @@ def _error(msg):
 
 
 def _check(args):
-    if args.seed < 0:
-        return "--seed must be >= 0"
+    if not 0 <= args.seed < 2**64:
+        return "--seed must be in 0 .. 2^64 - 1"
     if not math.isfinite(args.duration) or not 0 < args.duration <= 3600:
         return "--duration must be in (0, 3600] seconds"
     if not math.isfinite(args.speed) or not 0 <= args.speed <= 1:
@@ -81,7 +74,7 @@ def report(args):
            "--duration", repr(args.duration), "--speed", repr(args.speed)]
     if args.switch_at is not None:
         cmd += ["--switch-at", repr(args.switch_at), "--to", args.to]
-    r = subprocess.run(cmd, capture_output=True, text=True)
+    r = procs.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         raise ValueError(r.stderr.strip().replace("bluefoot_cpg_tool: ", "").splitlines()[0])
     raw = json.loads(r.stdout)
