@@ -7,11 +7,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "bluefoot/kinematics/types.h"
+#include "run/lower_brain_sil.h"
 #include "run/simulation.h"
 #include "scenario/scenario.h"
 #include "support/stop_request.h"
@@ -129,11 +131,21 @@ int main(int argc, char** argv) {
   RunSummary r;
   int64_t sticking_steps = 0;
   int64_t redone_steps = 0;
+  nlohmann::ordered_json lower_brain = LowerBrainSil::empty_report();
   try {
     Simulation sim(sc, opt);
+    // controller type lower_brain: the lower brain application on the simulated TM4C moves the
+    // servos (docs/lower_brain.md), fed by the simulated ground station and RM48.
+    std::unique_ptr<LowerBrainSil> lb;
+    if (sc.controller_type == "lower_brain") {
+      lb = std::make_unique<LowerBrainSil>(sim);
+    }
     r = sim.run();
     sticking_steps = sim.world().sticking_steps();
     redone_steps = sim.world().redone_steps();
+    if (lb) {
+      lower_brain = lb->report();
+    }
   } catch (const ScenarioError& e) {  // refused by the world before it ran (start overlaps)
     std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
     return kExitScenario;
@@ -195,6 +207,9 @@ int main(int argc, char** argv) {
                     {"speed_mps", sc.commands.front().speed_mps},
                     {"turn_radps", sc.commands.front().turn_radps}};
   }
+  j["servo_cycle_hz"] = lower_brain["servo_cycle_hz"];
+  j["safety_events"] = lower_brain["safety_events"];
+  j["links"] = lower_brain["links"];
   // The scenario is valid UTF-8 (the parser checks), so nothing here needs replacing; the
   // handler only makes sure the summary can never throw after a finished run.
   const auto replace = nlohmann::ordered_json::error_handler_t::replace;

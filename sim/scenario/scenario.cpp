@@ -218,7 +218,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   {
     MapReader c = top.map("controller");
     StandControllerConfig& k = s.controller;
-    s.controller_type = c.choice("type", s.controller_type, {"stand"});
+    s.controller_type = c.choice("type", s.controller_type, {"stand", "lower_brain"});
     // Ranges and units from the parameter table's `stand` group (stand.toml).
     k.sit_s = c.param("sit_s", "stand.sit_s", k.sit_s);
     k.rise_s = c.param("rise_s", "stand.rise_s", k.rise_s);
@@ -237,6 +237,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
     s.commands.push_back(seg);
   }
   read_sensors(top.map("sensors"), s);
+  s.faults = parse_faults(top.child("faults"), source);
   {
     MapReader g = top.map("log");
     s.truth_rate_hz = g.number("truth_rate_hz", s.truth_rate_hz, 1.0, 1000.0, "Hz");
