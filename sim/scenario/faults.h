@@ -12,10 +12,6 @@
 #include <utility>
 #include <vector>
 
-namespace YAML {
-class Node;
-}
-
 namespace bluefoot::sim {
 
 /// Link names of the `link:` key, each one direction of a Table 2 line.
@@ -47,9 +43,12 @@ struct FaultsConfig {
   bool empty() const { return links.empty() && servos.empty(); }
 };
 
-/// Parses the value of `faults:` (an undefined node: no faults). Throws ScenarioError
+class MapReader;
+
+/// Parses the value of `faults:` (an absent key: no faults) with the scenario's own reader, so
+/// every value is range-checked and every key known. Throws ScenarioError
 /// "<source>: key 'faults.links[0].link': expected ..., got '...' (line N)".
-FaultsConfig parse_faults(const YAML::Node& node, const std::string& source);
+FaultsConfig parse_faults(MapReader faults);
 
 /// True if `t_s` lies inside one of `windows`.
 bool in_window(const std::vector<TimeWindow>& windows, double t_s);

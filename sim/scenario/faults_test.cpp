@@ -60,10 +60,16 @@ TEST(Faults, WrongNamesAndValuesNameFileKeyAndExpectation) {
                 .find("key 'faults.links[0].cut': expected no such key"),
             std::string::npos);
   EXPECT_NE(error_of("faults: {servos: [{id: 17}]}\n")
-                .find("key 'faults.servos[0].id': expected a servo id, an integer in [1, 16], got "
+                .find("key 'faults.servos[0].id': expected a decimal integer in [1, 16], got "
                       "'17'"),
             std::string::npos);
   EXPECT_NE(error_of("faults: {servos: [{id: 1}, {id: 1}]}\n").find("each servo listed once"),
+            std::string::npos);
+  EXPECT_NE(error_of("faults: {servos: [{silent_s: [[1, 2]]}]}\n")
+                .find("key 'faults.servos[0].id': expected a servo id, an integer in [1, 16]"),
+            std::string::npos);
+  EXPECT_NE(error_of("faults: {links: [{link: gs_tm4c}, {link: gs_tm4c}]}\n")
+                .find("each link listed once"),
             std::string::npos);
   EXPECT_NE(error_of("faults: {links: {link: gs_tm4c}}\n")
                 .find("key 'faults.links': expected a list of mappings"),

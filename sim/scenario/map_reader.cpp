@@ -226,6 +226,46 @@ Eigen::Vector3d MapReader::vector3(const std::string& key, const Eigen::Vector3d
   return v;
 }
 
+std::vector<std::pair<double, double>> MapReader::intervals(const std::string& key, double lo,
+                                                            double hi, const char* unit) {
+  YAML::Node n = child(key);
+  std::vector<std::pair<double, double>> out;
+  if (!n) {
+    return out;
+  }
+  std::ostringstream what;
+  what << "a list of [FROM, TO] pairs (" << unit << ") with " << lo << " <= FROM < TO <= " << hi;
+  if (!n.IsSequence()) {
+    fail(key_path(key), what.str(), n);
+  }
+  for (size_t i = 0; i < n.size(); ++i) {
+    const std::string path = key_path(key) + "[" + std::to_string(i) + "]";
+    const YAML::Node e = n[i];
+    if (!e.IsSequence() || e.size() != 2) {
+      fail(path, what.str(), e);
+    }
+    double v[2] = {0.0, 0.0};
+    for (size_t j = 0; j < 2; ++j) {
+      if (!e[j].IsScalar()) {
+        fail(path, what.str(), e[j]);
+      }
+      try {
+        v[j] = e[j].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(path, what.str(), e[j]);
+      }
+      if (!std::isfinite(v[j]) || v[j] < lo || v[j] > hi) {
+        fail(path, what.str(), e[j]);
+      }
+    }
+    if (!(v[0] < v[1])) {
+      fail(path, what.str(), e);
+    }
+    out.emplace_back(v[0], v[1]);
+  }
+  return out;
+}
+
 void MapReader::require(bool ok, const std::string& key, const std::string& what) const {
   if (ok) {
     return;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -39,6 +40,10 @@ class MapReader {
   /// Three numbers, each in [lo, hi].
   Eigen::Vector3d vector3(const std::string& key, const Eigen::Vector3d& def, double lo, double hi,
                           const char* unit);
+
+  /// A list of [FROM, TO] pairs with lo <= FROM < TO <= hi (time windows); empty when absent.
+  std::vector<std::pair<double, double>> intervals(const std::string& key, double lo, double hi,
+                                                   const char* unit);
 
   /// A condition between keys (checked after they were read): fails on `key` unless `ok`.
   void require(bool ok, const std::string& key, const std::string& what) const;
