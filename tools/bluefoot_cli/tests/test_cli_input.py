@@ -51,6 +51,7 @@ def test_errors_of_the_simulator_binary_are_in_the_commands_terms():
     for args, what in ((["--iterations", "0"], "--iterations"), (["--speed", "nan"], "--speed")):
         r = bluefoot("sim", "--duration", "1", *args)
         assert r.returncode == 2, r.stderr
-        assert f"sim: {what}" in r.stderr, r.stderr
+        # the command's name first, the option named (the wording is the range check's)
+        assert r.stderr.startswith("sim: ") and what in r.stderr, r.stderr
         for private in ("usage: bluefoot_sim", "--no-sensors", "--log", "bluefoot_sim:"):
             assert private not in r.stderr, r.stderr
