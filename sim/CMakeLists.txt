@@ -4,7 +4,7 @@ add_subdirectory(sensors/lidar_wire)  # LIDAR serial emulators (no ODE), also us
 
 # Links, harness and logging (no physics): what a SIL node needs.
 add_library(bluefoot_sim_link STATIC
-  support/rng.cpp support/event_log.cpp
+  support/rng.cpp support/event_log.cpp support/stop_request.cpp
   link/uart_line.cpp link/lcm_uart.cpp link/half_duplex.cpp
   harness/sil_harness.cpp harness/lockstep.cpp harness/hal_demo_setup.cpp)
 target_include_directories(bluefoot_sim_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -37,7 +37,8 @@ bluefoot_add_gtest(bluefoot_sim_world_test
 # Scenarios, the test controller, one run, the command-line program.
 find_package(yaml-cpp REQUIRED)
 add_library(bluefoot_sim_run STATIC
-  scenario/scenario.cpp control/stand_controller.cpp run/metrics.cpp run/simulation.cpp
+  scenario/scenario.cpp scenario/map_reader.cpp control/stand_controller.cpp run/metrics.cpp
+  run/simulation.cpp
   run/sim_messages.cpp
   run/servo_bus_endpoint.cpp run/attitude_metrics.cpp)
 target_include_directories(bluefoot_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -55,14 +56,16 @@ bluefoot_project_flags(bluefoot_sil_demo)
 
 # Attitude EKF in SIL on the simulator's IMU (issue 9; docs/attitude.md).
 bluefoot_add_gtest(bluefoot_attitude_sil_test SOURCES run/attitude_sil_test.cpp
-                   LIBS bluefoot_sim_run bluefoot_attitude bluefoot_host_check)
+                   LIBS bluefoot_sim_run bluefoot_attitude_hal bluefoot_host_check)
 if(TARGET bluefoot_attitude_sil_test)
   target_compile_definitions(bluefoot_attitude_sil_test PRIVATE
                              BLUEFOOT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 endif()
 
 bluefoot_add_gtest(bluefoot_sim_run_test
-  SOURCES scenario/scenario_test.cpp run/simulation_test.cpp harness/hal_demo_test.cpp
+  SOURCES scenario/scenario_test.cpp scenario/scenario_fuzz_test.cpp run/simulation_test.cpp
+          run/run_failures_test.cpp
+          harness/hal_demo_test.cpp
           world/sticking_contact_test.cpp run/servo_bus_endpoint_test.cpp
   LIBS bluefoot_sim_run)
 if(TARGET bluefoot_sim_run_test)
@@ -77,3 +80,13 @@ target_link_libraries(bluefoot_sim_benchmark PRIVATE bluefoot_sim_run benchmark:
 target_compile_definitions(bluefoot_sim_benchmark PRIVATE
   BLUEFOOT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 bluefoot_project_flags(bluefoot_sim_benchmark)
+
+# The lower brain in SIL (issue 11): the `faults:` scenario key, the TM4C board running the
+# lower brain with its simulated peers, the bus cycles counted on the wire.
+target_sources(bluefoot_sim_run PRIVATE scenario/faults.cpp run/lower_brain_sil.cpp
+                                        run/sil_peers.cpp run/servo_wire_monitor.cpp
+                                        run/servo_bus_substeps.cpp)
+target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_lower_brain)
+bluefoot_add_gtest(bluefoot_sim_lower_brain_test
+                   SOURCES scenario/faults_test.cpp run/lower_brain_sil_test.cpp
+                   LIBS bluefoot_sim_run)

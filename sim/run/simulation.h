@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include <lcm/lcm-cpp.hpp>
@@ -31,12 +32,28 @@ struct RunOptions {
   bool publish = true;   ///< truth and sensor messages on LCM (and so in the log)
   /// Called every simulated second with (sim time, duration), for progress displays.
   std::function<void(double, double)> progress;
+  /// Polled before every step: true ends the run there (a signal, issue 14). The summary then
+  /// covers the steps done and says interrupted; the log holds everything up to that step.
+  std::function<bool()> stop;
 };
 
 /// Who turns the half-duplex servo bus around (the direction pin kServoBusTxEnable).
 enum class ServoBusTurnaround : uint8_t {
   kApplication,  ///< the application writes the pin through hal::Gpio
   kUartDriver,   ///< the UART does, as the TM4C driver's `half_duplex` mode (HostUart)
+};
+
+/// A run that started but cannot go on: the world diverged, or the log cannot be written. The
+/// message names the scenario file, the simulated time and the likely cause (or the log's path);
+/// the log written until then has been flushed.
+class SimulationError : public std::runtime_error {
+ public:
+  enum class Kind { kDiverged, kLog };
+  SimulationError(Kind kind, const std::string& what) : std::runtime_error(what), kind_(kind) {}
+  Kind kind() const { return kind_; }
+
+ private:
+  Kind kind_;
 };
 
 struct RunSummary {
@@ -49,6 +66,7 @@ struct RunSummary {
   double publish_wall_s = 0.0;   ///< LCM encode, publish, handle, log write
   uint8_t ik_status = 0;         ///< IkStatus bits seen by the test controller
   int64_t standing_samples = 0;  ///< metric samples while standing (0: run ended before)
+  bool interrupted = false;      ///< RunOptions::stop ended the run before its duration
 };
 
 /// One run. tick() is the whole simulation step and lists its phases in order (read it top to
@@ -60,9 +78,13 @@ class Simulation {
   static constexpr int64_t kBatteryPeriod_us = 100000;
   static constexpr int64_t kRunMetricsPeriod_us = 1000000;
 
+  /// Throws ScenarioError for a scenario the world refuses (an obstacle or the terrain inside the
+  /// robot's start, a duration out of range) and SimulationError(kLog) for a log that cannot be
+  /// opened: both before anything runs.
   Simulation(const Scenario& scenario, const RunOptions& options);
   ~Simulation();
-  /// Runs to the scenario's duration.
+  /// Runs to the scenario's duration, or until RunOptions::stop says stop. Throws
+  /// SimulationError when the world diverges or a log write fails (no summary then).
   RunSummary run();
   /// One physics step (1 ms) of everything: see the phases in simulation.cpp.
   void tick();
@@ -109,6 +131,9 @@ class Simulation {
   void publish_run_status(int64_t t_us);
 
   void place_robot();
+  void check_start_clear() const;
+  [[noreturn]] void fail_diverged();
+  void check_log();
 
   /// What sample_sensors() took in this tick, for publish_samples().
   struct TickSamples {
@@ -146,6 +171,8 @@ class Simulation {
   std::vector<ports::host::HostBoard*> motion_brain_boards_;
   std::unique_ptr<ServoBusEndpoint> servo_bus_;
   LcmUartReceiver* servo_bus_master_rx_ = nullptr;
+  LcmUartSender* servo_bus_master_tx_ = nullptr;
+  SimProcessor* servo_bus_master_ = nullptr;
   RunSummary summary_;
 };
 

@@ -10,10 +10,9 @@ gait (its lock time counted from S). docs/gait.md explains the measurement.
 import json
 import math
 import os
-import subprocess
 import sys
 
-from .. import cmake_build
+from .. import cmake_build, procs
 
 NAME = "cpg"
 HELP = "run the CPG alone from a seeded random start: phase offsets, lock time, amplitude, period"
@@ -49,8 +48,8 @@ def _error(msg):
 
 
 def _check(args):
-    if args.seed < 0:
-        return "--seed must be >= 0"
+    if not 0 <= args.seed < 2**64:
+        return "--seed must be in 0 .. 2^64 - 1"
     if not math.isfinite(args.duration) or not 0 < args.duration <= 3600:
         return "--duration must be in (0, 3600] seconds"
     if not math.isfinite(args.speed) or not 0 <= args.speed <= 1:
@@ -75,7 +74,7 @@ def report(args):
            "--duration", repr(args.duration), "--speed", repr(args.speed)]
     if args.switch_at is not None:
         cmd += ["--switch-at", repr(args.switch_at), "--to", args.to]
-    r = subprocess.run(cmd, capture_output=True, text=True)
+    r = procs.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         raise ValueError(r.stderr.strip().replace("bluefoot_cpg_tool: ", "").splitlines()[0])
     raw = json.loads(r.stdout)

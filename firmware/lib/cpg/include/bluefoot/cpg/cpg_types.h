@@ -28,6 +28,8 @@ inline constexpr int kGaitCount = 2;
 
 /// Cells of the quadrature of the shaped cycle (duty-factor correction and time-phase table).
 inline constexpr int kShapeCells = 128;
+/// During a gait change the shaping is recomputed when the duty factor has moved this much.
+inline constexpr float kShapeBetaStep = 0.005f;
 
 /// Desired lag of each leg behind FL [cycles], order FL, RL, RR, FR. These define the gaits (they
 /// are not tuning constants). The walk is the lateral-sequence walk (left hind, left fore, right
@@ -46,6 +48,9 @@ struct CpgModelT {
   T convergence_rate_per_s;  ///< A1 = A2 = a: pull toward the limit cycle [1/s]
   T amplitude_sq;            ///< Gamma: squared limit-cycle radius [1]; amplitude = sqrt(Gamma)
   T max_radius;              ///< |y_i| is clamped to this (a bound, never reached in use) [1]
+  /// All |y_i| below this: the locked pattern is restarted (the origin is the one state from
+  /// which the network does not reach the gait) [1].
+  T min_radius;
   /// k of the diffusive rotation coupling y_i' += k sum_j (R(2pi(psi_i - psi_j)) y_j - y_i)
   /// (replaces the printed K y2 of eq. 5.1, errata 10) [1/s]. Locks from any state when
   /// 4 k > a Gamma (docs/gait.md, "Lock proof").
@@ -87,6 +92,9 @@ struct CpgStateT {
   /// Time phase [cycles] at forward angle 2pi k / kShapeCells of the shaped cycle (the coupling
   /// pulls toward lags in time, not in angle).
   T shape_table[kShapeCells + 1];
+  /// The point of the unit circle at time phase k / kShapeCells of the shaped cycle,
+  /// (cos a, -sin a) with a its forward angle: the coupling targets, interpolated.
+  T shape_unit[kShapeCells + 1][2];
   std::uint32_t rejected_inputs;  ///< non-finite or out-of-range inputs replaced by safe values
   std::uint32_t state_resets;  ///< non-finite states replaced by the locked pattern (never, in use)
 };

@@ -65,7 +65,8 @@ void cycle_times(const CpgModelT<T>& m, T beta_e, T* cell, T& total, T& stance) 
 /// beta (fixed-point iteration, 4 rounds), the scale that makes the cycle last 1/f, and the
 /// time-phase table of that cycle.
 template <typename T>
-void duty_shaping(const CpgModelT<T>& m, T beta, T& beta_e, T& scale, T table[kShapeCells + 1]) {
+void duty_shaping(const CpgModelT<T>& m, T beta, T& beta_e, T& scale, T table[kShapeCells + 1],
+                  T unit[kShapeCells + 1][2]) {
   T cell[kShapeCells];
   beta_e = beta;
   T total = T(1), stance = beta;
@@ -81,12 +82,19 @@ void duty_shaping(const CpgModelT<T>& m, T beta, T& beta_e, T& scale, T table[kS
     table[k + 1] = table[k] + cell[k] / total;
   }
   table[kShapeCells] = T(1);
+  for (int k = 0; k <= kShapeCells; ++k) {
+    const T a = k == kShapeCells
+                    ? kTwoPi<T>
+                    : forward_angle(static_cast<T>(k) / static_cast<T>(kShapeCells), table);
+    unit[k][0] = std::cos(a);
+    unit[k][1] = -std::sin(a);
+  }
 }
 
 template <typename T>
 void fill_coefficients(const CpgModelT<T>& m, const CpgInputT<T>& in, T blend, T beta_e, T scale,
-                       const T* table, StepCoefficients<T>& c, T& frequency_hz, T& beta,
-                       T eps_xy[2]) {
+                       const T* table, const T (*unit)[2], StepCoefficients<T>& c, T& frequency_hz,
+                       T& beta, T eps_xy[2]) {
   T psi[kLegs];
   cpg_pattern(m, blend, psi, beta);
   frequency_hz = cpg_frequency_hz(m, in.speed_mps, in.turn_rate_radps);
@@ -98,10 +106,14 @@ void fill_coefficients(const CpgModelT<T>& m, const CpgInputT<T>& in, T blend, T
   c.omega_stance = pi_f / beta_e;
   c.omega_swing = pi_f / (T(1) - beta_e);
   c.time_table = table;
+  c.unit_table = unit;
   cpg_reflex(m, in, eps_xy, c.reflex);
+  c.uniform = std::fabs(beta_e - T(0.5)) < T(1e-6);  // the shaping in use is the identity map
   for (int i = 0; i < kLegs; ++i) {
     for (int j = 0; j < kLegs; ++j) {
       c.lag[i][j] = psi[i] - psi[j];
+      c.rot_cos[i][j] = std::cos(kTwoPi<T> * c.lag[i][j]);
+      c.rot_sin[i][j] = std::sin(kTwoPi<T> * c.lag[i][j]);
     }
   }
 }
@@ -158,15 +170,20 @@ void fill_output(const CpgModelT<T>& m, const CpgStateT<T>& s, const StepCoeffic
 
 }  // namespace detail
 
-/// Bounds of the state: a non-finite state (impossible with finite inputs, kept as a guard)
-/// restarts the locked pattern of `gait` (counted); a radius above max_radius is scaled back.
+/// Bounds of the state: a non-finite state (impossible with finite inputs, kept as a guard) or
+/// one with every radius below min_radius (the origin, the network's only equilibrium besides
+/// the gait) restarts the locked pattern of `gait` (counted in state_resets); a radius above
+/// max_radius is scaled back.
 template <typename T>
 void cpg_bound_state(const CpgModelT<T>& m, Gait gait, CpgStateT<T>& s) {
   bool ok = true;
+  bool near_origin = true;
   for (int i = 0; i < kLegs; ++i) {
     ok = ok && detail::finite(s.y1[i]) && detail::finite(s.y2[i]);
+    near_origin =
+        near_origin && s.y1[i] * s.y1[i] + s.y2[i] * s.y2[i] < m.min_radius * m.min_radius;
   }
-  if (!ok) {
+  if (!ok || near_origin) {
     CpgStateT<T> fresh = s;
     cpg_reset(m, fresh, gait, T(0));
     for (int i = 0; i < kLegs; ++i) {
@@ -190,10 +207,10 @@ void cpg_output(const CpgModelT<T>& m, const CpgStateT<T>& s, const CpgInputT<T>
   std::uint32_t ignored = 0;
   const CpgInputT<T> c_in = detail::sanitize_input(in, ignored);
   detail::StepCoefficients<T> c;
-  T f, beta, eps[2], psi[kLegs], beta_e, scale, table[kShapeCells + 1];
+  T f, beta, eps[2], psi[kLegs], beta_e, scale, table[kShapeCells + 1], unit[kShapeCells + 1][2];
   cpg_pattern(m, s.blend, psi, beta);
-  detail::duty_shaping(m, beta, beta_e, scale, table);
-  detail::fill_coefficients(m, c_in, s.blend, beta_e, scale, table, c, f, beta, eps);
+  detail::duty_shaping(m, beta, beta_e, scale, table, unit);
+  detail::fill_coefficients(m, c_in, s.blend, beta_e, scale, table, unit, c, f, beta, eps);
   detail::fill_output(m, s, c, f, beta, eps, out);
 }
 
@@ -215,17 +232,20 @@ void cpg_update(const CpgModelT<T>& m, CpgStateT<T>& s, const CpgInputT<T>& in, 
     s.blend = s.blend - rate < goal ? goal : s.blend - rate;
   }
 
-  // The duty-factor shaping is recomputed only when beta changes (during a gait change).
+  // The duty-factor shaping is recomputed only when beta changes: during a gait change in steps
+  // of kShapeBetaStep (the shaping of the nearest step is used), and exactly at its end.
   T psi[kLegs], beta;
   cpg_pattern(m, s.blend, psi, beta);
-  if (!(beta == s.shape_beta)) {
-    detail::duty_shaping(m, beta, s.shape_beta_eff, s.shape_scale, s.shape_table);
+  const bool settled = s.blend == T(0) || s.blend == T(1);
+  if (!(beta == s.shape_beta) &&
+      (settled || !(std::fabs(beta - s.shape_beta) < T(kShapeBetaStep)))) {
+    detail::duty_shaping(m, beta, s.shape_beta_eff, s.shape_scale, s.shape_table, s.shape_unit);
     s.shape_beta = beta;
   }
   detail::StepCoefficients<T> c;
   T f, eps[2];
-  detail::fill_coefficients(m, c_in, s.blend, s.shape_beta_eff, s.shape_scale, s.shape_table, c, f,
-                            beta, eps);
+  detail::fill_coefficients(m, c_in, s.blend, s.shape_beta_eff, s.shape_scale, s.shape_table,
+                            s.shape_unit, c, f, beta, eps);
 
   // A state beyond max_radius (or not finite) is brought back before it is integrated.
   cpg_bound_state(m, c_in.gait, s);
