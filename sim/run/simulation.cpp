@@ -5,6 +5,7 @@
 
 #include "firmware/firmware_rig.h"
 #include "link/table2_links.h"
+#include "run/servo_bus_substeps.h"
 #include "support/rng.h"
 
 namespace bluefoot::sim {
@@ -339,7 +340,13 @@ void Simulation::exchange_servo_bus(int64_t t_us) {
     world_->set_joint_enabled(k, bus.torque_enabled(k));
     bus.set_present(k, world_->q(k), world_->qd(k), world_->tau(k), volts);
   }
-  servo_bus_->pump(t_us * 1000, (t_us + step_us_) * 1000);
+  if (servo_bus_master_->poll) {
+    // A master with work between its steps (the lower brain's poll_bus): at its own pace.
+    exchange_servo_bus_substeps(*lcm_, *servo_bus_, *servo_bus_master_tx_, *servo_bus_master_rx_,
+                                *servo_bus_master_, t_us, step_us_);
+  } else {
+    servo_bus_->pump(t_us * 1000, (t_us + step_us_) * 1000);
+  }
 }
 
 void Simulation::publish_run_status(int64_t t_us) {
@@ -381,6 +388,8 @@ ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& 
   ServoBusEndpoint* ep = servo_bus_.get();
   ends.from_device->set_gate([ep](const LineByte& b) { return ep->reaches_master(b); });
   servo_bus_master_rx_ = ends.from_device;
+  servo_bus_master_tx_ = ends.to_device;
+  servo_bus_master_ = &p;
   if (turnaround == ServoBusTurnaround::kUartDriver) {
     p.board.uart_at(hal::UartId::kServoBus)
         .set_half_duplex(&p.board.gpio, hal::DigitalOut::kServoBusTxEnable);
