@@ -11,7 +11,9 @@ namespace {
 
 Scenario scenario(const std::string& extra = "", double duration_s = 4.0) {
   Scenario s = parse_scenario(
-      "name: lower_brain_sil\nduration_s: " + std::to_string(duration_s) + "\n" + extra,
+      // The stand controller (silent once the servo bus is wired), not the default motion brain.
+      "name: lower_brain_sil\ncontroller: {type: stand}\nduration_s: " +
+          std::to_string(duration_s) + "\n" + extra,
       "test.yaml");
   return s;
 }
