@@ -136,14 +136,15 @@ TEST(RunFailures, AFailedLogWriteEndsTheRunNamingThePath) {
 }
 
 TEST(RunFailures, AnUnreachableStandUpIsReportedInTheSummary) {
-  Scenario s = from_text("controller: {stand_height_m: 0.3}\n");
+  // The stand controller's own IK (the default controller is the motion brain).
+  Scenario s = from_text("controller: {type: stand, stand_height_m: 0.3}\n");
   s.duration_s = 3.0;
   RunOptions o;
   o.sensors = false;
   Simulation sim(s, o);
   const RunSummary r = sim.run();
   EXPECT_NE(r.ik_status & bluefoot::kIkOutOfReach, 0);
-  Scenario ok = from_text("name: x\n");
+  Scenario ok = from_text("name: x\ncontroller: {type: stand}\n");
   ok.duration_s = 3.0;
   Simulation sim_ok(ok, o);
   EXPECT_EQ(sim_ok.run().ik_status, 0);
