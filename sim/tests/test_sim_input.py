@@ -115,7 +115,8 @@ def test_a_refused_run_writes_no_summary(tmp_path):
 
 
 def test_an_unreachable_stand_up_is_in_the_json_and_the_table(tmp_path):
-    path = _scenario(tmp_path, "controller: {stand_height_m: 0.3}\nduration_s: 3\n")
+    # The stand controller's IK (the default controller is the motion brain).
+    path = _scenario(tmp_path, "controller: {type: stand, stand_height_m: 0.3}\nduration_s: 3\n")
     r = _run("--scenario", path, "--json", "--no-sensors")
     assert r.returncode == 0, r.stderr
     s = json.loads(r.stdout)
