@@ -386,7 +386,12 @@ ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& 
 RunSummary Simulation::run() {
   const auto t0 = Clock::now();
   const int64_t steps = static_cast<int64_t>(std::llround(scenario_.duration_s * 1e6)) / step_us_;
-  for (int64_t i = 0; i < steps; ++i) {
+  int64_t done = 0;
+  for (; done < steps; ++done) {
+    if (options_.stop && options_.stop()) {
+      summary_.interrupted = true;
+      break;
+    }
     tick();
     if (options_.progress && harness_->now_us() % kRunMetricsPeriod_us == 0) {
       options_.progress(world_->time_s(), scenario_.duration_s);
@@ -400,7 +405,7 @@ RunSummary Simulation::run() {
     log_->flush();  // a full disk shows here at the latest
   }
   check_log();
-  summary_.steps = steps;
+  summary_.steps = done;
   summary_.log_events = log_ ? log_->events() : 0;
   summary_.wall_time_s = seconds_since(t0);
   // publish_wall_s so far covers whole ticks; take the physics and sensors out.

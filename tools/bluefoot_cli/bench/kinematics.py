@@ -4,10 +4,9 @@ Builds and runs the Google Benchmark program bluefoot_kinematics_benchmark of th
 """
 import json
 import os
-import subprocess
 import sys
 
-from .. import cmake_build, paths
+from .. import cmake_build, paths, procs
 
 NAME = "kinematics"
 HELP = "ns/call of the float32 kinematics on this host (Google Benchmark)"
@@ -18,6 +17,11 @@ def add_arguments(parser):
 
 
 def run(args):
+    # NaN, inf, 0 and negative times would be passed to Google Benchmark as they are (issue 13).
+    if not 0 < args.min_time < float("inf"):
+        sys.stderr.write("bench kinematics: --min-time must be a finite number of seconds > 0 "
+                         f"(got {args.min_time})\n")
+        return 2
     exe = os.path.join(paths.build_dir("host"), "firmware", "lib", "kinematics",
                        "bluefoot_kinematics_benchmark")
     try:
@@ -28,7 +32,7 @@ def run(args):
     if not os.path.exists(exe):
         sys.stderr.write(f"bench kinematics: {exe} was not built\n")
         return 1
-    out = subprocess.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
+    out = procs.run([exe, "--benchmark_format=json", f"--benchmark_min_time={args.min_time}"],
                          capture_output=True, text=True)
     if out.returncode != 0:
         sys.stderr.write(out.stderr)

@@ -1,4 +1,4 @@
-// The filter on simulated consumer-grade IMU data (imu_test_signals.h): fast start, accuracy
+// The filter on simulated consumer-grade IMU data (imu_signals_test.h): fast start, accuracy
 // through rotations, translations and pauses, bias learning, accelerometer gating, magnetometer
 // rejection (norm, dip) and the heading-only property, NIS consistency, gaps, repeated and
 // backward time stamps, NaN/inf inputs, any magnetometer unit; float32 against double.
@@ -11,7 +11,7 @@
 
 #include "bluefoot/attitude/attitude_model.h"
 #include "bluefoot/attitude/ekf_core.h"
-#include "imu_test_signals.h"
+#include "imu_signals_test.h"
 
 namespace bluefoot::attitude {
 namespace {
@@ -190,6 +190,7 @@ TEST(AttitudeFilter, MagnetometerNeverTiltsTheAttitude) {
   const Vec3d u = q_true.conjugate() * Vec3d(std::cos(1.1), 0, -std::sin(1.1));
   AttitudeModelT<double> loose = m;
   loose.mag_nis_gate = 1e9;
+  loose.mag_heading_std = 0.05;  // a sharp update: it must still not tilt
   double nis = 0;
   ASSERT_EQ(ekf_mag_update(loose, s, u, false, &nis), UpdateResult::kUsed);
   EXPECT_LT((accel_h(s.q_WB) - up_before).norm(), 1e-12);
