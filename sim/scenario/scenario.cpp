@@ -252,7 +252,7 @@ void override_key(const std::string& option, const std::string& key, const std::
                   Read&& read) {
   YAML::Node n(YAML::NodeType::Map);
   n[key] = value;
-  MapReader m(n, "", "command line " + option);
+  MapReader m(n, "", option);  // "--duration: key 'duration_s': expected ..."
   read(m);
 }
 

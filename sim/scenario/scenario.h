@@ -73,7 +73,7 @@ Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source);
 
 /// Command-line values (as typed) for scenario keys. Each is checked by the reader of the key it
-/// overrides, against the same range, with the same message ("command line --duration: key
+/// overrides, against the same range, with the same message ("--duration: key
 /// 'duration_s': expected ..."). speed, turn and gait replace the command sequence by one segment.
 struct ScenarioOverrides {
   std::optional<std::string> duration_s;  ///< --duration -> duration_s

@@ -194,7 +194,7 @@ TEST(ScenarioInput, OverridesAreCheckedLikeTheirKeysWithTheSameWords) {
       from_cli = e.what();
     }
     ASSERT_FALSE(from_cli.empty()) << c.file_text;
-    EXPECT_EQ(from_cli.rfind("command line --", 0), 0U) << from_cli;
+    EXPECT_EQ(from_cli.rfind("--", 0), 0U) << from_cli;
     // The same words from "expected" on (the file names its line, the command line does not).
     const std::string want = from_file.substr(from_file.find("expected"));
     const std::string got = from_cli.substr(from_cli.find("expected"));

@@ -87,7 +87,7 @@ def test_devices_fifos_and_huge_files_are_refused_without_hanging(tmp_path):
 def test_each_override_refuses_what_its_scenario_key_refuses_with_the_same_words(
         tmp_path, flag, value, file_text):
     r_cli = _run("--scenario", FLAT, flag, value)
-    assert r_cli.returncode == USAGE and f"command line {flag}" in r_cli.stderr, r_cli.stderr
+    assert r_cli.returncode == USAGE and f"bluefoot_sim: {flag}: key" in r_cli.stderr, r_cli.stderr
     r_file = _run("--scenario", _scenario(tmp_path, file_text))
     assert r_file.returncode == SCENARIO, r_file.stderr
     assert _expected(r_cli.stderr) == _expected(r_file.stderr), (r_cli.stderr, r_file.stderr)
