@@ -48,6 +48,8 @@ class MapReader {
   std::vector<MapReader> list_of_maps(const std::string& key);
   /// Every key of the map must have been read: a typo is an error, not a silent default.
   void finish() const;
+  /// The value of `key` as a node, marked read, for a shape with no reader here (scenario/faults).
+  YAML::Node value(const std::string& key) { return child(key); }
 
  private:
   YAML::Node child(const std::string& key);

@@ -237,7 +237,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
     s.commands.push_back(seg);
   }
   read_sensors(top.map("sensors"), s);
-  s.faults = parse_faults(top.child("faults"), source);
+  s.faults = parse_faults(top.value("faults"), source);
   {
     MapReader g = top.map("log");
     s.truth_rate_hz = g.number("truth_rate_hz", s.truth_rate_hz, 1.0, 1000.0, "Hz");
