@@ -2,6 +2,7 @@
 //   bluefoot_sim --scenario FILE [--duration S] [--seed N] [--log FILE] [--friction MU]
 //                [--gait walk|trot] [--speed MPS] [--turn RADPS] [--stepper quickstep|exact]
 //                [--iterations N] [--progress] [--json] [--no-sensors]
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -9,16 +10,66 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "bluefoot/kinematics/types.h"
+#include "bluefoot/params/param_table.h"
+#include "firmware/firmware_rig.h"
 #include "run/lower_brain_sil.h"
 #include "run/simulation.h"
 #include "scenario/scenario.h"
 #include "support/stop_request.h"
 
 namespace {
+
+using bluefoot::sim::FirmwareRig;
+
+// The value of --param NAME=VALUE: a whole finite decimal number, nothing after it.
+bool parse_param_value(const char* text, double& out) {
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(text, &end);
+  return end != text && *end == '\0' && errno == 0 && std::isfinite(out);
+}
+using bluefoot::sim::GaitFigures;
+
+// The motion brain's own account of the run: its state, fault, counters, the link's decoder.
+nlohmann::ordered_json firmware_json(const FirmwareRig& rig) {
+  const auto& a = rig.app();
+  const auto& c = a.counters();
+  const auto& s = a.script_counters();
+  const auto& g = a.guard_counters();
+  const auto& d = a.tm4c_decoder();
+  nlohmann::ordered_json j;
+  j["state"] = bluefoot::apps::motion_state_name(a.state());
+  j["fault"] = bluefoot::apps::fault_reason_name(a.fault_reason());
+  j["steps"] = c.steps;
+  j["feedback_packets"] = c.feedback_packets;
+  j["script_packets"] = c.script_packets;
+  j["scripts_accepted"] = s.accepted;
+  j["scripts_rejected"] = s.rejected;
+  j["script_last_error"] = bluefoot::script::script_error_name(s.last_error);
+  j["frames_sent"] = c.frames_sent;
+  j["bytes_refused"] = c.bytes_refused;
+  j["faults"] = c.faults;
+  j["ik_limited_steps"] = c.ik_limited_steps;
+  j["guard_range_clamps"] = g.range_clamps;
+  j["guard_rate_clamps"] = g.rate_clamps;
+  j["guard_non_finite"] = g.non_finite;
+  j["rm48_rx"] = {{"delivered", d.delivered},
+                  {"bad_crc", d.bad_crc},
+                  {"bad_header_crc", d.bad_header_crc},
+                  {"seq_gaps", d.seq_gaps},
+                  {"discarded_bytes", d.discarded_bytes}};
+  j["tm4c_commands_received"] = rig.tm4c().commands_received();
+  j["tm4c_scripts_sent"] = rig.tm4c().scripts_sent();
+  j["app_us_per_step"] = c.steps > 0 ? 1e6 * rig.app_wall_s() / c.steps : 0.0;
+  j["app_wall_s"] = rig.app_wall_s();
+  return j;
+}
 
 // Exit codes (docs/running.md): 0 the run finished; 2 the command line is wrong (an unknown
 // option, a missing value, an override the scenario key would refuse); 3 the scenario is refused
@@ -56,6 +107,7 @@ nlohmann::ordered_json ik_flags(uint8_t status) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::vector<std::pair<std::string, double>> param_overrides;
   using namespace bluefoot::sim;
   // SIGTERM/SIGINT/SIGHUP or the parent's death end the run at the next step: the log is closed
   // complete up to there and the summary says "interrupted" (issue 14, docs/running.md).
@@ -98,6 +150,21 @@ int main(int argc, char** argv) {
       json = true;
     } else if (a == "--no-sensors") {
       sensors = false;
+    } else if (a == "--param") {
+      // --param NAME=VALUE: a firmware parameter (docs/parameters.md), range-checked.
+      const std::string nv = value("--param");
+      const size_t eq = nv.find('=');
+      double v = 0.0;
+      std::string name = eq == std::string::npos ? nv : nv.substr(0, eq);
+      if (name.find('.') == std::string::npos)
+        name = "motion_brain." + name;
+      const bluefoot::params::ParamInfo* info = bluefoot::params::param_find(name.c_str());
+      if (eq == std::string::npos || info == nullptr ||
+          !parse_param_value(nv.c_str() + eq + 1, v) ||
+          !bluefoot::params::param_in_range(*info, static_cast<float>(v))) {
+        return usage(("--param " + nv + ": no such parameter or value out of its range").c_str());
+      }
+      param_overrides.emplace_back(name, v);
     } else {
       return usage(("unknown option " + a).c_str());
     }
@@ -111,6 +178,9 @@ int main(int argc, char** argv) {
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
     return kExitScenario;
+  }
+  for (const auto& p : param_overrides) {
+    sc.firmware_params.push_back(p);
   }
   try {
     apply_overrides(sc, over);
@@ -131,6 +201,8 @@ int main(int argc, char** argv) {
   RunSummary r;
   int64_t sticking_steps = 0;
   int64_t redone_steps = 0;
+  GaitFigures gf;
+  nlohmann::ordered_json firmware;
   nlohmann::ordered_json lower_brain = LowerBrainSil::empty_report();
   try {
     Simulation sim(sc, opt);
@@ -141,6 +213,11 @@ int main(int argc, char** argv) {
       lb = std::make_unique<LowerBrainSil>(sim);
     }
     r = sim.run();
+    // The motion brain in SIL (scenario controller `type: firmware`).
+    if (FirmwareRig* rig = sim.firmware()) {
+      gf = rig->gait_figures();
+      firmware = firmware_json(*rig);
+    }
     sticking_steps = sim.world().sticking_steps();
     redone_steps = sim.world().redone_steps();
     if (lb) {
@@ -206,6 +283,24 @@ int main(int argc, char** argv) {
     j["command"] = {{"gait", sc.commands.front().gait},
                     {"speed_mps", sc.commands.front().speed_mps},
                     {"turn_radps", sc.commands.front().turn_radps}};
+  }
+  if (!firmware.is_null()) {
+    j["gait"] = gf.gait;
+    j["phase_offsets"] =
+        gf.have_phases ? nlohmann::ordered_json(gf.phase_offsets) : nlohmann::ordered_json(nullptr);
+    j["duty_factor"] = gf.duty_factor;
+    j["stride_frequency_hz"] = gf.stride_frequency_hz;
+    j["mean_yaw_rate_radps"] = gf.mean_yaw_rate_radps;
+    j["forward_speed_mps"] = gf.forward_speed_mps;
+    j["lateral_speed_mps"] = gf.lateral_speed_mps;
+    j["path_length_m"] = gf.path_length_m;
+    j["energy_J"] = gf.energy_J;
+    j["energy_total_J"] = gf.energy_total_J;
+    j["cost_of_transport"] = gf.path_length_m > 0.01 ? nlohmann::ordered_json(gf.cost_of_transport)
+                                                     : nlohmann::ordered_json(nullptr);
+    j["gait_window_s"] = gf.window_s;
+    j["stance_slip_mps"] = gf.stance_slip_mps;
+    j["firmware"] = firmware;
   }
   j["servo_cycle_hz"] = lower_brain["servo_cycle_hz"];
   j["safety_events"] = lower_brain["safety_events"];

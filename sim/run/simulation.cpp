@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "firmware/firmware_rig.h"
 #include "link/table2_links.h"
 #include "run/servo_bus_substeps.h"
 #include "support/rng.h"
@@ -74,6 +75,11 @@ Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
                                                          std::sin(scenario_.start_yaw_rad), 0);
   metrics_ = std::make_unique<RunMetrics>(*world_, heading,
                                           0.5 * static_cast<double>(model_.standing_height_m));
+  // Controller `type: firmware`: the motion brain in SIL (sim/firmware/firmware_rig.h) adds its
+  // processors, links and hooks; the test controller then sends nothing.
+  if (scenario_.controller_type == "firmware") {
+    firmware_ = std::make_unique<FirmwareRig>(*this);
+  }
 }
 
 Simulation::~Simulation() = default;
@@ -184,7 +190,9 @@ void Simulation::tick() {
   if (options_.publish) {
     publish_samples(stamp_us_);
   }
-  metrics_->sample(*world_, controller_->standing(world_->time_s()));
+  // Attitude and height count once the robot stands: the motion brain says when it does.
+  metrics_->sample(*world_,
+                   firmware_ ? firmware_->standing() : controller_->standing(world_->time_s()));
   // 9. The boards' outputs reach the robot: leg power switches take effect from the next step.
   read_board_outputs();
   // 10. The servo bus: goals that arrived take effect from the next step, present values
@@ -201,7 +209,7 @@ void Simulation::tick() {
 }
 
 void Simulation::command_test_controller(int64_t t_us) {
-  if (servo_bus_ || t_us % goal_period_us_ != 0) {
+  if (servo_bus_ || firmware_ || t_us % goal_period_us_ != 0) {
     return;
   }
   // Goal positions arrive at the servo bus rate (thesis 4.3: 50 Hz).

@@ -71,6 +71,8 @@ struct RunSummary {
 
 /// One run. tick() is the whole simulation step and lists its phases in order (read it top to
 /// bottom, like MuJoCo's mj_step); docs/architecture.md shows the same list.
+class FirmwareRig;
+
 class Simulation {
  public:
   /// Periods that are not rates of the robot model: the battery message (10 Hz, the rate a
@@ -94,6 +96,9 @@ class Simulation {
   lcm::LCM& lcm() { return *lcm_; }
   const Scenario& scenario() const { return scenario_; }
   RunMetrics& metrics() { return *metrics_; }
+  const BatteryModel& battery() const { return *battery_; }
+  /// The motion brain rig of a `type: firmware` scenario (nullptr for `type: stand`).
+  FirmwareRig* firmware() { return firmware_.get(); }
   int64_t now_us() const { return stamp_us_; }
 
   // --- wiring simulated processors to the robot (extension points) ---
@@ -154,6 +159,7 @@ class Simulation {
   std::unique_ptr<World> world_;
   std::unique_ptr<SilHarness> harness_;
   std::unique_ptr<StandController> controller_;
+  std::unique_ptr<FirmwareRig> firmware_;
   std::unique_ptr<ImuSensor> imu_;
   std::vector<std::unique_ptr<LidarSensor>> lidars_;
   std::unique_ptr<BatteryModel> battery_;

@@ -195,6 +195,37 @@ std::string MapReader::text(const std::string& key, const std::string& def) {
   return n.Scalar();
 }
 
+std::vector<std::pair<std::string, double>> MapReader::params(const std::string& key,
+                                                              const char* group) {
+  std::vector<std::pair<std::string, double>> out;
+  YAML::Node n = child(key);
+  if (!n) {
+    return out;
+  }
+  if (!n.IsMap()) {
+    fail(key_path(key), "a mapping of parameter names to values", n);
+  }
+  for (const auto& kv : n) {
+    const std::string name = kv.first.Scalar();
+    const std::string full =
+        name.find('.') == std::string::npos ? std::string(group) + "." + name : name;
+    const params::ParamInfo* info = params::param_find(full.c_str());
+    if (info == nullptr) {
+      fail(key_path(key) + "." + name, "a parameter of the table (docs/parameters.md)", kv.first);
+    }
+    double v = 0.0;
+    if (!kv.second.IsScalar() || !YAML::convert<double>::decode(kv.second, v) ||
+        !params::param_in_range(*info, static_cast<float>(v))) {
+      fail(key_path(key) + "." + name,
+           "a value in [" + std::to_string(info->min) + ", " + std::to_string(info->max) + "] " +
+               info->unit,
+           kv.second);
+    }
+    out.emplace_back(full, v);
+  }
+  return out;
+}
+
 Eigen::Vector3d MapReader::vector3(const std::string& key, const Eigen::Vector3d& def, double lo,
                                    double hi, const char* unit) {
   YAML::Node n = child(key);

@@ -13,6 +13,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <utility>
+
 #include <Eigen/Core>
 
 namespace bluefoot::sim {
@@ -37,6 +39,9 @@ class MapReader {
   std::string choice(const std::string& key, const std::string& def,
                      const std::vector<std::string>& options);
   std::string text(const std::string& key, const std::string& def);
+  /// Every key of the mapping `key` as a parameter of the table (docs/parameters.md): the full
+  /// name "group.field", or "field" of `group`; each value within its range.
+  std::vector<std::pair<std::string, double>> params(const std::string& key, const char* group);
   /// Three numbers, each in [lo, hi].
   Eigen::Vector3d vector3(const std::string& key, const Eigen::Vector3d& def, double lo, double hi,
                           const char* unit);

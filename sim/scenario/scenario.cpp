@@ -218,13 +218,14 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   {
     MapReader c = top.map("controller");
     StandControllerConfig& k = s.controller;
-    s.controller_type = c.choice("type", s.controller_type, {"stand", "lower_brain"});
+    s.controller_type = c.choice("type", s.controller_type, {"firmware", "stand", "lower_brain"});
     // Ranges and units from the parameter table's `stand` group (stand.toml).
     k.sit_s = c.param("sit_s", "stand.sit_s", k.sit_s);
     k.rise_s = c.param("rise_s", "stand.rise_s", k.rise_s);
     k.sit_height_m = c.param("sit_height_m", "stand.sit_height_m", k.sit_height_m);
     k.stand_height_m = c.param("stand_height_m", "stand.stand_height_m", k.stand_height_m);
     k.foot_radius_m = c.param("foot_radius_m", "stand.foot_radius_m", k.foot_radius_m);
+    s.firmware_params = c.params("params", "motion_brain");
     c.finish();
   }
   for (MapReader c : top.list_of_maps("commands")) {
@@ -233,6 +234,8 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
     seg.gait = read_gait(c, seg.gait);
     seg.speed_mps = read_speed(c, seg.speed_mps);
     seg.turn_radps = read_turn(c, seg.turn_radps);
+    seg.lateral_mps = c.number("lateral_mps", 0.0, -1.0, 1.0, "m/s");
+    seg.script = c.text("script", "");
     c.finish();
     s.commands.push_back(seg);
   }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "control/stand_controller.h"
@@ -44,6 +45,9 @@ struct CommandSegment {
   std::string gait = "walk";  ///< "walk" or "trot" (the gait controller's issue)
   double speed_mps = 0.0;     ///< forward speed in the trunk's heading
   double turn_radps = 0.0;    ///< yaw rate
+  double lateral_mps = 0.0;   ///< sideways speed (body y)
+  /// Script text sent instead of the one made from the fields (firmware controller; "" = none).
+  std::string script;
 };
 
 struct Scenario {
@@ -54,8 +58,13 @@ struct Scenario {
   Eigen::Vector3d start_xyz_m = Eigen::Vector3d::Zero();  ///< trunk start over the ground, m
   double start_yaw_rad = 0.0;
   WorldConfig world;
-  std::string controller_type = "stand";  ///< "stand": sit, stand up through the IK, hold
+  /// "firmware" (default): the motion brain application in SIL, the commands reaching it as EXI
+  /// scripts; "stand": the test controller (sit, stand up through the IK, hold) for physics tests.
+  std::string controller_type = "firmware";
   StandControllerConfig controller = stand_config_from();  ///< the `controller:` map
+  /// `controller.params`: firmware parameters to set before the run (full table names, values
+  /// range-checked when read).
+  std::vector<std::pair<std::string, double>> firmware_params;
   std::vector<CommandSegment> commands;
   ImuConfig imu;
   bool imu_enabled = true;
