@@ -8,11 +8,7 @@ bluefoot_add_gtest(bluefoot_kinematics_test
 
 # Fails if FK/IK/Jacobian/COG touch the heap (operator new replaced, malloc & co. wrapped).
 bluefoot_add_gtest(bluefoot_kinematics_no_alloc_test SOURCES src/no_alloc_test.cpp
-                   LIBS bluefoot_kinematics)
-if(TARGET bluefoot_kinematics_no_alloc_test)
-  target_link_options(bluefoot_kinematics_no_alloc_test PRIVATE
-    -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign)
-endif()
+                   LIBS bluefoot_kinematics bluefoot_alloc_hook_test)
 
 # The same float32 code on the chips under QEMU (and natively), compared value by value.
 bluefoot_add_target_test(NAME kinematics SOURCES src/kinematics_target_test.cpp

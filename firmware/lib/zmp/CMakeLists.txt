@@ -11,11 +11,7 @@ bluefoot_add_gtest(bluefoot_zmp_gait_test SOURCES src/zmp_gait_test.cpp
 # Fails if one second of the whole gait loop (CPG, foothold, IK, ZMP) touches the heap (operator
 # new replaced, malloc & co. wrapped).
 bluefoot_add_gtest(bluefoot_gait_no_alloc_test SOURCES src/gait_no_alloc_test.cpp
-                   LIBS bluefoot_zmp bluefoot_foothold)
-if(TARGET bluefoot_gait_no_alloc_test)
-  target_link_options(bluefoot_gait_no_alloc_test PRIVATE
-    -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign)
-endif()
+                   LIBS bluefoot_zmp bluefoot_foothold bluefoot_alloc_hook_test)
 
 # The same float32 gait loop on the chips under QEMU (and natively), compared value by value.
 # Tolerance 1e-4 (absolute below 1): newlib's and glibc's sinf/expf/atan2f differ by an ulp, and

@@ -1,7 +1,9 @@
-// The kinematics allocate nothing: every heap entry point is hooked (operator new/delete replaced
-// here, malloc/calloc/realloc/aligned_alloc/posix_memalign wrapped by the linker, see
-// CMakeLists.txt) and counted while FK, IK, Jacobian, DLS and COG run.
+// The kinematics allocate nothing: every heap entry point is hooked (firmware/lib/common/test/
+// alloc_hook.h: operator new/delete replaced, malloc & co. wrapped by the linker) and counted
+// while FK, IK, Jacobian, DLS and COG run.
 #include <gtest/gtest.h>
+
+#include "alloc_hook.h"
 
 #include <cstddef>
 #include <cstdlib>
@@ -9,112 +11,19 @@
 
 #include "bluefoot/kinematics/kinematics.h"
 
-namespace {
-bool g_armed = false;
-int g_allocations = 0;
-void note() {
-  if (g_armed) {
-    ++g_allocations;
-  }
-}
-}  // namespace
-
-extern "C" {
-void* __real_malloc(std::size_t);
-void* __real_calloc(std::size_t, std::size_t);
-void* __real_realloc(void*, std::size_t);
-void* __real_aligned_alloc(std::size_t, std::size_t);
-int __real_posix_memalign(void**, std::size_t, std::size_t);
-void* __wrap_malloc(std::size_t n) {
-  note();
-  return __real_malloc(n);
-}
-void* __wrap_calloc(std::size_t n, std::size_t s) {
-  note();
-  return __real_calloc(n, s);
-}
-void* __wrap_realloc(void* p, std::size_t n) {
-  note();
-  return __real_realloc(p, n);
-}
-void* __wrap_aligned_alloc(std::size_t a, std::size_t n) {
-  note();
-  return __real_aligned_alloc(a, n);
-}
-int __wrap_posix_memalign(void** p, std::size_t a, std::size_t n) {
-  note();
-  return __real_posix_memalign(p, a, n);
-}
-}
-
-void* operator new(std::size_t n) {
-  note();
-  void* p = __real_malloc(n == 0 ? 1 : n);
-  if (p == nullptr) {
-    std::abort();
-  }
-  return p;
-}
-void* operator new[](std::size_t n) {
-  return operator new(n);
-}
-void* operator new(std::size_t n, std::align_val_t a) {
-  note();
-  void* p = nullptr;
-  if (__real_posix_memalign(&p, static_cast<std::size_t>(a), n == 0 ? 1 : n) != 0) {
-    std::abort();
-  }
-  return p;
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  return operator new(n, a);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-
 namespace bluefoot {
 namespace {
-
-struct Armed {
-  Armed() {
-    g_allocations = 0;
-    g_armed = true;
-  }
-  ~Armed() { g_armed = false; }
-};
 
 TEST(NoAlloc, TheHookSeesAllocations) {
   // The hook must be able to fail: a new and a malloc while armed are both counted.
   int seen = 0;
   {
-    Armed a;
+    test::AllocationCounter a;
     int* volatile p = new int(3);
     delete p;
     void* volatile q = std::malloc(16);
     std::free(q);
-    seen = g_allocations;
+    seen = a.count();
   }
   EXPECT_EQ(seen, 2);
 }
@@ -131,7 +40,7 @@ TEST(NoAlloc, KinematicsAllocateNothing) {
   int seen = -1;
   float sink = 0.0f;
   {
-    Armed a;
+    test::AllocationCounter a;
     RobotPoints pts;
     robot_fk_world<float>(m, trunk, q, pts);
     Vec3f targets[kLegCount];
@@ -154,7 +63,7 @@ TEST(NoAlloc, KinematicsAllocateNothing) {
     const Vec3f v = foot_velocity_hip<float>(m, 0, trunk, tw, targets[0], Vec3f::Ones());
     sink =
         q_out[5] + qd(1) + cog(2) + v(0) + frames[2].position_m(1) + static_cast<float>(st + st2);
-    seen = g_allocations;
+    seen = a.count();
   }
   EXPECT_EQ(seen, 0);
   EXPECT_TRUE(std::isfinite(sink));

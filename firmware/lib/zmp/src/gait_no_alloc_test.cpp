@@ -1,7 +1,9 @@
 // The gait libraries allocate nothing: every heap entry point is hooked (operator new/delete
-// replaced here, malloc/calloc/realloc/aligned_alloc/posix_memalign wrapped by the linker, see
-// CMakeLists.txt) and counted while the CPG, foothold and ZMP updates run.
+// replaced, malloc/calloc/realloc/aligned_alloc/posix_memalign wrapped: firmware/lib/common/test/
+// alloc_hook.h) and counted while the CPG, foothold and ZMP updates run.
 #include <gtest/gtest.h>
+
+#include "alloc_hook.h"
 
 #include <cstddef>
 #include <cstdlib>
@@ -15,111 +17,18 @@
 #include "bluefoot/zmp/zmp.h"
 #include "bluefoot/zmp/zmp_model.h"
 
-namespace {
-bool g_armed = false;
-int g_allocations = 0;
-void note() {
-  if (g_armed) {
-    ++g_allocations;
-  }
-}
-}  // namespace
-
-extern "C" {
-void* __real_malloc(std::size_t);
-void* __real_calloc(std::size_t, std::size_t);
-void* __real_realloc(void*, std::size_t);
-void* __real_aligned_alloc(std::size_t, std::size_t);
-int __real_posix_memalign(void**, std::size_t, std::size_t);
-void* __wrap_malloc(std::size_t n) {
-  note();
-  return __real_malloc(n);
-}
-void* __wrap_calloc(std::size_t n, std::size_t s) {
-  note();
-  return __real_calloc(n, s);
-}
-void* __wrap_realloc(void* p, std::size_t n) {
-  note();
-  return __real_realloc(p, n);
-}
-void* __wrap_aligned_alloc(std::size_t a, std::size_t n) {
-  note();
-  return __real_aligned_alloc(a, n);
-}
-int __wrap_posix_memalign(void** p, std::size_t a, std::size_t n) {
-  note();
-  return __real_posix_memalign(p, a, n);
-}
-}
-
-void* operator new(std::size_t n) {
-  note();
-  void* p = __real_malloc(n == 0 ? 1 : n);
-  if (p == nullptr) {
-    std::abort();
-  }
-  return p;
-}
-void* operator new[](std::size_t n) {
-  return operator new(n);
-}
-void* operator new(std::size_t n, std::align_val_t a) {
-  note();
-  void* p = nullptr;
-  if (__real_posix_memalign(&p, static_cast<std::size_t>(a), n == 0 ? 1 : n) != 0) {
-    std::abort();
-  }
-  return p;
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  return operator new(n, a);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-
 namespace bluefoot {
 namespace {
-
-struct Armed {
-  Armed() {
-    g_allocations = 0;
-    g_armed = true;
-  }
-  ~Armed() { g_armed = false; }
-};
 
 TEST(GaitNoAlloc, TheHookSeesAllocations) {
   int seen = 0;
   {
-    Armed a;
+    test::AllocationCounter a;
     int* volatile p = new int(3);
     delete p;
     void* volatile q = std::malloc(16);
     std::free(q);
-    seen = g_allocations;
+    seen = a.count();
   }
   EXPECT_EQ(seen, 2);
 }
@@ -135,7 +44,7 @@ TEST(GaitNoAlloc, OneSecondOfTheGaitLoopAllocatesNothing) {
   int seen = -1;
   float sink = 0.0f;
   {
-    Armed a;
+    test::AllocationCounter a;
     cpg::cpg_reset(cm, cs, cpg::Gait::kTrot, 0.0f);
     foothold::foothold_reset(fm, fs);
     zmp::zmp_reset(zs);
@@ -166,7 +75,7 @@ TEST(GaitNoAlloc, OneSecondOfTheGaitLoopAllocatesNothing) {
       zmp::zmp_update(zm, robot, zs, zi, 0.01f, zo);
       sink += zo.offset_m[0] + fo.foot_m[1](2) + co.y2[3];
     }
-    seen = g_allocations;
+    seen = a.count();
   }
   EXPECT_EQ(seen, 0);
   EXPECT_TRUE(std::isfinite(sink));
