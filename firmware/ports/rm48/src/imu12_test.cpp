@@ -10,6 +10,7 @@
 
 #include "bluefoot/mmio/register_file.h"
 #include "bluefoot/rm48/regs/imu_parts.h"
+#include "bluefoot/rm48/regs/rti.h"
 #include "bluefoot/rm48/regs/spi.h"
 
 using bluefoot::mmio::RegisterFile;
@@ -88,10 +89,6 @@ struct SpiDevice {
 
 constexpr uint32_t kMibspi3 = 0xFFF7F800U;
 uint64_t g_delay_us = 0;
-struct FakeClock final : bluefoot::hal::Clock {
-  uint64_t t = 0;
-  uint64_t now_us() const override { return t; }
-};
 void count_delay(uint32_t us) {
   g_delay_us += us;
 }
@@ -100,7 +97,7 @@ struct Rig {
   SpiDevice mpu, adxl;
   Rm48SpiBus mpu_bus{SpiConfig{MIBSPI1_BASE, 1000000U, true, false, 0}, 110000000U};
   Rm48SpiBus adxl_bus{SpiConfig{kMibspi3, 1000000U, false, false, 0}, 110000000U};
-  FakeClock clock;
+  bluefoot::rm48::RtiClock clock;  // reads RTIFRC0 of the register file
   Imu12 imu{mpu_bus, adxl_bus, count_delay, clock};
   Rig() {
     RegisterFile::reset();
@@ -198,7 +195,7 @@ TEST(Imu12, SamplesOnDataReadyInSiUnitsAndBodyAxes) {
   EXPECT_EQ(rig.imu.status().not_ready, 1U);
 
   r[mpu9250::INT_STATUS] = mpu9250::INT_STATUS_RAW_DATA_RDY;
-  rig.clock.t = 123456;
+  RegisterFile::poke(bluefoot::rm48::reg::RTIFRC0, 123456U);
   rig.imu.request_sample();
   ASSERT_TRUE(rig.imu.read_sample(s));
   EXPECT_FALSE(rig.imu.read_sample(s));  // each sample once

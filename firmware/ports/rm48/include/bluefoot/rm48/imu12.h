@@ -9,8 +9,8 @@
 
 #include <cstdint>
 
-#include "bluefoot/hal/clock.h"
 #include "bluefoot/hal/imu.h"
+#include "bluefoot/rm48/rti_clock.h"
 #include "bluefoot/rm48/spi_bus.h"
 
 namespace bluefoot::rm48 {
@@ -31,7 +31,7 @@ class Imu12 final : public hal::Imu {
   /// `delay_us` waits at least that long (start-up only; the port passes a tick wait);
   /// `clock` stamps the samples.
   Imu12(Rm48SpiBus& mpu_bus, Rm48SpiBus& adxl_bus, void (*delay_us)(uint32_t),
-        const hal::Clock& clock)
+        const RtiClock& clock)
       : mpu_(mpu_bus), adxl_(adxl_bus), delay_us_(delay_us), clock_(clock) {}
 
   /// Start-up of both parts (buses already initialised). True when both are present and pass
@@ -57,7 +57,10 @@ class Imu12 final : public hal::Imu {
   Imu12Status status_;
   hal::ImuSample sample_{};
   bool fresh_ = false;
-  const hal::Clock& clock_;
+  // The port's own clock by its concrete (final) type: the time stamp is a direct call, so the
+  // image's stack check can bound request_sample() (a call through hal::Clock would be an
+  // indirect call that, seen from a virtual function, it must count as possible recursion).
+  const RtiClock& clock_;
 };
 
 /// Raw-to-SI scales of the configured ranges (datasheets).
