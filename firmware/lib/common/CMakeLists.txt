@@ -8,4 +8,6 @@ if(BLUEFOOT_TARGET STREQUAL "host")
   target_link_options(bluefoot_alloc_hook_test INTERFACE
     -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign)
   bluefoot_project_flags(bluefoot_alloc_hook_test)
+  bluefoot_add_gtest(bluefoot_alloc_hook_self_test SOURCES test/alloc_hook_test.cpp
+                     LIBS bluefoot_alloc_hook_test)
 endif()

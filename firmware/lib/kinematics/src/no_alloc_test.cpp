@@ -14,20 +14,6 @@
 namespace bluefoot {
 namespace {
 
-TEST(NoAlloc, TheHookSeesAllocations) {
-  // The hook must be able to fail: a new and a malloc while armed are both counted.
-  int seen = 0;
-  {
-    test::AllocationCounter a;
-    int* volatile p = new int(3);
-    delete p;
-    void* volatile q = std::malloc(16);
-    std::free(q);
-    seen = a.count();
-  }
-  EXPECT_EQ(seen, 2);
-}
-
 TEST(NoAlloc, KinematicsAllocateNothing) {
   const RobotModel& m = bluefoot_default_model();
   TrunkPose trunk;

@@ -20,19 +20,6 @@
 namespace bluefoot {
 namespace {
 
-TEST(GaitNoAlloc, TheHookSeesAllocations) {
-  int seen = 0;
-  {
-    test::AllocationCounter a;
-    int* volatile p = new int(3);
-    delete p;
-    void* volatile q = std::malloc(16);
-    std::free(q);
-    seen = a.count();
-  }
-  EXPECT_EQ(seen, 2);
-}
-
 TEST(GaitNoAlloc, OneSecondOfTheGaitLoopAllocatesNothing) {
   const RobotModel& robot = bluefoot_default_model();
   const cpg::CpgModel cm = cpg::cpg_default_model(robot);
