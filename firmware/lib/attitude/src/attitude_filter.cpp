@@ -44,6 +44,13 @@ void align_yaw(AttitudeStateT<T>& s, const Vec3T<T>& u_B) {
 }
 
 template <typename T>
+void reset_window(AttitudeStateT<T>& s) {
+  s.accel_sum_B.setZero();
+  s.accel_n = T(0);
+  s.accel_window_elapsed_s = T(0);
+}
+
+template <typename T>
 void start(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const AttitudeInputT<T>& in,
            const Vec3T<T>& f, bool mag_ok) {
   s.q_WB = tilt_from_accel<T>(f);
@@ -82,7 +89,13 @@ void start(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const AttitudeInput
   s.accel_lp = f;
   s.rest_s = T(0);
   s.mag_reject_s = T(0);
-  s.accel_reject_s = T(0);
+  reset_window(s);
+  {
+    // A (re-)start knows nothing of the motion: the noise starts from the prior.
+    const T rho = m.accel_dynamic_density > m.accel_dynamic_floor ? m.accel_dynamic_density
+                                                                  : m.accel_dynamic_floor;
+    s.accel_noise_density2 = rho * rho > T(0) ? rho * rho : T(1e-12);
+  }
   s.since_start_s = T(0);
   s.last_stamp_us = in.stamp_us;
   s.gyro_prev = in.gyro_radps;
@@ -97,6 +110,8 @@ void predict_interval(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Ve
   T left = dt;
   for (int k = 0; k < kMaxSubsteps && left > T(0); ++k) {
     const T h = left > m.max_step_s ? m.max_step_s : left;
+    // The window's sum follows the body: from the old body frame into the new one.
+    s.accel_sum_B = quat_exp<T>(Vec3T<T>(-(gyro - s.gyro_bias) * h)) * s.accel_sum_B;
     ekf_predict(m, s, gyro, h);
     left -= h;
   }
@@ -127,34 +142,75 @@ void rest_detect(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T
   }
 }
 
+/// Accumulates the sample's specific force; at the end of a window (accel_window_s) the window
+/// mean is fused. Why a window and not each sample: the trunk's mean acceleration over any span
+/// is the change of its velocity over that span divided by its length, so the mean of
+/// contiguous windows is unbiased whatever the motion (impacts included), while gating single
+/// samples keeps the smooth phases of a gait and drops its impacts: a biased tilt (measured:
+/// 2.7 deg of pitch while trotting). So a rejected window is not dropped but extended, until it
+/// passes or reaches accel_recover_s: then a NIS-rejected one (plausible norm) re-opens the tilt
+/// and is forced, a norm-rejected one (sustained acceleration) is dropped and counted.
+/// The noise of the window mean is adapted from the innovations (covariance matching).
 template <typename T>
-void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& f, T dt,
-                T elapsed) {
-  T nis = T(0);
-  UpdateResult r = ekf_accel_update(m, s, f, dt, false, &nis);
+void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& f, T dt) {
+  if (dt > m.max_step_s) {
+    // The samples before a gap were rotated across motion one sample cannot tell: start anew.
+    reset_window(s);
+    dt = T(0);
+  }
+  s.accel_sum_B += f;
+  s.accel_n += T(1);
+  s.accel_window_elapsed_s += dt;
+  s.last.accel_tried = false;
+  const T span = s.accel_window_elapsed_s;
+  // Within half an interval of the length counts (a sum of float intervals is not exact).
+  if (span + T(0.5) * dt < m.accel_window_s || span <= T(0)) {
+    return;
+  }
+  const Vec3T<T> f_mean = s.accel_sum_B / s.accel_n;
+  const T floor2 = m.accel_dynamic_floor * m.accel_dynamic_floor;
+  const T density2 = s.accel_noise_density2 > floor2 ? s.accel_noise_density2 : floor2;
+  // The density covers the sensors' white noise too (its window variance is sigma^2 dt / span).
+  const T var_f = density2 / span;
+  AccelUpdateInfo<T> info;
+  UpdateResult r = ekf_accel_update(m, s, f_mean, var_f, false, &info);
+  if (r != UpdateResult::kRejectedGate && s.since_start_s >= m.mag_warmup_s) {
+    // (Not in the warm-up: there the innovations carry the start's error, not the noise.)
+    // Innovation covariance matching: what |y|^2 holds beyond the state's share is the
+    // measurement's (2 dof), as a density. One window may raise it by at most a factor 30 (one
+    // freak window is not the noise).
+    T sample = (info.y2 - info.hph_trace) * T(0.5) * m.gravity * m.gravity * span;
+    const T cap = T(30) * density2;
+    sample = sample < cap ? sample : cap;
+    const T a = span < m.accel_adapt_tau_s ? span / m.accel_adapt_tau_s : T(1);
+    // A single sample may be negative (the state explained more than all): clamping it would
+    // bias the average up; the average itself is kept above the floor.
+    s.accel_noise_density2 += a * (sample - s.accel_noise_density2);
+    s.accel_noise_density2 = s.accel_noise_density2 > floor2 ? s.accel_noise_density2 : floor2;
+  }
+  const T limit = m.accel_recover_s;
   if (r == UpdateResult::kRejectedNis) {
     ++s.counters.accel_rejected_nis;
-    s.accel_reject_s += elapsed;
-    // During the warm-up after a start the first sample's tilt is suspect: recover ten times
-    // sooner (a start on a moving body, e.g. a robot still dropping onto its feet).
-    const T limit =
-        s.since_start_s < m.mag_warmup_s ? T(0.1) * m.accel_recover_s : m.accel_recover_s;
-    if (s.accel_reject_s >= limit) {
+    if (span >= limit) {
       // Long disagreement with a plausible gravity: the tilt is lost, not the sensor.
       open_axis(s, m.init_tilt_std * m.init_tilt_std, false);
-      r = ekf_accel_update(m, s, f, dt, true, &nis);
+      r = ekf_accel_update(m, s, f_mean, var_f, true, &info);
       ++s.counters.accel_recoveries;
-      s.accel_reject_s = T(0);
     }
   } else if (r == UpdateResult::kRejectedGate) {
     ++s.counters.accel_rejected_norm;
+    if (span >= m.accel_recover_s) {
+      ++s.counters.accel_dropped;
+      reset_window(s);
+    }
   }
   if (r == UpdateResult::kUsed) {
     ++s.counters.accel_used;
-    s.accel_reject_s = T(0);
+    reset_window(s);
   }
   s.last.accel_used = r == UpdateResult::kUsed;
-  s.last.accel_nis = static_cast<float>(nis);
+  s.last.accel_tried = r != UpdateResult::kRejectedGate;
+  s.last.accel_nis = static_cast<float>(info.nis);
 }
 
 template <typename T>
@@ -288,7 +344,10 @@ bool attitude_update(const AttitudeModelT<T>& m, AttitudeStateT<T>& s,
     s.initialized = false;
   }
   if (!s.initialized) {
-    if (!have_f) {
+    // Only a plausible gravity starts the filter: a body in free fall (a robot dropped onto its
+    // feet, a part tossed) or shaken says nothing about the tilt.
+    if (!have_f || !(std::fabs(f.norm() - m.gravity) <= m.accel_norm_gate)) {
+      ++s.counters.start_deferred;
       return false;
     }
     start(m, s, in, f, mag_ok);
@@ -316,8 +375,9 @@ bool attitude_update(const AttitudeModelT<T>& m, AttitudeStateT<T>& s,
   if (dt > T(0)) {
     s.last_dt_s = dt < m.max_step_s ? dt : m.max_step_s;
   }
+  s.last.accel_tried = false;
   if (have_f) {
-    accel_step(m, s, f, s.last_dt_s, dt);
+    accel_step(m, s, f, dt);
   }
   if (mag_ok) {
     mag_step(m, s, in.mag, dt);

@@ -121,7 +121,8 @@ TEST(AttitudeFilter, TracksMixedMotionFloatAndDouble) {
     EXPECT_LT(r.tilt_rms_rad, 1.0 * kDeg) << variant;
     EXPECT_LT(r.tilt_max_rad, 4.0 * kDeg) << variant;
     EXPECT_LT(r.heading_rms_rad, 2.0 * kDeg) << variant;
-    EXPECT_GT(r.counters.accel_used, 4000U);
+    // Nearly every 0.1 s window of the 30 s is fused (300 windows).
+    EXPECT_GT(r.counters.accel_used, 250U);
     EXPECT_GT(r.counters.mag_used, 4000U);
   }
 }
@@ -212,25 +213,36 @@ TEST(AttitudeFilter, RecoversFromABadStartWithinSeconds) {
   EXPECT_LT(std::fabs(r.heading_final_rad), 2.0 * kDeg);
 }
 
-TEST(AttitudeFilter, NisIsConsistentWhenTheNoiseMatchesTheModel) {
-  // Accelerometer noise equal to the model's total (sigma_a^2 + sigma_dyn^2) and a static pose:
-  // the mean NIS of the (about 2-dof) gravity update must lie in the chi-square band.
-  AttitudeModelT<double> m = model_d();
-  m.accel_norm_gate = 100.0;  // this noise (1 m/s^2 per sample) would often trip the norm gate
-  ImuErrors e;
-  e.accel_noise_std = std::sqrt(m.accel_noise_std * m.accel_noise_std +
-                                m.accel_dynamic_density * m.accel_dynamic_density * 200.0) /
-                      std::sqrt(0.5);  // per sensor: the pair averages two
-  e.gyro_noise_std = m.gyro_noise_density * std::sqrt(200.0);
-  e.gyro_bias = Vec3d::Zero();
-  ImuSimulator sim(m, e, 6);
-  sim.rate_B = [](double t) { return Vec3d(0.2 * std::sin(t), 0.1, -0.15 * std::cos(0.7 * t)); };
-  const RunStats r = run<double>(sim, 60.0, 200.0, 0.0, nullptr, m);
-  ASSERT_GT(r.accel_nis_n, 10000);
-  // Mean of N chi2(2)/N: 2 +- 3 sigma (sigma = 2/sqrt(N)), widened for the correlation the
-  // filter's state adds between consecutive innovations.
-  EXPECT_GT(r.accel_nis_mean, 1.7);
-  EXPECT_LT(r.accel_nis_mean, 2.3);
+TEST(AttitudeFilter, NisIsConsistentForAnyWhiteAccelerometerNoise) {
+  // White accelerometer noise of two very different levels (the standing robot's 0.02 m/s^2 and
+  // 1.4 m/s^2, a walking robot's): the adapted noise of the window means must make the mean NIS
+  // of the (2-dof) gravity update lie in its chi-square band for both.
+  for (const double noise : {0.02, 1.4}) {
+    AttitudeModelT<double> m = model_d();
+    m.accel_norm_gate = 100.0;  // the larger noise would often trip the norm gate
+    ImuErrors e;
+    e.accel_noise_std = noise;
+    e.gyro_noise_std = m.gyro_noise_density * std::sqrt(200.0);
+    e.gyro_bias = Vec3d::Zero();
+    ImuSimulator sim(m, e, 6);
+    sim.rate_B = [](double t) { return Vec3d(0.2 * std::sin(t), 0.1, -0.15 * std::cos(0.7 * t)); };
+    // 20 s of adaptation (4 time constants), then 100 s of windows.
+    AttitudeStateT<double> s;
+    double nis = 0;
+    int n = 0;
+    for (int k = 0; k < 120 * 200; ++k) {
+      attitude_update(m, s, sim.sample(k / 200.0, nullptr));
+      if (k >= 20 * 200 && s.last.accel_tried) {
+        nis += static_cast<double>(s.last.accel_nis);
+        ++n;
+      }
+    }
+    ASSERT_GT(n, 900) << noise;
+    // Mean of N chi2(2)/N: 2 +- 3 sigma (sigma = 2/sqrt(N) = 0.063), widened for the
+    // correlation the filter's state adds between consecutive innovations.
+    EXPECT_GT(nis / n, 1.7) << noise;
+    EXPECT_LT(nis / n, 2.3) << noise;
+  }
 }
 
 TEST(AttitudeFilter, SurvivesGapsRepeatedAndBackwardStamps) {

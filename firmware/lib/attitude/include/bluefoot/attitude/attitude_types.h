@@ -31,11 +31,13 @@ struct AttitudeModelT {
   T gyro_bias_max;       ///< the estimated bias is clamped to +/- this [rad/s]
   // --- accelerometers ---
   T gravity;                ///< [m/s^2]
-  T accel_noise_std;        ///< white noise per sample and axis [m/s^2]
-  T accel_dynamic_density;  ///< unmodelled trunk acceleration as a density [m/s^2 sqrt(s)]
+  T accel_dynamic_density;  ///< start value of the adapted noise density [m/s^2 sqrt(s)]
+  T accel_dynamic_floor;    ///< least adapted noise density [m/s^2 sqrt(s)]
+  T accel_adapt_tau_s;      ///< time constant of the noise adaptation [s]
+  T accel_window_s;         ///< the specific force is averaged over windows this long [s]
   T accel_norm_gate;        ///< | |f| - g | above this: update skipped [m/s^2]
   T accel_nis_gate;         ///< NIS above this: update skipped (chi-square, 2 dof) [1]
-  T accel_recover_s;        ///< NIS-rejected this long with a good norm: tilt re-opened [s]
+  T accel_recover_s;        ///< window extended this long: re-opened (NIS) or dropped (norm) [s]
   Vec3T<T> accel1_B_m;      ///< mounting point of accelerometer 1 in B [m]
   Vec3T<T> accel2_B_m;      ///< mounting point of accelerometer 2 in B [m]
   // --- magnetometer (any unit; only directions and ratios are used) ---
@@ -82,11 +84,13 @@ struct AttitudeCounters {
   uint32_t repeated_time = 0;       ///< zero interval: no prediction
   uint32_t gaps = 0;                ///< intervals longer than max_step_s
   uint32_t reinits = 0;             ///< re-initialisations after a long gap
+  uint32_t start_deferred = 0;      ///< samples before the start (no plausible gravity yet)
   uint32_t accel_used = 0;
   uint32_t accel_nonfinite = 0;
-  uint32_t accel_rejected_norm = 0;
-  uint32_t accel_rejected_nis = 0;
-  uint32_t accel_recoveries = 0;  ///< tilt covariance re-opened after long NIS rejection
+  uint32_t accel_rejected_norm = 0;  ///< window means off g (the window is extended)
+  uint32_t accel_rejected_nis = 0;   ///< window means NIS-rejected (the window is extended)
+  uint32_t accel_dropped = 0;        ///< windows dropped after accel_recover_s of norm rejection
+  uint32_t accel_recoveries = 0;     ///< tilt covariance re-opened after long NIS rejection
   uint32_t mag_used = 0;
   uint32_t mag_nonfinite = 0;
   uint32_t mag_rejected_norm = 0;
@@ -102,7 +106,8 @@ struct AttitudeDiagnostics {
   bool accel_used = false;
   bool mag_used = false;
   bool at_rest = false;
-  float accel_nis = 0.0F;  ///< normalised innovation squared of the last accel update attempt
+  float accel_nis = 0.0F;    ///< NIS of the last accel update attempt (of the sample's window)
+  bool accel_tried = false;  ///< a window ended at this sample (accel_nis is fresh)
   float mag_nis = 0.0F;
 };
 
@@ -123,11 +128,16 @@ struct AttitudeStateT {
   T last_dt_s = T(0.01);  ///< last positive interval, at most max_step_s [s]
   // magnetometer reference (learned at start, tracked slowly)
   bool mag_ref_valid = false;
-  T mag_ref_norm = T(0);    ///< input units
-  T mag_ref_dip = T(0);     ///< [rad], positive when the field points down
-  T mag_reject_s = T(0);    ///< time rejected in a row [s]
-  T accel_reject_s = T(0);  ///< time NIS-rejected in a row with a good norm [s]
-  T since_start_s = T(0);   ///< time since the last (re-)start [s]
+  T mag_ref_norm = T(0);  ///< input units
+  T mag_ref_dip = T(0);   ///< [rad], positive when the field points down
+  T mag_reject_s = T(0);  ///< time rejected in a row [s]
+  // accelerometer window: the specific force of the samples since the last update, summed in
+  // the present body frame (rotated by each prediction step), and the adapted noise density
+  Vec3T<T> accel_sum_B = Vec3T<T>::Zero();  ///< [m/s^2]
+  T accel_n = T(0);                         ///< samples in the window
+  T accel_window_elapsed_s = T(0);          ///< [s]
+  T accel_noise_density2 = T(0);            ///< adapted density^2 [(m/s^2)^2 s]; 0: not yet
+  T since_start_s = T(0);                   ///< time since the last (re-)start [s]
   // rest detector
   Vec3T<T> gyro_lp = Vec3T<T>::Zero();
   Vec3T<T> accel_lp = Vec3T<T>::Zero();

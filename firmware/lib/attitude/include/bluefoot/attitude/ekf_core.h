@@ -97,37 +97,51 @@ void ekf_joseph(AttitudeStateT<T>& s, const Eigen::Matrix<T, kErrorStates, M>& K
 /// Result of one measurement update attempt.
 enum class UpdateResult : uint8_t { kUsed, kRejectedGate, kRejectedNis };
 
-/// Gravity-direction update from the specific force f_B [m/s^2] at the trunk origin.
-/// z = f/|f|, h = R^T e_z, H = [[h]x, 0]; R_meas = (sigma^2 + e^2) / g^2 I, sigma^2 = sigma_a^2 +
-/// rho^2/dt, e = max(0, | |f| - g | - 2 sigma)
-/// (rho: the unmodelled acceleration as a density, so the filter's time constant does not
-/// depend on the sample rate)
-/// (a force whose norm is off g carries acceleration: its weight drops smoothly before the hard
-/// norm gate). The NIS (about 2 dof: the innovation is orthogonal to h to first order) is gated;
-/// `force` accepts regardless (recovery after a long rejection).
+/// What one gravity update attempt saw (for the noise adaptation and the NIS checks).
+template <typename T>
+struct AccelUpdateInfo {
+  T nis = T(0);        ///< y^T S^-1 y (about 2 dof)
+  T y2 = T(0);         ///< |y|^2 of the direction innovation [1]
+  T hph_trace = T(0);  ///< trace(H P H^T): the part of E|y|^2 the state explains [1]
+  T var = T(0);        ///< R per axis used [1]
+};
+
+/// Gravity-direction update from the (window-mean) specific force f_B [m/s^2] at the trunk
+/// origin, whose per-axis noise variance is var_f [(m/s^2)^2].
+/// y = (I - h h^T) f/g, h = R^T e_z, H = [[h]x, 0]; R_meas = var_f / g^2 I. Skipped when the
+/// norm is off g by more than accel_norm_gate. The NIS (2 dof: the innovation is normal to h)
+/// is gated; `force` accepts regardless (recovery after a long rejection).
 template <typename T>
 UpdateResult ekf_accel_update(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& f_B,
-                              T dt, bool force, T* nis_out) {
+                              T var_f, bool force, AccelUpdateInfo<T>* info) {
   const T n = f_B.norm();
   const T dev = n - m.gravity;
   if (!(std::fabs(dev) <= m.accel_norm_gate) || n <= T(0)) {
     return UpdateResult::kRejectedGate;
   }
-  const Vec3T<T> z = f_B / n;
+  // The innovation is the part of f/g normal to the predicted up direction h, not f/|f| - h:
+  // it is linear in f, so the mean over windows stays the mean force's (dividing by each
+  // window's own norm would weight windows with impacts, whose norm is large, less than the
+  // smooth phases between them: a biased tilt while walking). To first order both are
+  // [h]x d_theta.
   const Vec3T<T> h = accel_h(s.q_WB);
-  const Vec3T<T> y = z - h;
+  const Vec3T<T> fg = f_B / m.gravity;
+  const Vec3T<T> y = fg - h * h.dot(fg);
   Eigen::Matrix<T, 3, kErrorStates> H = Eigen::Matrix<T, 3, kErrorStates>::Zero();
   H.template block<3, 3>(0, 0) = skew<T>(h);
-  const T base = m.accel_noise_std * m.accel_noise_std +
-                 m.accel_dynamic_density * m.accel_dynamic_density / dt;
-  // The part of the norm deviation that noise cannot explain (beyond 2 sigma) is acceleration.
-  const T excess = std::fabs(dev) - T(2) * std::sqrt(base);
-  const T var = (base + (excess > T(0) ? excess * excess : T(0))) / (m.gravity * m.gravity);
+  // No extra weight on the norm deviation: a window holding an impact has a large norm, and
+  // weighting it less than the smooth phases biases the tilt as gating does (measured: 0.8 deg
+  // more pitch error while trotting). The adapted var_f covers the impacts' share.
+  const T var = var_f / (m.gravity * m.gravity);
   const Mat3T<T> R = Mat3T<T>::Identity() * var;
-  const Mat3T<T> S = H * s.P * H.transpose() + R;
+  const Mat3T<T> HPH = H * s.P * H.transpose();
+  const Mat3T<T> S = HPH + R;
   const Mat3T<T> S_inv = S.inverse();
   const T nis = y.dot(S_inv * y);
-  *nis_out = nis;
+  info->nis = nis;
+  info->y2 = y.squaredNorm();
+  info->hph_trace = HPH.trace();
+  info->var = var;
   if (!force && !(nis <= m.accel_nis_gate)) {
     return UpdateResult::kRejectedNis;
   }
