@@ -40,7 +40,7 @@ add_library(bluefoot_sim_run STATIC
   scenario/scenario.cpp scenario/map_reader.cpp control/stand_controller.cpp run/metrics.cpp
   run/simulation.cpp
   run/sim_messages.cpp
-  run/servo_bus_endpoint.cpp run/attitude_metrics.cpp firmware/firmware_rig.cpp
+  run/servo_bus_endpoint.cpp run/attitude_metrics.cpp run/attitude_monitor.cpp firmware/firmware_rig.cpp
   firmware/tm4c_standin.cpp firmware/gait_metrics.cpp)
 target_include_directories(bluefoot_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_sim_world bluefoot_sim_link bluefoot_kinematics bluefoot_params

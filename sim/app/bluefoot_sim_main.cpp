@@ -18,6 +18,7 @@
 #include "bluefoot/kinematics/types.h"
 #include "bluefoot/params/param_table.h"
 #include "firmware/firmware_rig.h"
+#include "run/attitude_monitor.h"
 #include "run/lower_brain_sil.h"
 #include "run/simulation.h"
 #include "scenario/scenario.h"
@@ -25,6 +26,7 @@
 
 namespace {
 
+using bluefoot::sim::AttitudeMonitor;
 using bluefoot::sim::FirmwareRig;
 
 // The value of --param NAME=VALUE: a whole finite decimal number, nothing after it.
@@ -202,6 +204,7 @@ int main(int argc, char** argv) {
   int64_t sticking_steps = 0;
   int64_t redone_steps = 0;
   GaitFigures gf;
+  double att_rms = std::nan(""), att_drift = std::nan("");  // issue 9: EKF against truth
   nlohmann::ordered_json firmware;
   nlohmann::ordered_json lower_brain = LowerBrainSil::empty_report();
   try {
@@ -212,7 +215,16 @@ int main(int argc, char** argv) {
     if (sc.controller_type == "lower_brain") {
       lb = std::make_unique<LowerBrainSil>(sim);
     }
+    // The EKF's attitude as an ODROID receives it (Rm48ToOdroid bytes) against the truth.
+    std::unique_ptr<AttitudeMonitor> att;
+    if (sc.controller_type == "firmware") {
+      att = std::make_unique<AttitudeMonitor>(sim);
+    }
     r = sim.run();
+    if (att) {
+      att_rms = att->metrics().attitude_rms_error_rad();
+      att_drift = att->metrics().yaw_drift_radpm();
+    }
     // The motion brain in SIL (scenario controller `type: firmware`).
     if (FirmwareRig* rig = sim.firmware()) {
       gf = rig->gait_figures();
@@ -294,6 +306,11 @@ int main(int argc, char** argv) {
     j["forward_speed_mps"] = gf.forward_speed_mps;
     j["lateral_speed_mps"] = gf.lateral_speed_mps;
     j["path_length_m"] = gf.path_length_m;
+    const auto num_or_null = [](double v) {
+      return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+    };
+    j["attitude_rms_error_rad"] = num_or_null(att_rms);
+    j["yaw_drift_radpm"] = num_or_null(att_drift);
     j["energy_J"] = gf.energy_J;
     j["energy_total_J"] = gf.energy_total_J;
     j["cost_of_transport"] = gf.path_length_m > 0.01 ? nlohmann::ordered_json(gf.cost_of_transport)
