@@ -11,7 +11,9 @@
 
 #include "bluefoot/attitude/attitude_model.h"
 #include "bluefoot/attitude/hal_input.h"
+#include "firmware/firmware_rig.h"
 #include "run/attitude_metrics.h"
+#include "run/attitude_monitor.h"
 #include "run/simulation.h"
 
 namespace bluefoot::sim {
@@ -60,7 +62,7 @@ SilResult run_standing(double gyro_scale) {
     const double t = static_cast<double>(s.stamp_us) * 1e-6;
     const Eigen::Quaterniond truth(sim.world().trunk_pose().linear());
     metrics.add(t, state.q_WB.cast<double>(), truth);
-    if (state.last.accel_used && t > 2.0) {
+    if (state.last.accel_tried && t > 10.0) {
       nis_sum += static_cast<double>(state.last.accel_nis);
       ++nis_n;
     }
@@ -98,6 +100,75 @@ TEST(AttitudeSil, StandingNominalImu) {
 
 TEST(AttitudeSil, StandingWithTwentyPercentMoreGyroBiasAndNoise) {
   expect_accurate(run_standing(1.2));
+}
+
+/// The default run (trot_flat: the motion brain sits, stands up and trots at 0.1 m/s) for
+/// `duration_s`, its EKF read as an ODROID reads it (AttitudeMonitor), the NIS of the gravity
+/// updates from the application's filter state while it trots.
+SilResult run_trotting(double gyro_scale, double duration_s) {
+  Scenario sc = load_scenario(std::string(BLUEFOOT_SCENARIO_DIR) + "/trot_flat.yaml");
+  sc.duration_s = duration_s;
+  sc.imu.gyro.bias = Eigen::Vector3d(0.009, -0.007, 0.008) * gyro_scale;
+  sc.imu.gyro.noise_std *= gyro_scale;
+  RunOptions opt;
+  opt.publish = false;
+  Simulation sim(sc, opt);
+  AttitudeMonitor monitor(sim);
+  FirmwareRig* rig = sim.firmware();
+  EXPECT_NE(rig, nullptr);
+  double nis_sum = 0.0;
+  int64_t nis_n = 0;
+  uint32_t last_samples = 0;
+  sim.harness().add_post_step([&](int64_t t_us) {
+    const attitude::AttitudeState& a = rig->app().attitude_state();
+    if (a.counters.samples != last_samples) {
+      last_samples = a.counters.samples;
+      if (a.last.accel_tried && rig->app().state() == apps::MotionState::kWalk &&
+          static_cast<double>(t_us) * 1e-6 > 10.0) {
+        nis_sum += static_cast<double>(a.last.accel_nis);
+        ++nis_n;
+      }
+    }
+  });
+  const RobotModel& robot = bluefoot_default_model();
+  const int64_t steps =
+      static_cast<int64_t>(duration_s * static_cast<double>(robot.rates.simulator_hz));
+  for (int64_t k = 0; k < steps; ++k) {
+    sim.tick();
+  }
+  EXPECT_EQ(rig->app().state(), apps::MotionState::kWalk);
+  const AttitudeMetrics& m = monitor.metrics();
+  return {m.attitude_rms_error_rad(),
+          m.yaw_drift_radpm(),
+          m.max_tilt_error_rad(),
+          nis_n > 0 ? nis_sum / static_cast<double>(nis_n) : std::nan(""),
+          nis_n,
+          m.samples(),
+          rig->app().attitude_state().counters};
+}
+
+void expect_trotting_accurate(const SilResult& r) {
+  EXPECT_GT(r.samples, 2000);
+  EXPECT_LT(r.rms_rad, 1.0 * kDeg);
+  EXPECT_LT(std::fabs(r.drift_radpm), 2.0 * kDeg);
+  EXPECT_GT(r.counters.mag_used, 2000U);
+  std::printf(
+      "attitude SIL trot: rms %.3f deg, max %.3f deg, yaw drift %.3f deg/min, NIS %.2f (%lld), "
+      "accel used %u rejected %u/%u dropped %u, mag used %u\n",
+      r.rms_rad / kDeg, r.max_tilt_rad / kDeg, r.drift_radpm / kDeg, r.nis_mean,
+      static_cast<long long>(r.used), r.counters.accel_used, r.counters.accel_rejected_norm,
+      r.counters.accel_rejected_nis, r.counters.accel_dropped, r.counters.mag_used);
+}
+
+// Issue 9: trotting, roll+pitch RMS < 1 deg and yaw drift < 2 deg/min with the magnetometer.
+// This is the run in which the old per-sample gating drifted the pitch to -0.05 rad (and -0.18
+// in a colleague's run) while the truth stayed under 0.01.
+TEST(AttitudeSil, TrottingNominalImu) {
+  expect_trotting_accurate(run_trotting(1.0, 25.0));
+}
+
+TEST(AttitudeSil, TrottingWithTwentyPercentMoreGyroBiasAndNoise) {
+  expect_trotting_accurate(run_trotting(1.2, 25.0));
 }
 
 TEST(AttitudeMetricsTest, RmsAndDriftOfKnownErrors) {

@@ -86,15 +86,25 @@ void bluefoot_target_test_run() {
   tt::report_int("accel_used", static_cast<int32_t>(g_state.counters.accel_used));
   tt::report_int("mag_used", static_cast<int32_t>(g_state.counters.mag_used));
 
-  // Cost: one full update (prediction, rest detector, gravity and heading updates) per call.
+  // Cost: the worst single update of 20 (prediction, rest detector, window sum, and where a
+  // window ends the gravity update; the heading update every sample), and the mean.
   for (int k = 0; k < 20; ++k) {
     g_inputs[k] = sample(1500 + k, rng, &truth);
   }
-  const uint64_t start = tt::cycle_counter();
+  uint64_t worst_counts = 0;
+  uint64_t total = 0;
+  bool accel_seen = false;
+  bool mag_seen = true;
   for (int k = 0; k < 20; ++k) {
+    const uint64_t start = tt::cycle_counter();
     att::attitude_update(g_model, g_state, g_inputs[k]);
+    const uint64_t c = tt::cycle_counter() - start;
+    total += c;
+    worst_counts = c > worst_counts ? c : worst_counts;
+    accel_seen = accel_seen || g_state.last.accel_used;
+    mag_seen = mag_seen && g_state.last.mag_used;
   }
-  const uint64_t counts = tt::cycle_counter() - start;
-  tt::report_bench("attitude_update", counts * tt::instructions_per_count() / 20U);
-  BF_EXPECT(g_state.last.accel_used && g_state.last.mag_used);
+  tt::report_bench("attitude_update", worst_counts * tt::instructions_per_count());
+  tt::report_bench("attitude_update_mean", total * tt::instructions_per_count() / 20U);
+  BF_EXPECT(accel_seen && mag_seen);
 }
