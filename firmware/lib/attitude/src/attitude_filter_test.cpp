@@ -157,26 +157,26 @@ TEST(AttitudeFilter, GatesAccelerometerUpdatesDuringStrongAcceleration) {
   EXPECT_LT(r.tilt_max_rad, 3.0 * kDeg);
 }
 
-// DISABLED (open, docs/attitude.md): measured 1.4 deg RMS. Impacts whose window mean is off g by
-// more than the norm gate extend the window until it first passes: that stopping point is itself
-// a selection (it ends before the next impact) and biases the tilt. SIL's trot passes (0.5 deg).
-TEST(AttitudeFilter, DISABLED_TrottingImpactsDoNotBiasTheTilt) {
+TEST(AttitudeFilter, TrottingImpactsDoNotBiasTheTilt) {
   // A trot's trunk acceleration (what the SIL IMU saw): smooth forward propulsion of +0.4 m/s^2
-  // between impacts, and every 0.25 s an impact of 20 ms that brakes (-4.6 m/s^2) and lifts
-  // (+12 m/s^2) the trunk, vertical unloading between. Each component has zero mean (the speed
-  // and height stay bounded) and a little pitching. Gating single samples on |f| ~ g kept the
-  // propulsion and dropped the impacts: 2.7 deg of pitch; the window means are unbiased.
+  // between impacts, and every 0.25 s an impact of two 100 Hz samples that brakes (-4.6 m/s^2)
+  // and lifts (+12 m/s^2) the trunk, vertical unloading between; a little pitching with the
+  // stride. Each component has zero mean over the samples (speed and height stay bounded).
+  // Gating single samples on |f| ~ g keeps the propulsion and drops the impacts: about
+  // atan(0.4 / g) = 2.3 deg of pitch; the window means are unbiased.
   ImuSimulator sim(model_d(), ImuErrors{}, 13);
   sim.rate_B = [](double t) { return Vec3d(0.0, 0.05 * std::sin(2.0 * M_PI * 4.0 * t), 0.0); };
   sim.accel_W = [](double t) -> Vec3d {
-    const double phase = std::fmod(t, 0.25);
-    if (phase < 0.02)
-      return Vec3d(-0.4 * 0.23 / 0.02, 0.0, 1.05 * 0.23 / 0.02);
+    // Samples at k/100 s: the impact is samples 0 and 1 of each 25 (the phase is rounded so
+    // that no third sample slips in).
+    const long k = std::lround(t * 100.0) % 25;
+    if (k < 2)
+      return Vec3d(-0.4 * 23.0 / 2.0, 0.0, 1.05 * 23.0 / 2.0);
     return Vec3d(0.4, 0.0, -1.05);
   };
   const RunStats r = run<float>(sim, 30.0, 100.0, 5.0);
-  EXPECT_LT(r.tilt_rms_rad, 0.5 * kDeg);
-  EXPECT_LT(r.tilt_max_rad, 1.0 * kDeg);
+  EXPECT_LT(r.tilt_rms_rad, 0.3 * kDeg);
+  EXPECT_LT(r.tilt_max_rad, 0.6 * kDeg);
 }
 
 TEST(AttitudeFilter, MagneticDisturbancesAreRejectedByNormAndDip) {
