@@ -152,6 +152,12 @@ void expect_trotting_accurate(const SilResult& r) {
   EXPECT_LT(r.rms_rad, 1.0 * kDeg);
   EXPECT_LT(std::fabs(r.drift_radpm), 2.0 * kDeg);
   EXPECT_GT(r.counters.mag_used, 2000U);
+  // NIS of the gravity updates while trotting: mean of N chi2(2)/N, 2 +- 3 sigma (sigma =
+  // 2/sqrt(N), about 0.1 for the ~400 windows of the walk after 10 s), widened as in the
+  // library test for the correlation between consecutive innovations.
+  EXPECT_GT(r.used, 300);
+  EXPECT_GT(r.nis_mean, 1.7);
+  EXPECT_LT(r.nis_mean, 2.3);
   std::printf(
       "attitude SIL trot: rms %.3f deg, max %.3f deg, yaw drift %.3f deg/min, NIS %.2f (%lld), "
       "accel used %u rejected %u/%u dropped %u, mag used %u\n",
@@ -160,15 +166,17 @@ void expect_trotting_accurate(const SilResult& r) {
       r.counters.accel_rejected_nis, r.counters.accel_dropped, r.counters.mag_used);
 }
 
-// Issue 9: trotting, roll+pitch RMS < 1 deg and yaw drift < 2 deg/min with the magnetometer.
+// Issue 9: trotting, roll+pitch RMS < 1 deg and yaw drift < 2 deg/min with the magnetometer
+// (60 s: over 25 s the slope is dominated by the heading transient of the walk's start, where
+// the tilt error times tan(dip) moves the magnetometer heading).
 // This is the run in which the old per-sample gating drifted the pitch to -0.05 rad (and -0.18
 // in a colleague's run) while the truth stayed under 0.01.
 TEST(AttitudeSil, TrottingNominalImu) {
-  expect_trotting_accurate(run_trotting(1.0, 25.0));
+  expect_trotting_accurate(run_trotting(1.0, 60.0));
 }
 
 TEST(AttitudeSil, TrottingWithTwentyPercentMoreGyroBiasAndNoise) {
-  expect_trotting_accurate(run_trotting(1.2, 25.0));
+  expect_trotting_accurate(run_trotting(1.2, 60.0));
 }
 
 TEST(AttitudeMetricsTest, RmsAndDriftOfKnownErrors) {

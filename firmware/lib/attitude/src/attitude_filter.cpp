@@ -44,10 +44,20 @@ void align_yaw(AttitudeStateT<T>& s, const Vec3T<T>& u_B) {
 }
 
 template <typename T>
-void reset_window(AttitudeStateT<T>& s) {
+uint64_t window_us(const AttitudeModelT<T>& m) {
+  const T w = m.accel_window_s * T(1e6);
+  return w > T(0) ? static_cast<uint64_t>(w + T(0.5)) : 0U;
+}
+
+/// Empties the window; the next one spans from `stamp_us` to `stamp_us` + accel_window_s.
+/// Window ends are kept in integer microseconds so the float and double filters (and any two
+/// runs) close their windows on the same samples.
+template <typename T>
+void reset_window(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, uint64_t stamp_us) {
   s.accel_sum_B.setZero();
   s.accel_n = T(0);
-  s.accel_window_elapsed_s = T(0);
+  s.accel_window_start_us = stamp_us;
+  s.accel_window_end_us = stamp_us + window_us(m);
 }
 
 template <typename T>
@@ -89,7 +99,7 @@ void start(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const AttitudeInput
   s.accel_lp = f;
   s.rest_s = T(0);
   s.mag_reject_s = T(0);
-  reset_window(s);
+  reset_window(m, s, in.stamp_us);
   {
     // A (re-)start knows nothing of the motion: the noise starts from the prior.
     const T rho = m.accel_dynamic_density > m.accel_dynamic_floor ? m.accel_dynamic_density
@@ -152,19 +162,21 @@ void rest_detect(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T
 /// and is forced, a norm-rejected one (sustained acceleration) is dropped and counted.
 /// The noise of the window mean is adapted from the innovations (covariance matching).
 template <typename T>
-void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& f, T dt) {
-  if (dt > m.max_step_s) {
+void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& f,
+                uint64_t stamp_us, uint64_t dt_us) {
+  if (static_cast<T>(dt_us) * T(1e-6) > m.max_step_s) {
     // The samples before a gap were rotated across motion one sample cannot tell: start anew.
-    reset_window(s);
-    dt = T(0);
+    reset_window(m, s, stamp_us);
   }
   s.accel_sum_B += f;
   s.accel_n += T(1);
-  s.accel_window_elapsed_s += dt;
   s.last.accel_tried = false;
-  const T span = s.accel_window_elapsed_s;
-  // Within half an interval of the length counts (a sum of float intervals is not exact).
-  if (span + T(0.5) * dt < m.accel_window_s || span <= T(0)) {
+  // The sample nearest the window's end closes it.
+  if (stamp_us + dt_us / 2U < s.accel_window_end_us) {
+    return;
+  }
+  const T span = static_cast<T>(stamp_us - s.accel_window_start_us) * T(1e-6);
+  if (!(span > T(0))) {
     return;
   }
   const Vec3T<T> f_mean = s.accel_sum_B / s.accel_n;
@@ -191,7 +203,9 @@ void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>
   const T limit = m.accel_recover_s;
   if (r == UpdateResult::kRejectedNis) {
     ++s.counters.accel_rejected_nis;
-    if (span >= limit) {
+    if (span + T(0.5) * m.accel_window_s < limit) {
+      s.accel_window_end_us += window_us(m);  // extended by one window
+    } else {
       // Long disagreement with a plausible gravity: the tilt is lost, not the sensor.
       open_axis(s, m.init_tilt_std * m.init_tilt_std, false);
       r = ekf_accel_update(m, s, f_mean, var_f, true, &info);
@@ -199,14 +213,16 @@ void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>
     }
   } else if (r == UpdateResult::kRejectedGate) {
     ++s.counters.accel_rejected_norm;
-    if (span >= m.accel_recover_s) {
+    if (span + T(0.5) * m.accel_window_s < m.accel_recover_s) {
+      s.accel_window_end_us += window_us(m);
+    } else {
       ++s.counters.accel_dropped;
-      reset_window(s);
+      reset_window(m, s, stamp_us);
     }
   }
   if (r == UpdateResult::kUsed) {
     ++s.counters.accel_used;
-    reset_window(s);
+    reset_window(m, s, stamp_us);
   }
   s.last.accel_used = r == UpdateResult::kUsed;
   s.last.accel_tried = r != UpdateResult::kRejectedGate;
@@ -367,6 +383,7 @@ bool attitude_update(const AttitudeModelT<T>& m, AttitudeStateT<T>& s,
   } else {
     ++s.counters.repeated_time;
   }
+  const uint64_t dt_us = in.stamp_us - s.last_stamp_us;
   s.last_stamp_us = in.stamp_us;
   s.gyro_prev = in.gyro_radps;
   s.rate_radps = in.gyro_radps - s.gyro_bias;
@@ -377,7 +394,7 @@ bool attitude_update(const AttitudeModelT<T>& m, AttitudeStateT<T>& s,
   }
   s.last.accel_tried = false;
   if (have_f) {
-    accel_step(m, s, f, dt);
+    accel_step(m, s, f, in.stamp_us, dt_us);
   }
   if (mag_ok) {
     mag_step(m, s, in.mag, dt);

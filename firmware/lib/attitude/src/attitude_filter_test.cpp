@@ -153,7 +153,8 @@ TEST(AttitudeFilter, GatesAccelerometerUpdatesDuringStrongAcceleration) {
                                  : Vec3d(Vec3d::Zero());
   };
   const RunStats r = run<float>(sim, 15.0, 200.0);
-  EXPECT_GT(r.counters.accel_rejected_norm + r.counters.accel_rejected_nis, 200U);
+  // Rejections are counted per window attempt (0.1 s): at least 20 of the shaking's 50.
+  EXPECT_GT(r.counters.accel_rejected_norm + r.counters.accel_rejected_nis, 20U);
   EXPECT_LT(r.tilt_max_rad, 3.0 * kDeg);
 }
 

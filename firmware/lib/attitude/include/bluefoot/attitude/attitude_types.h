@@ -135,7 +135,8 @@ struct AttitudeStateT {
   // the present body frame (rotated by each prediction step), and the adapted noise density
   Vec3T<T> accel_sum_B = Vec3T<T>::Zero();  ///< [m/s^2]
   T accel_n = T(0);                         ///< samples in the window
-  T accel_window_elapsed_s = T(0);          ///< [s]
+  uint64_t accel_window_start_us = 0;       ///< stamp the window's span starts at [us]
+  uint64_t accel_window_end_us = 0;         ///< the sample nearest this closes it [us]
   T accel_noise_density2 = T(0);            ///< adapted density^2 [(m/s^2)^2 s]; 0: not yet
   T since_start_s = T(0);                   ///< time since the last (re-)start [s]
   // rest detector
