@@ -143,7 +143,7 @@ def run(args):
             rec = R.generate(duration_s=dur, rate_hz=286.0, seed=seed, mag_errors=False)
             recordings.append((f"hand-held seed {seed}", rec, 286.0))
         if not args.no_sil:
-            for sc in ("stand_flat", "stand_push"):
+            for sc in ("stand_flat", "stand_push", "trot_flat"):
                 try:
                     rec = _sil_recording(sc, 20.0 if args.quick else 60.0, tmp)
                 except RuntimeError as e:
