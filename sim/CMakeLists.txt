@@ -41,7 +41,7 @@ add_library(bluefoot_sim_run STATIC
   run/simulation.cpp
   run/sim_messages.cpp
   run/servo_bus_endpoint.cpp run/attitude_metrics.cpp firmware/firmware_rig.cpp
-  firmware/tm4c_standin.cpp firmware/gait_metrics.cpp)
+  firmware/gait_metrics.cpp)
 target_include_directories(bluefoot_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_sim_world bluefoot_sim_link bluefoot_kinematics bluefoot_params
                                               bluefoot_motion_brain yaml-cpp)
@@ -85,7 +85,7 @@ bluefoot_project_flags(bluefoot_sim_benchmark)
 # The lower brain in SIL (issue 11): the `faults:` scenario key, the TM4C board running the
 # lower brain with its simulated peers, the bus cycles counted on the wire.
 target_sources(bluefoot_sim_run PRIVATE scenario/faults.cpp run/lower_brain_sil.cpp
-                                        run/sil_peers.cpp run/servo_wire_monitor.cpp
+                                        run/ground_station.cpp run/servo_wire_monitor.cpp
                                         run/servo_bus_substeps.cpp)
 target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_lower_brain)
 bluefoot_add_gtest(bluefoot_sim_lower_brain_test

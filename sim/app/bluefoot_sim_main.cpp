@@ -64,8 +64,9 @@ nlohmann::ordered_json firmware_json(const FirmwareRig& rig) {
                   {"bad_header_crc", d.bad_header_crc},
                   {"seq_gaps", d.seq_gaps},
                   {"discarded_bytes", d.discarded_bytes}};
-  j["tm4c_commands_received"] = rig.tm4c().commands_received();
-  j["tm4c_scripts_sent"] = rig.tm4c().scripts_sent();
+  const auto& lb = rig.lower_brain().app().counters();
+  j["tm4c_commands_received"] = lb.rm48.accepted;
+  j["tm4c_scripts_sent"] = lb.scripts_routed;
   j["app_us_per_step"] = c.steps > 0 ? 1e6 * rig.app_wall_s() / c.steps : 0.0;
   j["app_wall_s"] = rig.app_wall_s();
   return j;
@@ -206,23 +207,16 @@ int main(int argc, char** argv) {
   nlohmann::ordered_json lower_brain = LowerBrainSil::empty_report();
   try {
     Simulation sim(sc, opt);
-    // controller type lower_brain: the lower brain application on the simulated TM4C moves the
-    // servos (docs/lower_brain.md), fed by the simulated ground station and RM48.
-    std::unique_ptr<LowerBrainSil> lb;
-    if (sc.controller_type == "lower_brain") {
-      lb = std::make_unique<LowerBrainSil>(sim);
-    }
     r = sim.run();
     // The motion brain in SIL (scenario controller `type: firmware`).
     if (FirmwareRig* rig = sim.firmware()) {
       gf = rig->gait_figures();
       firmware = firmware_json(*rig);
+      // The lower brain on the simulated TM4C (docs/lower_brain.md): bus rate, safety, links.
+      lower_brain = rig->lower_brain().report();
     }
     sticking_steps = sim.world().sticking_steps();
     redone_steps = sim.world().redone_steps();
-    if (lb) {
-      lower_brain = lb->report();
-    }
   } catch (const ScenarioError& e) {  // refused by the world before it ran (start overlaps)
     std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
     return kExitScenario;

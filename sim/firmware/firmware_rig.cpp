@@ -22,18 +22,6 @@ FirmwareRig::FirmwareRig(Simulation& sim)
     return std::max<int64_t>(step_us, (p / step_us) * step_us);
   };
   rm48_ = &h.add_processor("rm48", period(model.rates.rm48_hz));
-  // The stand-in runs the TM4C's end of the link at the link's packet rate (Tm4cToRm48, 100 Hz).
-  tm4c_p_ = &h.add_processor("tm4c", period(model.rates.rm48_hz));
-  // Table 2: TM4C UART1 <-> RM48 LIN/SCI, 223.4 kbaud, both directions.
-  const Table2Link& l = table2_link(hal::UartId::kLowerBrain);
-  LineConfig a;
-  a.baud_bps = l.baud_bps;
-  a.latency_ns = l.latency_ns;
-  a.seed = derive_seed(sim_.scenario().seed, l.a_to_b);
-  LineConfig b = a;
-  b.seed = derive_seed(sim_.scenario().seed, l.b_to_a);
-  h.connect(l.a_to_b, l.a, l.a_uart, l.b, l.b_uart, a);
-  h.connect(l.b_to_a, l.b, l.b_uart, l.a, l.a_uart, b);
   // Table 2: RM48 SCI2 -> ODROID over USB-serial (no upper brain runs here: its end is silent).
   const Table2Link& o = table2_link(hal::UartId::kUpperBrain);
   LineConfig od;
@@ -42,6 +30,8 @@ FirmwareRig::FirmwareRig(Simulation& sim)
   od.seed = derive_seed(sim_.scenario().seed, o.a_to_b);
   h.connect_device(o.a_to_b, o.b_to_a, *rm48_, o.a_uart, od);
   sim_.wire_motion_brain(*rm48_);
+  // The TM4C, its ground station, the servo bus and the TM4C-RM48 link (with the faults).
+  lower_ = std::make_unique<LowerBrainSil>(sim_, *rm48_);
   // The parameter table with the scenario's values (checked when the scenario was read).
   params_ = params::kParamDefaults;
   for (const auto& [name, value] : sim_.scenario().firmware_params) {
@@ -51,8 +41,7 @@ FirmwareRig::FirmwareRig(Simulation& sim)
     }
   }
   app_ = std::make_unique<apps::MotionBrainApp>(rm48_->board.hal(), model, params_);
-  tm4c_ = std::make_unique<Tm4cStandIn>(*tm4c_p_, sim_.world(), model, sim_.scenario().commands,
-                                        period(model.rates.servo_command_hz));
+  lower_->attach_rm48(*app_);
   rm48_->step = [this] {
     // Wall time of the application's steps, for the benchmark only (never reaches the run).
     const auto t0 = std::chrono::steady_clock::now();
@@ -60,7 +49,6 @@ FirmwareRig::FirmwareRig(Simulation& sim)
     app_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     publish(static_cast<int64_t>(rm48_->board.clock.now_us()));
   };
-  tm4c_p_->step = [this] { tm4c_->step(); };
   // After the physics of each tick (hooks run in the order added: the world steps first).
   h.add_post_step([this](int64_t) {
     metrics_.sample(sim_.world(), sim_.battery().state(), sim_.world().config().physics.step_s);

@@ -8,18 +8,18 @@
 namespace bluefoot::sim {
 
 namespace {
-constexpr int64_t kTm4cPeriod_us = 1000;   // the application's tick
-constexpr int64_t kGsPeriod_us = 100000;   // GsToTm4c at 10 Hz
-constexpr int64_t kRm48Period_us = 10000;  // Rm48ToTm4c at 100 Hz
+constexpr int64_t kTm4cPeriod_us = 1000;  // the application's tick
 
 int64_t ns(double s) {
   return static_cast<int64_t>(std::llround(s * 1e9));
 }
 }  // namespace
 
-LineConfig LowerBrainSil::line(const char* channel, uint32_t baud, const char* fault_name) const {
+LineConfig LowerBrainSil::line(const char* channel, uint32_t baud, int64_t latency_ns,
+                               const char* fault_name) const {
   LineConfig c;
   c.baud_bps = baud;
+  c.latency_ns = latency_ns;
   c.seed = derive_seed(sim_.scenario().seed, channel);
   if (const LinkFaults* f = sim_.scenario().faults.link(fault_name)) {
     c.faults.bit_error_rate = f->bit_error_rate;
@@ -39,34 +39,46 @@ LineConfig LowerBrainSil::line(const char* channel, uint32_t baud, const char* f
 }
 
 void LowerBrainSil::connect(const char* channel, const char* from, hal::UartId from_uart,
-                            const char* to, hal::UartId to_uart, uint32_t baud,
+                            const char* to, hal::UartId to_uart, const Table2Link& link,
                             const char* fault_name) {
-  sim_.harness().connect(channel, from, from_uart, to, to_uart, line(channel, baud, fault_name));
+  sim_.harness().connect(channel, from, from_uart, to, to_uart,
+                         line(channel, link.baud_bps, link.latency_ns, fault_name));
 }
 
-LowerBrainSil::LowerBrainSil(Simulation& sim, double enable_at_s)
+int64_t LowerBrainSil::line_bytes(const char* channel) const {
+  // The motion brain does not count its received bytes: the line's count of what it carried
+  // (not dropped, not cut) is the same but for the bytes still in flight.
+  for (const auto& s : sim_.harness().senders()) {
+    if (s->channel() == channel) {
+      const LineStats& st = s->line().stats();
+      return st.bytes_sent - st.bytes_dropped - st.bytes_cut;
+    }
+  }
+  return 0;
+}
+
+LowerBrainSil::LowerBrainSil(Simulation& sim, SimProcessor& rm48)
     : sim_(sim), fault_rng_(derive_seed(sim.scenario().seed, "servo_faults")) {
   const RobotModel& model = bluefoot_default_model();
   SilHarness& h = sim.harness();
-  SimProcessor& gs = h.add_processor("ground_station", kGsPeriod_us);
+  SimProcessor& gs = h.add_processor("ground_station", GroundStation::kPeriod_us);
   SimProcessor& tm4c = h.add_processor("tm4c", kTm4cPeriod_us);
-  SimProcessor& rm48 = h.add_processor("rm48", kRm48Period_us);
   tm4c_ = &tm4c;
   // Table 2 (rates from hal::kUartRates): the XBee pair, the TM4C-RM48 pair.
   const Table2Link& xbee = table2_link(hal::UartId::kGroundStation);
-  const Table2Link& rm48_link = table2_link(hal::UartId::kMotionBrain);
+  const Table2Link& rl = table2_link(hal::UartId::kMotionBrain);
   connect(xbee.b_to_a, "ground_station", hal::UartId::kGroundStation, "tm4c",
-          hal::UartId::kGroundStation, xbee.baud_bps, "gs_tm4c");
+          hal::UartId::kGroundStation, xbee, "gs_tm4c");
   connect(xbee.a_to_b, "tm4c", hal::UartId::kGroundStation, "ground_station",
-          hal::UartId::kGroundStation, xbee.baud_bps, "tm4c_gs");
-  connect(rm48_link.a_to_b, "tm4c", hal::UartId::kMotionBrain, "rm48", hal::UartId::kLowerBrain,
-          rm48_link.baud_bps, "tm4c_rm48");
-  connect(rm48_link.b_to_a, "rm48", hal::UartId::kLowerBrain, "tm4c", hal::UartId::kMotionBrain,
-          rm48_link.baud_bps, "rm48_tm4c");
+          hal::UartId::kGroundStation, xbee, "tm4c_gs");
+  connect(rl.a_to_b, "tm4c", hal::UartId::kMotionBrain, rm48.name.c_str(), hal::UartId::kLowerBrain,
+          rl, "tm4c_rm48");
+  connect(rl.b_to_a, rm48.name.c_str(), hal::UartId::kLowerBrain, "tm4c", hal::UartId::kMotionBrain,
+          rl, "rm48_tm4c");
   sim.wire_lower_brain(tm4c);
   // The servo bus, turned around by the UART at the last stop bit as the chip's driver does.
   const Table2Link& bus = table2_link(hal::UartId::kServoBus);
-  servo_bus_ = &sim.wire_servo_bus(tm4c, line(bus.a_to_b, bus.baud_bps, "servo_bus"),
+  servo_bus_ = &sim.wire_servo_bus(tm4c, line(bus.a_to_b, bus.baud_bps, 0, "servo_bus"),
                                    ServoBusTurnaround::kUartDriver);
   if (!sim.scenario().faults.servos.empty()) {
     servo_bus_->set_reply_filter([this](uint8_t id, std::vector<uint8_t>& bytes, int64_t t_ns) {
@@ -93,10 +105,8 @@ LowerBrainSil::LowerBrainSil(Simulation& sim, double enable_at_s)
                                                model);
   tm4c.step = [this] { app_->step(); };
   tm4c.poll = [this] { app_->poll_bus(); };
-  gs_ = std::make_unique<GroundStationPeer>(gs.board.hal(), sim.scenario().commands, enable_at_s);
+  gs_ = std::make_unique<GroundStation>(gs.board.hal(), sim.scenario().commands, kEnableAt_s);
   gs.step = [this] { gs_->step(); };
-  rm48_ = std::make_unique<Rm48StandIn>(rm48.board.hal(), model, sim.scenario().controller);
-  rm48.step = [this] { rm48_->step(); };
 }
 
 std::vector<LinkReport> LowerBrainSil::links() const {
@@ -113,11 +123,16 @@ std::vector<LinkReport> LowerBrainSil::links() const {
     out.push_back(r);
   };
   const apps::LowerBrainCounters& c = app_->counters();
+  const Table2Link& rl = table2_link(hal::UartId::kMotionBrain);
   exi_link("gs_tm4c", c.gs.bytes, app_->gs_decoder(), gs_->sent());
   exi_link("tm4c_gs", gs_->rx().bytes, gs_->decoder(), c.feedback_gs);
-  exi_link("tm4c_rm48", rm48_->rx().bytes, rm48_->decoder(),
+  const exi::DecoderCounters none{};
+  exi_link("tm4c_rm48", line_bytes(rl.a_to_b),
+           rm48_app_ != nullptr ? rm48_app_->tm4c_decoder() : none,
            static_cast<int64_t>(c.feedback_rm48) + c.scripts_routed);
-  exi_link("rm48_tm4c", c.rm48.bytes, app_->rm48_decoder(), rm48_->sent());
+  // The motion brain sends one Rm48ToTm4c in every step (MotionBrainApp::send).
+  exi_link("rm48_tm4c", c.rm48.bytes, app_->rm48_decoder(),
+           rm48_app_ != nullptr ? rm48_app_->counters().steps : 0);
   // The servo bus as its two receivers counted: the bus master (status replies) and the servos
   // (instruction packets).
   LinkReport bus;

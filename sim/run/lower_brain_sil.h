@@ -1,7 +1,8 @@
 // The lower brain application in SIL (docs/lower_brain.md, docs/simulator.md): a simulated TM4C
 // board running LowerBrainApp, wired to the robot (feet, battery nets, leg power) and to the 16
-// emulated AX-12A servos (only its AX-12 bytes move the joints), a simulated ground station and
-// an RM48 stand-in on the Table 2 links, with the scenario's `faults:` on each line.
+// emulated AX-12A servos (only its AX-12 bytes move the joints), the simulated ground station on
+// the XBee link and the motion brain's RM48 board on the 223.4 kbaud link (Table 2), with the
+// scenario's `faults:` on each line. Part of the `type: firmware` rig (sim/firmware/).
 #pragma once
 
 #include <memory>
@@ -11,8 +12,10 @@
 #include <vector>
 
 #include "bluefoot/apps/lower_brain/lower_brain_app.h"
+#include "bluefoot/apps/motion_brain/motion_brain_app.h"
+#include "link/table2_links.h"
+#include "run/ground_station.h"
 #include "run/servo_wire_monitor.h"
-#include "run/sil_peers.h"
 #include "run/simulation.h"
 #include "support/rng.h"
 
@@ -32,13 +35,20 @@ struct LinkReport {
 
 class LowerBrainSil {
  public:
-  /// Adds the processors "ground_station", "tm4c" and "rm48" to `sim`'s harness and wires them.
-  /// `enable_at_s`: when the ground station commands online (the explicit enable).
-  explicit LowerBrainSil(Simulation& sim, double enable_at_s = 0.2);
+  /// When the simulated ground station first commands online (the explicit enable): its second
+  /// packet, after one standby packet at 0 s.
+  static constexpr double kEnableAt_s = 0.1;
+
+  /// Adds the processors "ground_station" and "tm4c" to `sim`'s harness and wires them: the TM4C
+  /// to the robot, the servos and `rm48` (the motion brain's board; before its application is
+  /// built, which takes its UARTs from the board).
+  LowerBrainSil(Simulation& sim, SimProcessor& rm48);
+  /// The motion brain application on `rm48`, whose receiver counts the tm4c_rm48 link.
+  void attach_rm48(const apps::MotionBrainApp& app) { rm48_app_ = &app; }
 
   const apps::LowerBrainApp& app() const { return *app_; }
-  const GroundStationPeer& ground_station() const { return *gs_; }
-  const Rm48StandIn& rm48() const { return *rm48_; }
+  const GroundStation& ground_station() const { return *gs_; }
+  GroundStation& ground_station() { return *gs_; }
   const ServoWireMonitor& wire() const { return *monitor_; }
   ServoBusEndpoint& servo_bus() { return *servo_bus_; }
   /// Full bus cycles per second counted on the wire.
@@ -55,14 +65,16 @@ class LowerBrainSil {
 
  private:
   void connect(const char* channel, const char* from, hal::UartId from_uart, const char* to,
-               hal::UartId to_uart, uint32_t baud, const char* fault_name);
-  LineConfig line(const char* channel, uint32_t baud, const char* fault_name) const;
+               hal::UartId to_uart, const Table2Link& link, const char* fault_name);
+  LineConfig line(const char* channel, uint32_t baud, int64_t latency_ns,
+                  const char* fault_name) const;
+  int64_t line_bytes(const char* channel) const;
 
   Simulation& sim_;
   SimProcessor* tm4c_ = nullptr;
   std::unique_ptr<apps::LowerBrainApp> app_;
-  std::unique_ptr<GroundStationPeer> gs_;
-  std::unique_ptr<Rm48StandIn> rm48_;
+  const apps::MotionBrainApp* rm48_app_ = nullptr;
+  std::unique_ptr<GroundStation> gs_;
   std::unique_ptr<ServoWireMonitor> monitor_;
   ServoBusEndpoint* servo_bus_ = nullptr;
   Rng fault_rng_;

@@ -1,21 +1,27 @@
-// The lower brain in SIL: the TM4C board runs LowerBrainApp, the servos move only through its
-// AX-12 bytes, the ground station and the RM48 stand-in talk EXI on the Table 2 links.
+// The lower brain in SIL, while trotting, through the whole chain of the default run: the motion
+// brain on the RM48 board, the lower brain on the TM4C board, the simulated ground station on the
+// XBee link, the servos moved only by the TM4C's AX-12 bytes (docs/lower_brain.md, "In SIL").
 #include "run/lower_brain_sil.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "firmware/firmware_rig.h"
+
 namespace bluefoot::sim {
 namespace {
 
-Scenario scenario(const std::string& extra = "", double duration_s = 4.0) {
-  Scenario s = parse_scenario(
-      // The stand controller (silent once the servo bus is wired), not the default motion brain.
-      "name: lower_brain_sil\ncontroller: {type: stand}\nduration_s: " +
-          std::to_string(duration_s) + "\n" + extra,
-      "test.yaml");
-  return s;
+constexpr double kFault_s = 5.0;  // every fault starts here: the robot trots from about 3.1 s
+
+// The default run's trot (trot_flat.yaml) with `extra` keys.
+Scenario scenario(const std::string& extra, double duration_s) {
+  return parse_scenario("name: lower_brain_sil\nduration_s: " + std::to_string(duration_s) +
+                            "\nseed: 1\nterrain: {type: flat}\n"
+                            "commands: [{time_s: 0, gait: trot, speed_mps: 0.10}]\n"
+                            "sensors: {imu: {enabled: true}, battery: {net2_charge: 1.0}}\n" +
+                            extra,
+                        "test.yaml");
 }
 
 RunOptions quiet() {
@@ -24,26 +30,62 @@ RunOptions quiet() {
   return o;
 }
 
-void run_for(Simulation& sim, double seconds) {
-  const int64_t ticks = static_cast<int64_t>(std::llround(seconds * 1000.0));
-  for (int64_t i = 0; i < ticks; ++i) {
+void run_until(Simulation& sim, double t_s) {
+  while (static_cast<double>(sim.now_us()) * 1e-6 < t_s - 1e-9) {
     sim.tick();
   }
 }
 
-TEST(LowerBrainSil, StandsUpThroughTheWholeChain) {
-  Simulation sim(scenario(), quiet());
-  LowerBrainSil lb(sim);
-  run_for(sim, 4.0);
-  EXPECT_EQ(lb.app().safety().state(), apps::SafetyState::kArmed);
-  EXPECT_GT(lb.app().bus().counters().full_cycles, 50u);
-  // The joints follow the stand controller's pose, delivered as AX-12 goal positions only.
-  const StandController pose(bluefoot_default_model(), sim.scenario().controller);
-  const auto q = pose.goals(4.0);
+LowerBrainSil& lower(Simulation& sim) {
+  return sim.firmware()->lower_brain();
+}
+
+bool trotting(Simulation& sim) {
+  return sim.firmware()->app().state() == apps::MotionState::kWalk;
+}
+
+bool any_torque(Simulation& sim) {
   for (int k = 0; k < kJointCount; ++k) {
-    EXPECT_NEAR(sim.world().q(k), q[static_cast<size_t>(k)], 0.05) << k;
+    if (lower(sim).servo_bus().bus().torque_enabled(k)) {
+      return true;
+    }
   }
-  EXPECT_GT(sim.world().trunk_pose().translation().z(), 0.12);
+  return false;
+}
+
+// When the first event of `cause` and `action` was logged, s (-1: none).
+double event_s(const apps::Safety& s, uint8_t cause, apps::SafetyAction a) {
+  for (int i = 0; i < s.event_count(); ++i) {
+    if (s.event(i).cause == cause && s.event(i).action == a) {
+      return static_cast<double>(s.event(i).time_us) * 1e-6;
+    }
+  }
+  return -1.0;
+}
+
+// Runs to `until_s`; returns when every servo's Torque Enable was 0 for the first time after
+// `after_s` (-1: never).
+double run_watching_torque(Simulation& sim, double after_s, double until_s) {
+  double off = -1.0;
+  while (static_cast<double>(sim.now_us()) * 1e-6 < until_s - 1e-9) {
+    sim.tick();
+    const double t = static_cast<double>(sim.now_us()) * 1e-6;
+    if (off < 0.0 && t > after_s && !any_torque(sim)) {
+      off = t;
+    }
+  }
+  return off;
+}
+
+TEST(LowerBrainSil, TrotsThroughTheWholeChain) {
+  Simulation sim(scenario("", 6.0), quiet());
+  const double x0 = sim.world().trunk_pose().translation().x();
+  run_until(sim, 6.0);
+  LowerBrainSil& lb = lower(sim);
+  EXPECT_EQ(lb.app().safety().state(), apps::SafetyState::kArmed);
+  EXPECT_TRUE(trotting(sim));
+  EXPECT_GT(sim.world().trunk_pose().translation().x() - x0, 0.1) << "it walked forward";
+  EXPECT_GT(sim.world().trunk_pose().translation().z(), 0.1);
   // Full cycles (16 goals written, 16 positions read) counted on the wire: above 100 Hz.
   EXPECT_GT(lb.servo_cycle_hz(), 100.0);
   RecordProperty("servo_cycle_hz", std::to_string(lb.servo_cycle_hz()));
@@ -53,147 +95,178 @@ TEST(LowerBrainSil, StandsUpThroughTheWholeChain) {
     const ax12::ServoCounters& c = lb.app().bus().servo(k).counters;
     misses += c.no_reply + c.short_reply + c.bad_checksum + c.wrong_id + c.wrong_length;
   }
-  RecordProperty("reply_misses", static_cast<int>(misses));
-  // Feedback reached the RM48 and the ground station, with both links up.
-  EXPECT_GT(lb.rm48().rx().packets, 300u);
-  EXPECT_GT(lb.ground_station().rx().packets, 30u);
-  EXPECT_EQ((lb.rm48().rx().last_rm48.status.network_info >> 8) & 3, 3);
+  EXPECT_EQ(misses, 0u);
+  // The motion brain's targets and scripts went through the TM4C; its feedback came back.
+  const apps::MotionBrainApp& mb = sim.firmware()->app();
+  EXPECT_EQ(lb.app().counters().rm48.accepted, mb.counters().steps);
+  EXPECT_GT(mb.counters().feedback_packets, 550u);
+  // Only the first packets, sent before every servo had answered once (the first bus cycle also
+  // writes each servo's Return Delay Time, about 15 ms), carry joints without a value.
+  EXPECT_LE(mb.counters().bad_feedback, 2u);
+  EXPECT_GE(mb.script_counters().accepted, 8u) << "the script: 3 packets, then once a second";
+  EXPECT_EQ(lb.app().counters().scripts_routed, lb.ground_station().scripts_sent());
+  EXPECT_GT(lb.ground_station().rx().packets, 55u);
   for (const LinkReport& r : lb.links()) {
     EXPECT_EQ(r.crc_errors, 0) << r.name;
+    EXPECT_EQ(r.drops, 0) << r.name;
+    EXPECT_GT(r.packets, 0) << r.name;
   }
 }
 
-// When the first torque-off event of `cause` was logged, s (-1: none).
-double torque_off_s(const apps::Safety& s, uint8_t cause, apps::SafetyAction a) {
-  for (int i = 0; i < s.event_count(); ++i) {
-    if (s.event(i).cause == cause && s.event(i).action == a) {
-      return static_cast<double>(s.event(i).time_us) * 1e-6;
-    }
-  }
-  return -1.0;
-}
-
-bool any_torque(Simulation& sim, LowerBrainSil& lb) {
-  for (int k = 0; k < kJointCount; ++k) {
-    if (lb.servo_bus().bus().torque_enabled(k)) {
-      return true;
-    }
-  }
-  (void)sim;
-  return false;
-}
-
-// Runs to `until_s`; returns when the servos' Torque Enable was 0 on all of them for the first
-// time after `after_s` (-1: never).
-double run_watching_torque(Simulation& sim, LowerBrainSil& lb, double after_s, double until_s) {
-  double off = -1.0;
-  while (static_cast<double>(sim.now_us()) * 1e-6 < until_s) {
-    sim.tick();
-    const double t = static_cast<double>(sim.now_us()) * 1e-6;
-    if (off < 0.0 && t > after_s && !any_torque(sim, lb)) {
-      off = t;
-    }
-  }
-  return off;
-}
-
-void expect_link_cut_handled(const char* link, uint8_t cause, double timeout_s) {
+// A cut of `link` from kFault_s to `cut_end_s` while trotting; a premature enable while the
+// cause is active at `early_enable_s` (<= 0: none); the operator's enable at `enable_s`.
+void expect_link_cut_handled(const char* link, uint8_t cause, double timeout_s,
+                             double sender_period_s, double cut_end_s, double early_enable_s,
+                             double enable_s) {
   Simulation sim(
-      scenario(std::string("faults: {links: [{link: ") + link + ", cut_s: [[3, 100]]}]}\n", 5.0),
+      scenario(std::string("faults: {links: [{link: ") + link + ", cut_s: [[" +
+                   std::to_string(kFault_s) + ", " + std::to_string(cut_end_s) + "]]}]}\n",
+               enable_s + 0.6),
       quiet());
-  LowerBrainSil lb(sim);
-  const double servos_off = run_watching_torque(sim, lb, 3.0, 5.0);
+  LowerBrainSil& lb = lower(sim);
+  if (early_enable_s > 0.0) {
+    lb.ground_station().schedule_enable(early_enable_s);
+  }
+  lb.ground_station().schedule_enable(enable_s);
+  run_until(sim, kFault_s);
+  ASSERT_TRUE(trotting(sim));
+  ASSERT_EQ(lb.app().safety().state(), apps::SafetyState::kArmed);
+  const double servos_off = run_watching_torque(sim, kFault_s, enable_s - 0.05);
   const apps::Safety& s = lb.app().safety();
-  const double t_off = torque_off_s(s, cause, apps::SafetyAction::kTorqueOff);
-  const double t_power = torque_off_s(s, cause, apps::SafetyAction::kPowerOff);
+  const double t_off = event_s(s, cause, apps::SafetyAction::kTorqueOff);
+  const double t_power = event_s(s, cause, apps::SafetyAction::kPowerOff);
   const double cycle_s = 1.0 / lb.servo_cycle_hz();
-  // The last packet left before 3 s: torque off within the timeout + 1 tick after it ...
-  ASSERT_GT(t_off, 3.0 + timeout_s - 0.11) << link;
-  EXPECT_LE(t_off, 3.0 + timeout_s + 0.001 + 0.002) << link;
+  // The last packet left at most one sender period before the cut: torque off within the
+  // timeout + its time on the line + 1 tick after it ...
+  ASSERT_GT(t_off, kFault_s + timeout_s - sender_period_s) << link;
+  EXPECT_LE(t_off, kFault_s + timeout_s + 0.003) << link;
   // ... reaching every servo within one bus cycle, and power off 20 ms after.
   ASSERT_GT(servos_off, 0.0);
   EXPECT_LE(servos_off - t_off, cycle_s + 0.001) << link;
   EXPECT_NEAR(t_power - t_off, 0.020, 0.0011) << link;
-  // Nothing comes back: the link is still cut, and even a restored one needs a new command.
-  EXPECT_EQ(s.state(), apps::SafetyState::kSafe);
+  // Nothing comes back: not while the cause is active (even when commanded), not after it is
+  // gone until the operator commands it (the ground station kept sending "online").
+  EXPECT_EQ(s.state(), apps::SafetyState::kSafe) << link;
   EXPECT_EQ(lb.app().power_on(), 0);
-  EXPECT_FALSE(any_torque(sim, lb));
+  EXPECT_FALSE(any_torque(sim));
+  if (early_enable_s > 0.0) {
+    EXPECT_GE(s.refused_enables(), 1u) << "the enable during the cut was refused";
+  }
+  // The operator's enable after the cause is gone arms it again.
+  run_until(sim, enable_s + 0.6);
+  EXPECT_EQ(s.state(), apps::SafetyState::kArmed) << link;
+  EXPECT_NE(lb.app().power_on(), 0);
+  EXPECT_TRUE(any_torque(sim));
+  EXPECT_GT(event_s(s, 0, apps::SafetyAction::kEnable), 0.0);
   ::testing::Test::RecordProperty(std::string(link) + "_torque_off_s", std::to_string(t_off));
   ::testing::Test::RecordProperty(std::string(link) + "_servos_off_after_s",
                                   std::to_string(servos_off - t_off));
 }
 
-TEST(LowerBrainSil, GroundStationLinkCutTorqueOffThenPowerOffNothingReEnabled) {
-  expect_link_cut_handled("gs_tm4c", apps::kCauseGsLinkLost, 1.0);
+TEST(LowerBrainSil, GroundStationLinkCutWhileTrottingTorqueOffPowerOffNothingReEnabled) {
+  // The XBee is cut for 1.5 s: nothing re-arms when it returns, only the enable at 7 s does.
+  expect_link_cut_handled("gs_tm4c", apps::kCauseGsLinkLost, 1.0, 0.1, 6.5, -1.0, 7.0);
 }
 
-TEST(LowerBrainSil, Rm48LinkCutTheSame) {
-  expect_link_cut_handled("rm48_tm4c", apps::kCauseRm48LinkLost, 0.2);
+TEST(LowerBrainSil, Rm48LinkCutWhileTrottingTheSame) {
+  // An enable during the cut (5.6 s) is refused; the one at 6.3 s, after the link is back, arms.
+  expect_link_cut_handled("rm48_tm4c", apps::kCauseRm48LinkLost, 0.2, 0.01, 5.8, 5.6, 6.3);
 }
 
-TEST(LowerBrainSil, BatterySagCutsPowerAndNothingComesBack) {
-  Scenario sc = scenario("sensors: {battery: {net2_charge: 0.2}}\n", 8.0);
-  sc.battery.net2_capacity_Ah = 0.01;  // a nearly empty pack that sags within seconds
+TEST(LowerBrainSil, BatterySagWhileTrottingCutsPowerAndNothingComesBack) {
+  Scenario sc = scenario("", 8.0);
+  sc.battery.net2_initial_fraction = 0.2;
+  sc.battery.net2_capacity_Ah = 0.012;  // a nearly empty pack that sags once the trot loads it
   Simulation sim(sc, quiet());
-  LowerBrainSil lb(sim);
-  run_for(sim, 8.0);
+  LowerBrainSil& lb = lower(sim);
+  lb.ground_station().schedule_enable(7.0);  // refused: the pack is still low
+  run_until(sim, 8.0);
   const apps::Safety& s = lb.app().safety();
-  const double t_off = torque_off_s(s, apps::kCauseLowBattery, apps::SafetyAction::kTorqueOff);
-  ASSERT_GT(t_off, 0.5) << "it armed first, then the battery sagged";
-  EXPECT_GT(torque_off_s(s, apps::kCauseLowBattery, apps::SafetyAction::kPowerOff), t_off);
+  const double t_off = event_s(s, apps::kCauseLowBattery, apps::SafetyAction::kTorqueOff);
+  ASSERT_GT(t_off, 3.5) << "it armed, stood up and trotted first, then the battery sagged";
+  EXPECT_GT(event_s(s, apps::kCauseLowBattery, apps::SafetyAction::kPowerOff), t_off);
   EXPECT_EQ(s.state(), apps::SafetyState::kSafe);
   EXPECT_EQ(lb.app().power_on(), 0);
-  EXPECT_NE(lb.ground_station().rx().last_gs.status.power_faults & 0x40, 0);
+  EXPECT_FALSE(any_torque(sim));
+  EXPECT_GE(s.refused_enables(), 1u);
+  EXPECT_NE(lb.ground_station().rx().last.status.power_faults & 0x40, 0);
   RecordProperty("low_battery_torque_off_s", std::to_string(t_off));
 }
 
-TEST(LowerBrainSil, SilentServoIsLostWithinNCyclesTheRobotHoldsNoNan) {
-  Simulation sim(scenario("faults: {servos: [{id: 7, silent_s: [[3, 100]]}]}\n", 5.0), quiet());
-  LowerBrainSil lb(sim);
-  run_for(sim, 5.0);
+TEST(LowerBrainSil, SilentServoWhileTrottingIsLostWithinNCyclesTheRobotHoldsNoNan) {
+  Simulation sim(scenario("faults: {servos: [{id: 7, silent_s: [[5, 100]]}]}\n", 7.0), quiet());
+  LowerBrainSil& lb = lower(sim);
+  run_until(sim, kFault_s);
+  ASSERT_TRUE(trotting(sim));
+  run_until(sim, 6.5);
+  const Eigen::Vector3d p0 = sim.world().trunk_pose().translation();
+  run_until(sim, 7.0);
   const apps::Safety& s = lb.app().safety();
-  const double t_lost = torque_off_s(s, apps::kCauseServoLost, apps::SafetyAction::kReport);
+  const double t_lost = event_s(s, apps::kCauseServoLost, apps::SafetyAction::kReport);
   const double cycle_s = 1.0 / lb.servo_cycle_hz();
   const int n = lb.app().bus().model().lost_after_misses;
-  ASSERT_GT(t_lost, 3.0);
-  EXPECT_LE(t_lost - 3.0, (n + 1) * cycle_s + 0.002);
+  ASSERT_GT(t_lost, kFault_s);
+  EXPECT_LE(t_lost - kFault_s, (n + 1) * cycle_s + 0.002);
   EXPECT_EQ(lb.app().bus().lost_mask(), 1u << 6);
   EXPECT_EQ(s.state(), apps::SafetyState::kArmed) << "a lost servo does not stop the others";
-  EXPECT_EQ(lb.rm48().rx().last_rm48.joint_position_100urad[6], apps::kJointLost);
-  EXPECT_GT(sim.world().trunk_pose().translation().z(), 0.12) << "the robot holds its pose";
+  // Upstream the joint reads lost; the motion brain refuses that feedback and holds its pose.
+  const apps::MotionBrainApp& mb = sim.firmware()->app();
+  EXPECT_GT(mb.counters().bad_feedback, 0u);
+  EXPECT_EQ(mb.state(), apps::MotionState::kFault);
+  EXPECT_GT(sim.world().trunk_pose().translation().z(), 0.1) << "the robot holds a pose";
+  EXPECT_LT((sim.world().trunk_pose().translation() - p0).norm(), 0.01) << "and stays there";
   for (int k = 0; k < kJointCount; ++k) {
     EXPECT_TRUE(std::isfinite(sim.world().q(k)));
     EXPECT_TRUE(std::isfinite(lb.app().bus().servo(k).position_rad));
+    EXPECT_TRUE(std::isfinite(mb.joint_targets()[k]));
   }
   EXPECT_GT(lb.replies_silenced(), 0);
-  RecordProperty("servo_lost_after_s", std::to_string(t_lost - 3.0));
+  RecordProperty("servo_lost_after_s", std::to_string(t_lost - kFault_s));
 }
 
-TEST(LowerBrainSil, NoisyLinksKeepItStandingAndEveryLossIsCounted) {
+// Bit errors 1e-4 and 1 % byte drops on every UART of the chain for the whole run: it keeps
+// trotting with the trot scenario's metrics (gait.trot_010: speed within 15 %, lateral drift
+// under 10 %, phase offsets within 0.05 of the trot's; over the last half of the run), nothing
+// trips, and every receiver's counters account for every frame sent.
+TEST(LowerBrainSil, NoisyLinksWhileTrottingKeepTheTrotAndEveryLossIsCounted) {
   std::string f = "faults:\n  links:\n";
   for (const char* l : {"gs_tm4c", "tm4c_gs", "tm4c_rm48", "rm48_tm4c", "servo_bus"}) {
     f += std::string("    - {link: ") + l + ", bit_error_rate: 1.0e-4, drop_rate: 0.01}\n";
   }
-  Simulation sim(scenario(f, 6.0), quiet());
-  LowerBrainSil lb(sim);
-  run_for(sim, 6.0);
+  constexpr double kDuration_s = 30.0;
+  Simulation sim(scenario(f, kDuration_s), quiet());
+  run_until(sim, kDuration_s);
+  LowerBrainSil& lb = lower(sim);
   const apps::Safety& s = lb.app().safety();
   EXPECT_EQ(s.state(), apps::SafetyState::kArmed);
   for (int i = 0; i < s.event_count(); ++i) {
     EXPECT_NE(s.event(i).action, apps::SafetyAction::kTorqueOff)
         << apps::safety_cause_name(s.event(i).cause) << " at " << s.event(i).time_us;
   }
-  EXPECT_GT(sim.world().trunk_pose().translation().z(), 0.12);
-  // The master keeps its pace (its own count over the 5.5 s after the enable); on the wire, a
-  // cycle counts only if its SYNC_WRITE and all 16 READs arrived intact (43 % of the 56-byte
-  // SYNC_WRITEs lose a byte at 1 % drops), so fewer are seen there.
-  EXPECT_GT(lb.app().bus().counters().full_cycles / 5.5, 100.0);
-  EXPECT_GT(lb.servo_cycle_hz(), 0.0);
-  ::testing::Test::RecordProperty("master_cycles",
-                                  static_cast<int>(lb.app().bus().counters().full_cycles));
-  ::testing::Test::RecordProperty("intact_cycle_hz", std::to_string(lb.servo_cycle_hz()));
-  // Every EXI frame sent is delivered or counted missing by its receiver (a frame still in
-  // flight at the end is neither), and the losses are there.
+  EXPECT_TRUE(trotting(sim));
+  EXPECT_EQ(sim.firmware()->app().fault_reason(), apps::FaultReason::kNone);
+  const GaitFigures g = sim.firmware()->gait_figures();
+  EXPECT_EQ(sim.metrics().falls, 0);
+  EXPECT_NEAR(g.forward_speed_mps, 0.10, 0.015);
+  EXPECT_LT(std::fabs(g.lateral_speed_mps), 0.10 * std::fabs(g.forward_speed_mps));
+  ASSERT_TRUE(g.have_phases);
+  const double trot[4] = {0.0, 0.5, 0.0, 0.5};
+  for (int i = 0; i < 4; ++i) {
+    const double d = std::fmod(std::fabs(g.phase_offsets[i] - trot[i]), 1.0);
+    EXPECT_LE(std::min(d, 1.0 - d), 0.05) << "leg " << i;
+  }
+  RecordProperty("forward_speed_mps", std::to_string(g.forward_speed_mps));
+  // The master keeps its pace; on the wire a cycle counts only if its SYNC_WRITE and all 16
+  // READs arrived intact (43 % of the 56-byte SYNC_WRITEs lose a byte at 1 % drops).
+  EXPECT_GT(lb.app().bus().counters().full_cycles / kDuration_s, 100.0);
+  RecordProperty("master_cycle_hz",
+                 std::to_string(lb.app().bus().counters().full_cycles / kDuration_s));
+  RecordProperty("intact_cycle_hz", std::to_string(lb.servo_cycle_hz()));
+  // Every EXI frame sent is delivered or counted missing by its receiver, and the losses are
+  // there; the bus master and the servos count the damaged packets they refused. A frame still in
+  // flight at the end (at most 2) or lost after the last delivered one (no later sequence number
+  // shows the gap; at the RM48 link's 41 % frame loss, 8 in a row have p = 8e-4) is neither.
+  constexpr int64_t kUncountedTail = 2 + 8;
   for (const LinkReport& r : lb.links()) {
     if (r.name == "servo_bus") {
       EXPECT_GT(r.drops + r.crc_errors, 0);
@@ -201,8 +274,9 @@ TEST(LowerBrainSil, NoisyLinksKeepItStandingAndEveryLossIsCounted) {
       continue;
     }
     EXPECT_GE(r.sent - (r.packets + r.drops), 0) << r.name;
-    EXPECT_LE(r.sent - (r.packets + r.drops), 2) << r.name;
+    EXPECT_LE(r.sent - (r.packets + r.drops), kUncountedTail) << r.name;
     EXPECT_GT(r.drops, 0) << r.name;
+    EXPECT_GT(r.crc_errors, 0) << r.name;
     RecordProperty(r.name + "_missing", static_cast<int>(r.drops));
   }
 }

@@ -75,9 +75,11 @@ Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
                                                          std::sin(scenario_.start_yaw_rad), 0);
   metrics_ = std::make_unique<RunMetrics>(*world_, heading,
                                           0.5 * static_cast<double>(model_.standing_height_m));
-  // Controller `type: firmware`: the motion brain in SIL (sim/firmware/firmware_rig.h) adds its
-  // processors, links and hooks; the test controller then sends nothing.
-  if (scenario_.controller_type == "firmware") {
+  // Controller `type: firmware`: the motion brain and the lower brain in SIL
+  // (sim/firmware/firmware_rig.h) add their processors, links and hooks; the test controller then
+  // sends nothing. `type: lower_brain` (the name of the lower brain's own chain before the motion
+  // brain ran there) is the same rig.
+  if (scenario_.controller_type == "firmware" || scenario_.controller_type == "lower_brain") {
     firmware_ = std::make_unique<FirmwareRig>(*this);
   }
 }

@@ -311,6 +311,10 @@ Eigen::Vector3d World::trunk_angular_velocity_W() const {
   return vec3(dBodyGetAngularVel(trunk_));
 }
 
+namespace {
+constexpr double kNearStop_rad = 0.02;  // a joint this close to its stop may touch it in a step
+}  // namespace
+
 void World::apply_servos() {
   const ServoModel& s = model_.servo;
   for (int k = 0; k < kJointCount; ++k) {
@@ -320,7 +324,16 @@ void World::apply_servos() {
     const ServoMotorCommand c = servo_motor_command(
         s, q_ref_[static_cast<size_t>(k)], dJointGetHingeAngle(h), dJointGetHingeAngleRate(h), on);
     dJointSetHingeParam(h, dParamVel, c.target_velocity_radps);
-    dJointSetHingeParam(h, dParamFMax, c.max_torque_Nm);
+    // At a hinge stop ODE folds the motor into the limit's row; an unbounded motor there makes
+    // the LCP singular (measured: a collapsed robot whose servos are switched on diverges in
+    // its next step), so the row keeps its stall-torque bound near a stop.
+    const double q = dJointGetHingeAngle(h);
+    const bool near_stop = q <= dJointGetHingeParam(h, dParamLoStop) + kNearStop_rad ||
+                           q >= dJointGetHingeParam(h, dParamHiStop) - kNearStop_rad;
+    dJointSetHingeParam(h, dParamFMax,
+                        near_stop && c.max_torque_Nm > static_cast<double>(s.stall_torque_Nm)
+                            ? static_cast<double>(s.stall_torque_Nm)
+                            : c.max_torque_Nm);
     dJointSetHingeParam(h, dParamCFM, c.cfm);
     dJointAddHingeTorque(h, c.friction_torque_Nm);
     // The friction part of the joint torque now; finish_servo_torques() adds the motor row's

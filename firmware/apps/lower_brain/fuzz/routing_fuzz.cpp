@@ -44,6 +44,8 @@ void add_frame(Bytes* b, std::mt19937_64& rng, bool gs) {
     n = exi::encode(p, static_cast<uint8_t>(rng()), buf, sizeof buf);
   } else {
     exi::Rm48ToTm4c p{};
+    // The motion brain's state: mostly online (2), sometimes standby, suspended or offline.
+    p.status.master_toggles = static_cast<uint8_t>(rng() % 4 == 0 ? rng() % 4 : 2);
     for (int k = 0; k < kJointCount; ++k) {
       p.joint_command_100urad[k] =
           static_cast<int16_t>(rng() % 64 == 0 ? rng() : static_cast<int>(rng() % 6000) - 3000);

@@ -54,8 +54,10 @@ struct Rig {
     uint8_t buf[exi::kMaxFrame];
     push(hal::UartId::kGroundStation, buf, exi::encode(p, gs_seq++, buf, sizeof buf));
   }
-  void send_rm48(const int16_t* q100urad) {
+  /// `state`: the motion brain's master state (2 online: drive the targets).
+  void send_rm48(const int16_t* q100urad, uint8_t state = 2) {
     exi::Rm48ToTm4c p{};
+    p.status.master_toggles = state;
     p.status.network_info = 3;
     std::memcpy(p.joint_command_100urad, q100urad, sizeof p.joint_command_100urad);
     uint8_t buf[exi::kMaxFrame];
@@ -66,7 +68,7 @@ struct Rig {
     for (int k = 0; k < 16; ++k) {
       q[k] = static_cast<int16_t>(kStand[k % 4] * 1e4f);
     }
-    send_rm48(q);
+    send_rm48(q, rm48_state);
   }
   static void on_rm48(void* c, const exi::Frame& f) {
     Rig* r = static_cast<Rig*>(c);
@@ -163,6 +165,7 @@ struct Rig {
   int fb_rm48 = 0, fb_gs = 0, scripts = 0;
   uint8_t gs_seq = 0, rm48_seq = 0;
   uint8_t gs_state = 1, gs_power = 0;
+  uint8_t rm48_state = 2;  ///< the motion brain's master state in Rm48ToTm4c
   bool gs_cut = false, rm48_cut = false;
   uint64_t now_us = 0;
 };
@@ -202,6 +205,33 @@ TEST(LowerBrain, EnableDrivesTheServosToTheRm48TargetsAboveOneHundredHertz) {
     EXPECT_NEAR(r.last_rm48.joint_position_100urad[k] * 1e-4f, q, 1e-4f) << k;
   }
   EXPECT_EQ(r.last_rm48.status.power_toggles, 0x0F);
+}
+
+TEST(LowerBrain, AServoNotHeardYetHasNoPositionUpstream) {
+  Rig r;
+  r.run(1000);  // one step: the first Tm4cToRm48 leaves before any servo has answered
+  ASSERT_GE(r.fb_rm48, 1);
+  for (int k = 0; k < 16; ++k) {
+    EXPECT_EQ(r.last_rm48.joint_position_100urad[k], kJointLost) << k;
+  }
+  r.run(50000);
+  EXPECT_NE(r.last_rm48.joint_position_100urad[15], kJointLost);
+}
+
+TEST(LowerBrain, Rm48StandbyLeavesTheServosWithoutTorqueSuspendedHolds) {
+  Rig r;
+  r.rm48_state = 1;  // the motion brain is off: its targets are not a pose
+  r.enable();
+  ASSERT_EQ(r.app.safety().state(), SafetyState::kArmed);
+  EXPECT_TRUE(r.legs_powered());
+  EXPECT_EQ(r.torque_servos(), 0);
+  r.rm48_state = 3;  // suspended: hold the last safe pose, driven
+  r.run(r.now_us + 50000);
+  EXPECT_EQ(r.torque_servos(), 16);
+  r.rm48_state = 0;  // offline
+  r.run(r.now_us + 50000);
+  EXPECT_EQ(r.torque_servos(), 0);
+  EXPECT_EQ(r.app.safety().state(), SafetyState::kArmed) << "not a stop: no cause is active";
 }
 
 TEST(LowerBrain, GroundStationCutTorqueOffWithinTheTimeoutThenPowerOffAndStaysOff) {

@@ -10,6 +10,7 @@ namespace {
 constexpr size_t kReadChunk = 64;
 constexpr int kMaxReadsPerStep = 16;  // bounded: at most 1 KiB per link per step
 constexpr uint8_t kStateOnline = 2;
+constexpr uint8_t kStateSuspended = 3;
 constexpr uint8_t kSenderTm4c = 2;
 
 bool script_byte_ok(char c) {
@@ -18,7 +19,8 @@ bool script_byte_ok(char c) {
 }
 
 int16_t joint_field(const ax12::ServoState& s) {
-  if (s.lost) {
+  // A servo that never answered has no position yet (0 would read as a real, straight joint).
+  if (s.lost || !s.seen) {
     return kJointLost;
   }
   const float v = std::round(s.position_rad * 1e4f);
@@ -111,7 +113,11 @@ void LowerBrainApp::handle_rm48(const exi::Frame& f) {
   for (int k = 0; k < kJointCount; ++k) {
     target_rad_[k] = q[k];
   }
-  targets_valid_ = true;
+  // The RM48's master state says what to do with them (protocol.md, master_toggles): online
+  // drives them, suspended holds its last safe pose (also driven), offline or standby leaves the
+  // servos without torque (the motion brain is off and its targets are not a pose).
+  const uint8_t state = p.status.master_toggles & 0x03u;
+  targets_valid_ = state == kStateOnline || state == kStateSuspended;
 }
 
 exi::StatusVector LowerBrainApp::status_vector() const {

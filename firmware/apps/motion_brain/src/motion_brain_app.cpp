@@ -100,6 +100,7 @@ void MotionBrainApp::handle_tm4c(const exi::Frame& f) {
     contacts_ = static_cast<uint8_t>(p.status.feedback_toggles &
                                      exi::status_bits::kFeedbackTogglesContactMask);
     battery_dV_ = p.status.battery_voltage_dV;
+    legs_powered_ = (p.status.power_toggles & 0x0Fu) != 0;
     feedback_us_ = now_us_;
     have_feedback_ = true;
   } else if (f.type_id == static_cast<uint8_t>(exi::PacketType::kTm4cToRm48Script)) {
@@ -321,6 +322,16 @@ void MotionBrainApp::step() {
     enter_fault(FaultReason::kFeedbackLost);
   }
   if (state_ == MotionState::kOff && !have_feedback_) {
+    send();
+    return;
+  }
+  // No leg powered (the TM4C's switches, off until the operator enables and after every safety
+  // stop): nothing moves, so the motion waits in off and starts again from the measured pose.
+  if (!legs_powered_ && state_ != MotionState::kFault) {
+    if (state_ != MotionState::kOff)
+      enter(MotionState::kOff);
+    guard_.seed(q_fb_);
+    sending_ = false;
     send();
     return;
   }

@@ -88,6 +88,7 @@ class ScriptedPeer {
   void period(MotionBrainApp& app) {
     exi::Tm4cToRm48 p{};
     p.status.feedback_toggles = 0xF;
+    p.status.power_toggles = 0x0F;  // the TM4C has the legs powered
     for (int k = 0; k < kJointCount; ++k) {
       p.joint_position_100urad[k] = static_cast<int16_t>(std::lround(q_[k] * 1e4F));
     }

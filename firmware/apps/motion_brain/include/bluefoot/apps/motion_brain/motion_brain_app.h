@@ -107,6 +107,7 @@ class MotionBrainApp {
   uint8_t battery_dV_ = 0;
   uint64_t feedback_us_ = 0;
   bool have_feedback_ = false;
+  bool legs_powered_ = false;  ///< Tm4cToRm48 power_toggles: a leg's servo power is on
   // IMU and attitude (firmware/lib/attitude, the EKF of docs/attitude.md).
   attitude::AttitudeModel att_model_;
   attitude::AttitudeState att_;
