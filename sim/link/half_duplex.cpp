@@ -1,6 +1,8 @@
 #include "link/half_duplex.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace bluefoot::sim {
 
@@ -23,21 +25,24 @@ void HalfDuplexWire::set_direction(int64_t t_ns, bool tx) {
   edges_.push_back(Edge{t_ns, tx});
 }
 
+// Every list is kept in time order (pin changes come in order; bytes on one wire too, and an
+// out-of-order one is inserted in place), so each query is a binary search plus the few entries
+// inside one byte time: the bus carries 68 000 bytes a second and the 100 ms history holds
+// thousands of them (a linear scan per byte was 58 % of a default run's time, measured with perf).
 bool HalfDuplexWire::direction_at(int64_t t_ns) const {
-  for (auto it = edges_.rbegin(); it != edges_.rend(); ++it) {
-    if (it->t_ns <= t_ns) {
-      return it->tx;
-    }
-  }
-  return initial_tx_;
+  const auto it = std::upper_bound(edges_.begin(), edges_.end(), t_ns,
+                                   [](int64_t t, const Edge& e) { return t < e.t_ns; });
+  return it == edges_.begin() ? initial_tx_ : std::prev(it)->tx;
 }
 
 bool HalfDuplexWire::holds(int64_t a_ns, int64_t b_ns, bool tx) const {
   if (direction_at(a_ns) != tx) {
     return false;
   }
-  for (const Edge& e : edges_) {
-    if (e.t_ns > a_ns && e.t_ns < b_ns && e.tx != tx) {
+  auto it = std::upper_bound(edges_.begin(), edges_.end(), a_ns,
+                             [](int64_t t, const Edge& e) { return t < e.t_ns; });
+  for (; it != edges_.end() && it->t_ns < b_ns; ++it) {
+    if (it->tx != tx) {
       return false;
     }
   }
@@ -46,20 +51,27 @@ bool HalfDuplexWire::holds(int64_t a_ns, int64_t b_ns, bool tx) const {
 
 bool HalfDuplexWire::overlaps(const std::deque<int64_t>& starts, int64_t a_ns, int64_t b_ns,
                               int64_t len_ns) {
-  for (const int64_t s : starts) {
-    if (s < b_ns && s + len_ns > a_ns) {
-      return true;
-    }
-  }
-  return false;
+  // s overlaps [a, b) when s < b and s + len > a, i.e. s in (a - len, b).
+  const auto it = std::upper_bound(starts.begin(), starts.end(), a_ns - len_ns);
+  return it != starts.end() && *it < b_ns;
 }
 
+namespace {
+void insert_in_order(std::deque<int64_t>& starts, int64_t t) {
+  if (starts.empty() || starts.back() <= t) {
+    starts.push_back(t);
+  } else {
+    starts.insert(std::upper_bound(starts.begin(), starts.end(), t), t);
+  }
+}
+}  // namespace
+
 void HalfDuplexWire::note_master_byte(int64_t start_ns) {
-  master_starts_.push_back(start_ns);
+  insert_in_order(master_starts_, start_ns);
 }
 
 void HalfDuplexWire::note_device_byte(int64_t start_ns) {
-  device_starts_.push_back(start_ns);
+  insert_in_order(device_starts_, start_ns);
 }
 
 WireFate HalfDuplexWire::master_to_devices(int64_t start_ns, uint8_t& value) {
@@ -89,9 +101,13 @@ WireFate HalfDuplexWire::master_to_devices(int64_t start_ns, uint8_t& value) {
 
 WireFate HalfDuplexWire::device_to_master(int64_t start_ns) {
   const int64_t end_ns = start_ns + byte_ns_;
-  for (const int64_t m : master_starts_) {
+  // The TM4C bytes that overlap this one start in (start - byte, end).
+  for (auto it =
+           std::upper_bound(master_starts_.begin(), master_starts_.end(), start_ns - byte_ns_);
+       it != master_starts_.end() && *it < end_ns; ++it) {
+    const int64_t m = *it;
     // A TM4C byte collides only if the buffer drove it onto the wire for part of its frame.
-    if (m < end_ns && m + byte_ns_ > start_ns && !holds(m, m + byte_ns_, false)) {
+    if (!holds(m, m + byte_ns_, false)) {
       ++to_master_.collisions;
       return WireFate::kCollision;
     }

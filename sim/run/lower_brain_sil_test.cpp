@@ -63,18 +63,44 @@ double event_s(const apps::Safety& s, uint8_t cause, apps::SafetyAction a) {
   return -1.0;
 }
 
-// Runs to `until_s`; returns when every servo's Torque Enable was 0 for the first time after
-// `after_s` (-1: never).
-double run_watching_torque(Simulation& sim, double after_s, double until_s) {
-  double off = -1.0;
+// What the robot did between a fault and the torque-off, and after it (docs/lower_brain.md,
+// "Link timeouts": what a timeout costs physically).
+struct Watch {
+  double servos_off_s = -1.0;    ///< every servo's Torque Enable 0, first time after the fault
+  double travel_m = 0.0;         ///< trunk travel from the fault to the torque-off
+  double peak_tilt_rad = 0.0;    ///< largest roll or pitch in that time
+  double height_at_off_m = 0.0;  ///< trunk height when the torque went off
+  double min_height_m = 1.0;     ///< lowest trunk height after it
+};
+
+double tilt_rad(Simulation& sim) {
+  const Eigen::Matrix3d R = sim.world().trunk_pose().linear();
+  return std::max(std::fabs(std::atan2(R(2, 1), R(2, 2))), std::fabs(std::asin(-R(2, 0))));
+}
+
+// Runs to `until_s`, watching from `after_s`.
+Watch run_watching_torque(Simulation& sim, double after_s, double until_s) {
+  Watch w;
+  const Eigen::Vector3d p0 = sim.world().trunk_pose().translation();
   while (static_cast<double>(sim.now_us()) * 1e-6 < until_s - 1e-9) {
     sim.tick();
     const double t = static_cast<double>(sim.now_us()) * 1e-6;
-    if (off < 0.0 && t > after_s && !any_torque(sim)) {
-      off = t;
+    const Eigen::Vector3d p = sim.world().trunk_pose().translation();
+    if (t <= after_s) {
+      continue;
+    }
+    if (w.servos_off_s < 0.0) {
+      w.travel_m = (p - p0).head<2>().norm();
+      w.peak_tilt_rad = std::max(w.peak_tilt_rad, tilt_rad(sim));
+      w.height_at_off_m = p.z();
+      if (!any_torque(sim)) {
+        w.servos_off_s = t;
+      }
+    } else {
+      w.min_height_m = std::min(w.min_height_m, p.z());
     }
   }
-  return off;
+  return w;
 }
 
 TEST(LowerBrainSil, TrotsThroughTheWholeChain) {
@@ -131,7 +157,8 @@ void expect_link_cut_handled(const char* link, uint8_t cause, double timeout_s,
   run_until(sim, kFault_s);
   ASSERT_TRUE(trotting(sim));
   ASSERT_EQ(lb.app().safety().state(), apps::SafetyState::kArmed);
-  const double servos_off = run_watching_torque(sim, kFault_s, enable_s - 0.05);
+  const Watch w = run_watching_torque(sim, kFault_s, enable_s - 0.05);
+  const double servos_off = w.servos_off_s;
   const apps::Safety& s = lb.app().safety();
   const double t_off = event_s(s, cause, apps::SafetyAction::kTorqueOff);
   const double t_power = event_s(s, cause, apps::SafetyAction::kPowerOff);
@@ -161,6 +188,14 @@ void expect_link_cut_handled(const char* link, uint8_t cause, double timeout_s,
   ::testing::Test::RecordProperty(std::string(link) + "_torque_off_s", std::to_string(t_off));
   ::testing::Test::RecordProperty(std::string(link) + "_servos_off_after_s",
                                   std::to_string(servos_off - t_off));
+  ::testing::Test::RecordProperty(std::string(link) + "_travel_before_off_m",
+                                  std::to_string(w.travel_m));
+  ::testing::Test::RecordProperty(std::string(link) + "_peak_tilt_before_off_rad",
+                                  std::to_string(w.peak_tilt_rad));
+  ::testing::Test::RecordProperty(std::string(link) + "_height_at_off_m",
+                                  std::to_string(w.height_at_off_m));
+  ::testing::Test::RecordProperty(std::string(link) + "_min_height_after_off_m",
+                                  std::to_string(w.min_height_m));
 }
 
 TEST(LowerBrainSil, GroundStationLinkCutWhileTrottingTorqueOffPowerOffNothingReEnabled) {
