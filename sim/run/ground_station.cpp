@@ -58,7 +58,11 @@ void GroundStation::on_frame(void* ctx, const exi::Frame& f) {
   auto* self = static_cast<GroundStation*>(ctx);
   if (exi::decode(f, &self->rx_.last)) {
     ++self->rx_.packets;
-    self->powered_seen_ = self->powered_seen_ || (self->rx_.last.status.power_toggles & 0x0F) != 0;
+    const bool powered = (self->rx_.last.status.power_toggles & 0x0F) != 0;
+    self->powered_seen_ = self->powered_seen_ || powered;
+    if (!powered) {
+      self->unpowered_report_us_ = static_cast<int64_t>(self->hal_.clock->now_us());
+    }
   } else {
     ++self->rx_.wrong_type;
   }
@@ -71,8 +75,11 @@ uint8_t GroundStation::next_master_state(int64_t t_us) {
   const bool want_online = enables > 0 && last_enable >= last_standby;
   // The lower brain arms only on a transition to online: an enable while the last packet already
   // said online first sends one standby packet (the operator toggles standby, then online).
-  const bool retry_start =
-      !powered_seen_ && sent_online_ && t_us - online_since_us_ >= kStartRetry_us;
+  // The start-up enable is tried again only on evidence that it did not take: a Tm4cToGs that
+  // left well after it (its period, 0.1 s, plus the line) still reports the legs unpowered.
+  const bool retry_start = !powered_seen_ && sent_online_ &&
+                           t_us - online_since_us_ >= kStartRetry_us &&
+                           unpowered_report_us_ > online_since_us_ + kReportDelay_us;
   if (want_online && sent_online_ && (enables > enables_done_ || retry_start)) {
     sent_online_ = false;
     return kStandby;
@@ -107,7 +114,10 @@ void GroundStation::step() {
   };
   exi::GsToTm4c p{};
   p.status.master_toggles = next_master_state(t_us);
-  p.status.power_toggles = p.status.master_toggles == kOnline ? kLegPowerToggles : 0;
+  // The legs' switches are requested from the first enable on (also in the standby packet of a
+  // later enable's toggle, so that a toggle while armed changes nothing).
+  p.status.power_toggles =
+      enables_done_ > 0 || p.status.master_toggles == kOnline ? kLegPowerToggles : 0;
   p.status.network_info = kSenderGs;
   // The command segment in force: its first kScriptBurst packets, then once a second.
   while (segment_ + 1 < commands_.size() && t_us >= begins_us(segment_ + 1)) {

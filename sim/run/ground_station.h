@@ -2,14 +2,14 @@
 // 57 600 baud). It sends GsToTm4c at 10 Hz: standby, then at each enable time one standby packet
 // and from the next one "online" with the four legs' power toggles (the explicit enable the lower
 // brain's safety routine asks for, docs/lower_brain.md "Re-enable"). Until the TM4C first reports
-// the legs powered, the operator repeats the start-up enable every 0.5 s (its packet may be lost
-// on a noisy link); later enables are sent once. The command segment in force rides in the
-// packets as a script for the TM4C to route to the RM48: in the first three packets of a segment
-// and once a second after (a joystick's repeat; every script command sets a state, so a repeat
-// changes nothing). Not in every packet: a 62-byte packet is lost 3 times as often as a 17-byte
-// one on a noisy link, and ten lost in a row trip the ground-link timeout (docs/lower_brain.md). It
-// checks the Tm4cToGs it receives with its own EXI decoder. A plain application class with a
-// step(): it runs on a HostBoard like the firmware.
+// the legs powered, the operator repeats the start-up enable every 0.5 s while the TM4C's reports
+// say unpowered (its packet may be lost on a noisy link); later enables are sent once. The command
+// segment in force rides in the packets as a script for the TM4C to route to the RM48: in the first
+// three packets of a segment and once a second after (a joystick's repeat; every script command
+// sets a state, so a repeat changes nothing). Not in every packet: a 62-byte packet is lost 3 times
+// as often as a 17-byte one on a noisy link, and ten lost in a row trip the ground-link timeout
+// (docs/lower_brain.md). It checks the Tm4cToGs it receives with its own EXI decoder. A plain
+// application class with a step(): it runs on a HostBoard like the firmware.
 #pragma once
 
 #include <cstdint>
@@ -46,6 +46,8 @@ class GroundStation {
   static constexpr int64_t kScriptRepeat_us = 1000000;
   /// The start-up enable is repeated this long after the last try until the legs are powered.
   static constexpr int64_t kStartRetry_us = 500000;
+  /// A Tm4cToGs sent this long after the enable reflects it (10 Hz feedback plus the line).
+  static constexpr int64_t kReportDelay_us = 200000;
 
   /// `enable_at_s`: when the operator first commands online (it sends standby until then).
   GroundStation(const hal::Hal& hal, std::vector<CommandSegment> commands, double enable_at_s);
@@ -67,12 +69,13 @@ class GroundStation {
 
   hal::Hal hal_;
   std::vector<CommandSegment> commands_;
-  std::vector<int64_t> enable_us_;   ///< sorted (whole microseconds: no rounding at a packet)
-  std::vector<int64_t> standby_us_;  ///< sorted
-  size_t enables_done_ = 0;          ///< enables that have reached "online"
-  bool sent_online_ = false;         ///< the last packet said online
-  int64_t online_since_us_ = 0;      ///< when the last standby -> online transition was sent
-  bool powered_seen_ = false;        ///< a Tm4cToGs has reported leg power on
+  std::vector<int64_t> enable_us_;    ///< sorted (whole microseconds: no rounding at a packet)
+  std::vector<int64_t> standby_us_;   ///< sorted
+  size_t enables_done_ = 0;           ///< enables that have reached "online"
+  bool sent_online_ = false;          ///< the last packet said online
+  int64_t online_since_us_ = 0;       ///< when the last standby -> online transition was sent
+  bool powered_seen_ = false;         ///< a Tm4cToGs has reported leg power on
+  int64_t unpowered_report_us_ = -1;  ///< when the last Tm4cToGs reporting no leg power arrived
   size_t segment_ = 0;
   int segment_packets_ = 0;      ///< packets of the segment in force that carried its script
   int64_t last_script_us_ = -1;  ///< when its script was last sent

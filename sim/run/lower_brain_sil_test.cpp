@@ -103,6 +103,23 @@ Watch run_watching_torque(Simulation& sim, double after_s, double until_s) {
   return w;
 }
 
+// The sender side of one of the lower brain's EXI links, by its `faults:` name.
+const LineStats& line_stats(Simulation& sim, const std::string& name) {
+  const Table2Link& xbee = table2_link(hal::UartId::kGroundStation);
+  const Table2Link& rm48 = table2_link(hal::UartId::kMotionBrain);
+  const std::string channel = name == "gs_tm4c"     ? xbee.b_to_a
+                              : name == "tm4c_gs"   ? xbee.a_to_b
+                              : name == "tm4c_rm48" ? rm48.a_to_b
+                                                    : rm48.b_to_a;
+  for (const auto& snd : sim.harness().senders()) {
+    if (snd->channel() == channel) {
+      return snd->line().stats();
+    }
+  }
+  static const LineStats none;
+  return none;
+}
+
 TEST(LowerBrainSil, TrotsThroughTheWholeChain) {
   Simulation sim(scenario("", 6.0), quiet());
   const double x0 = sim.world().trunk_pose().translation().x();
@@ -312,6 +329,20 @@ TEST(LowerBrainSil, NoisyLinksWhileTrottingKeepTheTrotAndEveryLossIsCounted) {
     EXPECT_LE(r.sent - (r.packets + r.drops), kUncountedTail) << r.name;
     EXPECT_GT(r.drops, 0) << r.name;
     EXPECT_GT(r.crc_errors, 0) << r.name;
+    // The frames counted missing match the faults the line injected: a frame of L bytes is lost
+    // when any of its bytes was dropped or corrupted, p = 1 - (1 - p_byte)^L with p_byte the
+    // line's own count of damaged bytes (L: its mean frame length), within 5 sigma.
+    const LineStats& st = line_stats(sim, r.name);
+    ASSERT_GT(st.bytes_sent, 0) << r.name;
+    const double p_byte = static_cast<double>(st.bytes_dropped + st.bytes_corrupted) /
+                          static_cast<double>(st.bytes_sent);
+    const double len = static_cast<double>(st.bytes_sent) / static_cast<double>(r.sent);
+    const double p_frame = 1.0 - std::pow(1.0 - p_byte, len);
+    const double n = static_cast<double>(r.sent);
+    EXPECT_NEAR(static_cast<double>(r.drops), n * p_frame,
+                5.0 * std::sqrt(n * p_frame * (1.0 - p_frame)) + kUncountedTail)
+        << r.name;
+    RecordProperty(r.name + "_expected_missing", std::to_string(n * p_frame));
     RecordProperty(r.name + "_missing", static_cast<int>(r.drops));
   }
 }
