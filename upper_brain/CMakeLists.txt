@@ -9,7 +9,7 @@ add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 
 # LIDAR drivers: parsers as byte-in state machines, the serial port behind a small interface.
 add_library(bluefoot_upper_drivers STATIC
-  drivers/scip_parser.cpp drivers/urg_driver.cpp drivers/xv11_parser.cpp drivers/time_sync.cpp
+  drivers/scip_parser.cpp drivers/urg_driver.cpp drivers/xv11_parser.cpp drivers/xv11_driver.cpp drivers/time_sync.cpp
   drivers/termios_port.cpp drivers/custom_baud.cpp)
 target_include_directories(bluefoot_upper_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 bluefoot_project_flags(bluefoot_upper_drivers)
@@ -22,7 +22,8 @@ bluefoot_project_flags(bluefoot_upper_testing)
 
 bluefoot_add_gtest(upper_drivers_test
   SOURCES drivers/scip_parser_test.cpp drivers/xv11_parser_test.cpp drivers/time_sync_test.cpp
-          drivers/urg_driver_pty_test.cpp drivers/lidar_fuzz_test.cpp
+          drivers/urg_driver_pty_test.cpp drivers/xv11_driver_pty_test.cpp
+          drivers/lidar_fuzz_test.cpp
   LIBS bluefoot_upper_testing)
 
 add_executable(upper_lidar_fuzz drivers/lidar_fuzz_main.cpp)

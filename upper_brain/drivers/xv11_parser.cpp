@@ -36,6 +36,7 @@ void Xv11Parser::clear_turn(Xv11Turn* t) {
 void Xv11Parser::reset() {
   len_ = 0;
   last_index_ = -1;
+  last_rpm_ = 0.0;
   rpm_sum_ = 0.0;
   clear_turn(&current_);
 }
@@ -89,6 +90,7 @@ bool Xv11Parser::take_packet(const uint8_t* p) {
   }
   last_index_ = index;
   const double rpm = static_cast<double>(p[2] | p[3] << 8) / 64.0;
+  last_rpm_ = rpm;
   const bool speed_ok = rpm >= config_.min_rpm && rpm <= config_.max_rpm;
   if (!speed_ok) {
     ++counters_.speed_out_of_range;

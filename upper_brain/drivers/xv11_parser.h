@@ -53,6 +53,10 @@ class Xv11Parser {
   const Xv11Counters& counters() const { return counters_; }
   void reset();
   static uint16_t checksum(const uint8_t* first20);
+  /// Index (0..89) and speed (rpm) of the last packet accepted; -1 and 0 before the first. The
+  /// driver reads them after each accepted packet to time the readings (xv11_driver.h).
+  int last_index() const { return last_index_; }
+  double last_rpm() const { return last_rpm_; }
 
  private:
   bool packet_complete();
@@ -63,6 +67,7 @@ class Xv11Parser {
   std::array<uint8_t, 22> buf_{};
   size_t len_ = 0;
   int last_index_ = -1;
+  double last_rpm_ = 0.0;
   double rpm_sum_ = 0.0;
   Xv11Turn current_;
   Xv11Turn done_;
