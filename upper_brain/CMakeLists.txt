@@ -15,7 +15,8 @@ target_include_directories(bluefoot_upper_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_
 bluefoot_project_flags(bluefoot_upper_drivers)
 
 # Test support: a simulated device behind a pseudo-terminal; the fuzz harness.
-add_library(bluefoot_upper_testing STATIC drivers/testing/pty_device.cpp drivers/lidar_fuzz.cpp)
+add_library(bluefoot_upper_testing STATIC drivers/testing/pty_device.cpp drivers/testing/virtual_port.cpp
+                                          drivers/lidar_fuzz.cpp)
 target_link_libraries(bluefoot_upper_testing PUBLIC bluefoot_upper_drivers bluefoot_lidar_wire util
                                                     pthread)
 bluefoot_project_flags(bluefoot_upper_testing)

@@ -1,10 +1,14 @@
 #include "drivers/lidar_fuzz.h"
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "drivers/scip_parser.h"
+#include "drivers/testing/virtual_port.h"
+#include "drivers/xv11_driver.h"
 #include "drivers/xv11_parser.h"
 #include "lidar_wire/scip_encoder.h"
 #include "lidar_wire/xv11_emulator.h"
@@ -82,6 +86,21 @@ Bytes scip_frame(std::mt19937_64& rng, uint32_t* first_value, int* steps) {
   return Bytes(s.begin(), s.end());
 }
 
+// A valid XV-11 packet of random readings and a random speed (150..399 rpm: a quarter outside the
+// valid range).
+Bytes xv11_frame(std::mt19937_64& rng, uint8_t index) {
+  lidar_wire::Xv11Reading r[4];
+  for (auto& x : r) {
+    x.distance_mm = static_cast<uint16_t>(rng() % 16384);
+    x.strength = static_cast<uint16_t>(rng());
+    x.invalid = (rng() % 8) == 0;
+    x.weak = (rng() % 8) == 0;
+    x.error_code = static_cast<uint8_t>(rng());
+  }
+  const auto a = lidar_wire::xv11_packet(index, 150.0 + static_cast<double>(rng() % 250), r);
+  return Bytes(a.begin(), a.end());
+}
+
 }  // namespace
 
 FuzzReport fuzz_scip(uint64_t seed, uint64_t inputs) {
@@ -132,18 +151,7 @@ FuzzReport fuzz_xv11(uint64_t seed, uint64_t inputs) {
   Xv11Parser p;
   FuzzReport rep;
   uint64_t packets = 0;
-  const auto packet = [&](uint8_t index) {
-    lidar_wire::Xv11Reading r[4];
-    for (auto& x : r) {
-      x.distance_mm = static_cast<uint16_t>(rng() % 16384);
-      x.strength = static_cast<uint16_t>(rng());
-      x.invalid = (rng() % 8) == 0;
-      x.weak = (rng() % 8) == 0;
-      x.error_code = static_cast<uint8_t>(rng());
-    }
-    const auto a = lidar_wire::xv11_packet(index, 150.0 + static_cast<double>(rng() % 250), r);
-    return Bytes(a.begin(), a.end());
-  };
+  const auto packet = [&](uint8_t index) { return xv11_frame(rng, index); };
   uint8_t index = 0xA0;
   const auto next = [&] {
     index = index == 0xF9 ? 0xA0 : static_cast<uint8_t>(index + 1);
@@ -175,6 +183,75 @@ FuzzReport fuzz_xv11(uint64_t seed, uint64_t inputs) {
     ++rep.inputs;
   }
   rep.parser_errors = p.counters().bad_checksum + p.counters().bad_index;
+  return rep;
+}
+
+FuzzReport fuzz_xv11_driver(uint64_t seed, uint64_t inputs) {
+  std::mt19937_64 rng(seed);
+  testing::ManualClock clock;
+  testing::ChunkPort port(clock);
+  Xv11DriverConfig config;
+  config.read_timeout_ms = 1;  // the harness polls until its bytes are used up
+  Xv11Driver driver(port, clock, config);
+  FuzzReport rep;
+  const double byte_s = 10.0 / config.baud;
+  const auto well_formed = [&](const Xv11Scan& s) {
+    bool ok = s.packets >= config.min_packets && s.packets <= 90 && s.rpm >= config.min_rpm &&
+              s.rpm <= config.max_rpm && std::isfinite(s.t_first_beam_s) &&
+              std::isfinite(s.time_increment_s) && s.time_increment_s > 0.0;
+    for (size_t i = 0; i < 360; ++i) {
+      const float r = s.ranges_m[i];
+      const bool ranged = s.flag[i] == Xv11Flag::kValid || s.flag[i] == Xv11Flag::kWeak;
+      ok = ok && std::isfinite(r) && r >= 0.0f && r <= 16.384f && (ranged || r == 0.0f) &&
+           static_cast<int>(s.flag[i]) <= static_cast<int>(Xv11Flag::kSpeedRange);
+    }
+    return ok;
+  };
+  // Feeds `b` in reads of 1..64 bytes at the line rate (sometimes late), polls until it is used.
+  const auto feed = [&](const Bytes& b) {
+    const uint64_t before = driver.parser_counters().packets;
+    for (size_t at = 0; at < b.size();) {
+      const size_t n = std::min(b.size() - at, size_t{1} + rng() % 64);
+      const double late = (rng() % 16) == 0 ? 1e-3 * static_cast<double>(rng() % 30) : 0.0;
+      port.push_chunk(b.data() + at, n, static_cast<double>(n) * byte_s + late);
+      at += n;
+    }
+    Xv11Scan s;
+    for (int k = 0; k < 10000 && !port.empty(); ++k) {
+      if (driver.poll(&s) && !well_formed(s)) {
+        ++rep.malformed;
+      }
+    }
+    if (driver.poll(&s) && !well_formed(s)) {  // the rest of the driver's buffer
+      ++rep.malformed;
+    }
+    rep.bytes += b.size();
+    return driver.parser_counters().packets > before;
+  };
+  uint8_t index = 0xA0;
+  const auto next = [&] {
+    index = index == 0xF9 ? 0xA0 : static_cast<uint8_t>(index + 1);
+    return index;
+  };
+  for (uint64_t i = 0; i < inputs; ++i) {
+    // Now and then the device goes away or falls silent (the driver re-opens, restarts time).
+    const uint64_t event = rng() % 4096;
+    if (event == 0) {
+      port.push_hangup();
+    } else if (event == 1) {
+      const uint8_t none = 0;
+      port.push_chunk(&none, 0, 0.7);
+    }
+    Bytes bad = xv11_frame(rng, next());
+    mutate(&bad, rng);
+    feed(bad);
+    rep.x_delivered += feed(xv11_frame(rng, next()));
+    rep.y_delivered += feed(xv11_frame(rng, next()));
+    ++rep.inputs;
+  }
+  rep.parser_errors = driver.parser_counters().bad_checksum + driver.parser_counters().bad_index +
+                      driver.counters().speed_refused + driver.counters().incomplete_refused;
+  rep.scans = driver.counters().scans;
   return rep;
 }
 

@@ -23,5 +23,14 @@ TEST(LidarFuzz, Xv11SurvivesAndResyncsWithinOneFrame) {
   EXPECT_GT(r.parser_errors, r.inputs / 2);
 }
 
+TEST(LidarFuzz, Xv11DriverPathSurvivesAndResyncsWithinOneFrame) {
+  const FuzzReport r = fuzz_xv11_driver(3, 30000);
+  EXPECT_EQ(r.malformed, 0u);
+  EXPECT_EQ(r.y_delivered, r.inputs);
+  EXPECT_GT(r.x_delivered, r.inputs * 99 / 100);  // lost only where a hang-up came first
+  EXPECT_GT(r.parser_errors, r.inputs / 2);
+  EXPECT_GT(r.scans, r.inputs / 60);  // 3 packets an input: a turn every 30 inputs, most pass
+}
+
 }  // namespace
 }  // namespace bluefoot::upper
