@@ -91,7 +91,9 @@ bool UrgDriver::handle_reply(const ScipReply& r, double now) {
 }
 
 bool UrgDriver::make_scan(const ScipScan& s, double now, UrgScan* out) {
-  if (s.start_step != config_.first_step || s.cluster != config_.cluster) {
+  if (s.start_step != config_.first_step || s.end_step != config_.last_step ||
+      s.cluster != config_.cluster) {
+    ++counters_.ignored_scans;
     return false;  // not the scan this driver asked for (a stale stream)
   }
   const double sensor_s = static_cast<double>(unwrap_.unwrap(s.timestamp_ms)) * 1e-3;
@@ -178,8 +180,10 @@ bool UrgDriver::poll(UrgScan* out) {
       if (!handle_reply(parser_.reply(), now)) {
         return false;
       }
-    } else if (e == ScipParser::Event::kScan && state_ == State::kStreaming) {
-      if (make_scan(parser_.scan(), now, out)) {
+    } else if (e == ScipParser::Event::kScan) {
+      if (state_ != State::kStreaming) {
+        ++counters_.ignored_scans;  // a stream left running, before our MD was acknowledged
+      } else if (make_scan(parser_.scan(), now, out)) {
         return true;
       }
     }

@@ -48,7 +48,8 @@ struct UrgDriverCounters {
   uint64_t port_lost = 0;  ///< read/write said the device went away
   uint64_t reply_timeouts = 0;
   uint64_t scan_timeouts = 0;
-  uint64_t bad_status = 0;  ///< a reply with an error status
+  uint64_t bad_status = 0;     ///< a reply with an error status
+  uint64_t ignored_scans = 0;  ///< before our MD was acknowledged, or of another extent/cluster
   uint64_t scans = 0;
 };
 
