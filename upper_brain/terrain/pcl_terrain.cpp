@@ -15,17 +15,78 @@
 
 namespace bluefoot::upper {
 
-bool voxel_index_overflows(const Eigen::Vector3f& min, const Eigen::Vector3f& max, float leaf_m) {
-  // pcl::VoxelGrid computes (dx + 1) * (dy + 1) * (dz + 1) in 64 bits and refuses more than
-  // INT32_MAX (voxel_grid.hpp); the same test here, in double, before calling it.
+namespace {
+
+// Voxel indices pcl::VoxelGrid (1.13, filters/impl/voxel_grid.hpp) would use on one axis:
+// floor(p / leaf), held in an int (min_b_, max_b_) and computed in float.
+struct AxisVoxels {
+  double lo, hi;  ///< floor(min / leaf), floor(max / leaf)
+};
+
+AxisVoxels axis_voxels(float min, float max, float leaf) {
+  return {std::floor(static_cast<double>(min) / static_cast<double>(leaf)),
+          std::floor(static_cast<double>(max) / static_cast<double>(leaf))};
+}
+
+// Voxels PCL lays out for this extent: per axis floor(max/leaf) - floor(min/leaf) + 1, plus one
+// for float rounding at the edges. PCL's own check, trunc((max - min) / leaf) + 1, is up to one
+// smaller per axis, so it can pass while the index it then computes in int overflows.
+double voxel_count(const Eigen::Vector3f& min, const Eigen::Vector3f& max, float leaf) {
   double n = 1.0;
   for (int k = 0; k < 3; ++k) {
-    n *= std::floor(static_cast<double>(max[k] - min[k]) / static_cast<double>(leaf_m)) + 1.0;
+    const AxisVoxels a = axis_voxels(min[k], max[k], leaf);
+    n *= a.hi - a.lo + 2.0;
   }
-  return n > static_cast<double>(std::numeric_limits<int32_t>::max());
+  return n;
+}
+
+// Beyond 2^24 a float no longer holds every integer: PCL's floor(p * (1 / leaf)) in float puts
+// points into wrong voxels before its int overflows at 2^31.
+constexpr double kExactFloatIndex = 16777216.0;
+
+bool far_from_origin(const Eigen::Vector3f& min, const Eigen::Vector3f& max, float leaf) {
+  for (int k = 0; k < 3; ++k) {
+    const AxisVoxels a = axis_voxels(min[k], max[k], leaf);
+    if (std::abs(a.lo) >= kExactFloatIndex || std::abs(a.hi) >= kExactFloatIndex) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+bool voxel_index_overflows(const Eigen::Vector3f& min, const Eigen::Vector3f& max, float leaf_m) {
+  return voxel_count(min, max, leaf_m) > static_cast<double>(std::numeric_limits<int32_t>::max()) ||
+         far_from_origin(min, max, leaf_m);
 }
 
 namespace {
+
+// One part that fits: filtered by PCL, moved to the origin first (by a whole number of voxels,
+// so no point changes voxel) when its coordinates are too large for PCL's float/int indices.
+void voxel_fitting_part(const Cloud& in, float leaf, const Eigen::Vector3f& lo,
+                        const Eigen::Vector3f& hi, Cloud* out) {
+  Eigen::Vector3f shift = Eigen::Vector3f::Zero();
+  Cloud::Ptr cloud(new Cloud(in));
+  if (far_from_origin(lo, hi, leaf)) {
+    for (int k = 0; k < 3; ++k) {
+      shift[k] = static_cast<float>(axis_voxels(lo[k], lo[k], leaf).lo * static_cast<double>(leaf));
+    }
+    for (auto& p : cloud->points) {
+      p.getVector3fMap() -= shift;
+    }
+  }
+  pcl::VoxelGrid<pcl::PointXYZ> vg;
+  vg.setInputCloud(cloud);
+  vg.setLeafSize(leaf, leaf, leaf);
+  Cloud part;
+  vg.filter(part);
+  for (auto& p : part.points) {
+    p.getVector3fMap() += shift;
+  }
+  *out += part;
+}
 
 void voxel_part(const Cloud& in, float leaf, Cloud* out, size_t* parts, int depth) {
   if (in.empty()) {
@@ -36,25 +97,30 @@ void voxel_part(const Cloud& in, float leaf, Cloud* out, size_t* parts, int dept
     lo = lo.cwiseMin(p.getVector3fMap());
     hi = hi.cwiseMax(p.getVector3fMap());
   }
-  if (!voxel_index_overflows(lo, hi, leaf) || depth > 40) {
-    pcl::VoxelGrid<pcl::PointXYZ> vg;
-    vg.setInputCloud(Cloud::ConstPtr(new Cloud(in)));
-    vg.setLeafSize(leaf, leaf, leaf);
-    Cloud part;
-    vg.filter(part);
-    *out += part;
+  // The extent, not the position, decides the split; a far part is shifted instead.
+  const bool fits =
+      voxel_count(lo, hi, leaf) <= static_cast<double>(std::numeric_limits<int32_t>::max()) &&
+      voxel_count(Eigen::Vector3f::Zero(), hi - lo, leaf) <=
+          static_cast<double>(std::numeric_limits<int32_t>::max());
+  if (fits || depth > 60) {
+    voxel_fitting_part(in, leaf, lo, hi, out);
     ++*parts;
     return;
   }
   int axis = 0;
   (hi - lo).maxCoeff(&axis);
-  // Cut on a voxel boundary so no voxel is split between the halves.
-  const float mid = lo[axis] + leaf * std::floor((hi[axis] - lo[axis]) / (2.0f * leaf));
+  // Cut on a voxel boundary of PCL's grid (multiples of the leaf from the world origin), so no
+  // voxel is split between the halves.
+  const double mid_voxel =
+      std::floor(0.5 * (static_cast<double>(lo[axis]) + static_cast<double>(hi[axis])) /
+                 static_cast<double>(leaf));
+  const auto mid = static_cast<float>(mid_voxel * static_cast<double>(leaf));
   Cloud a, b;
   for (const auto& p : in.points) {
     (p.getVector3fMap()[axis] < mid ? a : b).push_back(p);
   }
   if (a.empty() || b.empty()) {
+    // Float cannot cut between them (a far cloud of tiny leaves): halves by count instead.
     a.clear();
     b.clear();
     const size_t half = in.size() / 2;

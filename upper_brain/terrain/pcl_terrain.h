@@ -14,12 +14,17 @@ namespace bluefoot::upper {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
-/// pcl::VoxelGrid, but never with more voxels than a 32-bit index holds: PCL then warns and
-/// returns the input unfiltered ("Leaf size is too small"). A cloud whose extent / leaf would
-/// overflow is cut in halves along its longest axis until each part fits. Non-finite points are
-/// dropped. Returns the number of parts filtered.
+/// pcl::VoxelGrid, guarded against its index overflow. PCL refuses (warns, returns the input
+/// unfiltered: "Leaf size is too small") when trunc(extent / leaf) + 1 per axis multiplies past
+/// INT32_MAX, but its index is floor(p / leaf) - floor(min / leaf) in int, up to one more per
+/// axis than it checked (an int overflow it does not catch), and floor(p / leaf) itself is an int
+/// computed in float (wrong voxels beyond 2^24, overflow beyond 2^31, for clouds far from the
+/// origin or tiny leaves). Here a cloud whose voxel count would not fit is cut in halves along its
+/// longest axis on a voxel boundary until each part fits, and a part far from the origin is moved
+/// to it by a whole number of voxels before PCL sees it. Non-finite points are dropped. Returns
+/// the number of parts filtered.
 size_t safe_voxel_filter(const Cloud& in, float leaf_m, Cloud* out);
-/// True when pcl::VoxelGrid would overflow its index for this extent and leaf.
+/// True when plain pcl::VoxelGrid would overflow or lose its index for this box and leaf.
 bool voxel_index_overflows(const Eigen::Vector3f& min, const Eigen::Vector3f& max, float leaf_m);
 
 /// Statistical outlier removal (pcl::StatisticalOutlierRemoval, k = 8, 2.5 sigma): keeps the

@@ -3,6 +3,7 @@
 
 #include <pcl/filters/voxel_grid.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -182,6 +183,61 @@ TEST(PclTerrain, VoxelFilterGuardSplitsWhatPclWouldRefuse) {
   const size_t parts = safe_voxel_filter(c, 0.001f, &out);
   EXPECT_GT(parts, 1u);
   EXPECT_EQ(out.size(), 21u);  // 20 voxels of 1 mm along the 20 mm line + the far point
+}
+
+TEST(PclTerrain, VoxelGuardCatchesTheOverflowPclsOwnCheckMisses) {
+  // Leaf 1 m, 0.5 .. 1290.4 m per axis: PCL checks trunc(1289.9) + 1 = 1290 voxels per axis
+  // (1290^3 < INT32_MAX) but lays out floor(1290.4) - floor(0.5) + 1 = 1291 (1291^3 > INT32_MAX).
+  const Eigen::Vector3f lo(0.5f, 0.5f, 0.5f), hi(1290.4f, 1290.4f, 1290.4f);
+  ASSERT_LT(std::pow(std::trunc(1290.4 - 0.5) + 1.0, 3.0), 2147483647.0);
+  EXPECT_TRUE(voxel_index_overflows(lo, hi, 1.0f));
+  Cloud c;
+  c.push_back(pcl::PointXYZ(lo.x(), lo.y(), lo.z()));
+  c.push_back(pcl::PointXYZ(0.7f, 0.6f, 0.9f));  // the same voxel as the first
+  c.push_back(pcl::PointXYZ(hi.x(), hi.y(), hi.z()));
+  Cloud out;
+  EXPECT_GT(safe_voxel_filter(c, 1.0f, &out), 1u);
+  ASSERT_EQ(out.size(), 2u);
+  std::sort(out.points.begin(), out.points.end(),
+            [](const pcl::PointXYZ& a, const pcl::PointXYZ& b) { return a.x < b.x; });
+  EXPECT_NEAR(out.points[0].x, 0.6f, 1e-5f);  // the centroid of the two in voxel (0, 0, 0)
+  EXPECT_NEAR(out.points[1].z, 1290.4f, 1e-3f);
+}
+
+TEST(PclTerrain, VoxelGuardMovesACloudFarFromTheOriginBeforePclSeesIt) {
+  // 30 km from the origin at a 10 um leaf: floor(x / leaf) = 3e9 does not fit PCL's int (and is
+  // far past float's exact integers), though the extent (0.4 m = 40 000 voxels) is small.
+  Cloud c;
+  for (int k = 0; k < 100; ++k) {
+    c.push_back(pcl::PointXYZ(30000.0f + 0.00390625f * static_cast<float>(k), 0.0f, 0.0f));
+  }
+  const Eigen::Vector3f lo(30000.0f, 0.0f, 0.0f), hi(30000.4f, 0.0f, 0.0f);
+  EXPECT_TRUE(voxel_index_overflows(lo, hi, 1e-5f));
+  EXPECT_FALSE(voxel_index_overflows(lo - lo, hi - lo, 1e-5f));
+  Cloud out;
+  EXPECT_EQ(safe_voxel_filter(c, 1e-5f, &out), 1u);  // one part, shifted
+  ASSERT_EQ(out.size(), 100u);                       // every point its own voxel
+  std::sort(out.points.begin(), out.points.end(),
+            [](const pcl::PointXYZ& a, const pcl::PointXYZ& b) { return a.x < b.x; });
+  for (size_t k = 0; k < 100; ++k) {
+    EXPECT_NEAR(out.points[k].x, c.points[k].x, 0.002f) << k;  // float's step at 30 km
+  }
+}
+
+TEST(PclTerrain, VoxelGuardGivesPclsResultWherePclWorks) {
+  Cloud c;
+  for (int k = 0; k < 5000; ++k) {
+    c.push_back(pcl::PointXYZ(0.001f * static_cast<float>((k * 7919) % 1000),
+                              0.001f * static_cast<float>((k * 104729) % 1000),
+                              0.0005f * static_cast<float>(k % 97)));
+  }
+  pcl::VoxelGrid<pcl::PointXYZ> vg;
+  vg.setInputCloud(Cloud::Ptr(new Cloud(c)));
+  vg.setLeafSize(0.02f, 0.02f, 0.02f);
+  Cloud plain, guarded;
+  vg.filter(plain);
+  EXPECT_EQ(safe_voxel_filter(c, 0.02f, &guarded), 1u);
+  EXPECT_EQ(guarded.size(), plain.size());
 }
 
 TEST(PclTerrain, OutlierRemovalDropsAnIsolatedPoint) {
