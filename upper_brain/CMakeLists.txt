@@ -50,6 +50,16 @@ bluefoot_project_flags(bluefoot_upper_terrain)
 
 bluefoot_add_gtest(upper_terrain_test SOURCES terrain/terrain_test.cpp LIBS bluefoot_upper_terrain)
 
+# Surface reconstruction on small windows (MLS normals and curvature, greedy triangulation). Apart
+# from bluefoot_upper_terrain: libpcl_surface loads VTK's shared libraries (its optional
+# dependency), which only the users of this library need.
+find_package(PCL 1.10 REQUIRED COMPONENTS surface)
+add_library(bluefoot_upper_surface STATIC terrain/surface_patch.cpp)
+target_link_libraries(bluefoot_upper_surface PUBLIC bluefoot_upper_terrain ${PCL_SURFACE_LIBRARIES})
+bluefoot_project_flags(bluefoot_upper_surface)
+bluefoot_add_gtest(upper_surface_test SOURCES terrain/surface_patch_test.cpp
+  LIBS bluefoot_upper_surface)
+
 # The RM48 link (EXI Tables 7-8). bluefoot_exi is PRIVATE: its EIGEN_NO_MALLOC stays in here.
 add_library(bluefoot_upper_link STATIC link/rm48_link.cpp)
 target_include_directories(bluefoot_upper_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
