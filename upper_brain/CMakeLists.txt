@@ -85,8 +85,10 @@ bluefoot_project_flags(bluefoot_upper_vision)
 bluefoot_add_gtest(upper_vision_test SOURCES vision/vision_test.cpp LIBS bluefoot_upper_vision)
 
 # Per-call costs (tools/bluefoot bench upper).
-add_executable(upper_benchmark bench/upper_benchmark.cpp)
+add_executable(upper_benchmark bench/upper_benchmark.cpp bench/surface_benchmark.cpp
+                               bench/xv11_benchmark.cpp)
 target_link_libraries(upper_benchmark PRIVATE bluefoot_upper_nav bluefoot_upper_vision
+                                              bluefoot_upper_surface
                                               bluefoot_upper_drivers bluefoot_lidar_wire
                                               benchmark::benchmark)
 bluefoot_project_flags(upper_benchmark)

@@ -128,6 +128,10 @@ SurfacePatch reconstruct_surface(const ElevationMap& map, double x_m, double y_m
   mls.setComputeNormals(true);
   mls.setCacheMLSResults(true);
   mls.setProjectionMethod(pcl::MLSResult::SIMPLE);
+  if (!config.whole_window && !config.mesh) {
+    // One fit, at the query's cell (its neighbourhood is still the whole window).
+    mls.setIndices(pcl::IndicesPtr(new pcl::Indices{static_cast<pcl::index_t>(q)}));
+  }
   NormalCloud::Ptr smoothed(new NormalCloud);
   mls.process(*smoothed);
   // The fit at the query's cell, and the query itself projected onto it.

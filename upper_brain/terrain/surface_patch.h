@@ -25,7 +25,9 @@ struct SurfaceConfig {
   int polynomial_order = 2;
   double max_query_gap_m = 0.011;  ///< nearest observed cell centre to the query (one cell)
   int min_neighbours = 10;         ///< observed cells within the radius for a fit at the query
-  bool mesh = false;               ///< also triangulate the window (GreedyProjectionTriangulation)
+  bool whole_window = false;       ///< fit every window point, not only the query's (smoothed_W_m)
+  bool mesh = false;  ///< also triangulate the window (GreedyProjectionTriangulation; implies
+                      ///< whole_window)
 };
 
 enum class SurfaceStatus : uint8_t {
@@ -50,7 +52,8 @@ struct SurfacePatch {
   double curvature_1pm = 0.0;      ///< largest principal curvature of the fitted polynomial
   size_t points = 0;               ///< observed cells in the window
   size_t neighbours = 0;           ///< of the query's cell within the radius
-  std::vector<Eigen::Vector3f> smoothed_W_m;  ///< every window point after MLS
+  std::vector<Eigen::Vector3f> smoothed_W_m;  ///< the fitted points after MLS (all with
+                                              ///< whole_window, else the query's cell)
   std::vector<SurfaceTriangle> mesh;          ///< when SurfaceConfig::mesh
 };
 

@@ -58,6 +58,13 @@ TEST(SurfacePatch, PlaneGivesAVerticalNormalAndNoCurvature) {
   EXPECT_NEAR(s.point_W_m.x(), 0.103, 0.002);
   EXPECT_LT(s.surface_variation, 0.01);
   EXPECT_LT(s.curvature_1pm, 8.0);  // 1 mm noise over a 3 cm radius, not shape
+  // The one-fit query gives the same surface as fitting the whole window.
+  const SurfacePatch one = reconstruct_surface(map, 0.103, -0.048);
+  ASSERT_TRUE(one.valid());
+  EXPECT_EQ(one.smoothed_W_m.size(), 1u);
+  EXPECT_EQ(s.smoothed_W_m.size(), 81u);
+  EXPECT_LT(angle_between(one.normal_W, s.normal_W), 1e-4);
+  EXPECT_NEAR(one.point_W_m.z(), s.point_W_m.z(), 1e-6);
   // The mesh covers the window's 8 x 8 cm between the outer cell centres once, no edge is longer
   // than the MLS radius, and it lies flat (area-weighted normal).
   double area_xy = 0.0;

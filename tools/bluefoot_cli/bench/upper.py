@@ -20,10 +20,13 @@ HELP = "per-call costs of LIDAR parsing, map fusion, foothold query, goal tracki
 
 ROWS = [  # benchmark, what, budget (us per call) or None
     ("BM_ScipParseFullScan", "SCIP parse of one full URG scan (2.2 kB)", None),
+    ("BM_Xv11ParseTurn", "XV-11 parse of one turn (90 packets, 1980 B)", None),
     ("BM_ScanProjection", "scan -> 3D points, pose per beam (682 beams)", None),
     ("BM_FuseUrgScan", "one URG scan fused into the map (projection, PCL outliers, fusion)", 2000.0),
     ("BM_FootholdCost", "one foothold cost", None),
     ("BM_BestFoothold", "foothold query (best within 4 cm)", 1000.0),
+    ("BM_SurfaceWindow", "surface of one 9 x 9 cm window (MLS normal, curvature)", None),
+    ("BM_SurfaceWindowMesh", "the same with its greedy projection mesh", None),
     ("BM_MapMessage", "lcmt_elevation_map built and encoded (202 kB)", None),
     ("BM_DetectAndTrack640x480", "goal detection + Kalman, one 640x480 frame", 1e6 / 30.0),
     ("BM_RenderFrame", "SIL camera: ray-cast render of one frame (not on the robot)", None),
