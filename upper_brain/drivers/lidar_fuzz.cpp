@@ -201,7 +201,9 @@ FuzzReport fuzz_xv11_driver(uint64_t seed, uint64_t inputs) {
               std::isfinite(s.time_increment_s) && s.time_increment_s > 0.0;
     for (size_t i = 0; i < 360; ++i) {
       const float r = s.ranges_m[i];
-      const bool ranged = s.flag[i] == Xv11Flag::kValid || s.flag[i] == Xv11Flag::kWeak;
+      const bool ranged = s.flag[i] == Xv11Flag::kValid;
+      const bool distance = ranged || s.flag[i] == Xv11Flag::kWeak;
+      ok = ok && (distance || s.distance_mm[i] == 0) && s.distance_mm[i] <= 16383;
       ok = ok && std::isfinite(r) && r >= 0.0f && r <= 16.384f && (ranged || r == 0.0f) &&
            static_cast<int>(s.flag[i]) <= static_cast<int>(Xv11Flag::kSpeedRange);
     }

@@ -112,9 +112,10 @@ bool Xv11Driver::finish_turn(double now, Xv11Scan* out) {
   out->rpm = t.rpm;
   out->packets = t.packets;
   for (size_t i = 0; i < out->ranges_m.size(); ++i) {
-    const bool range = t.flag[i] == Xv11Flag::kValid || t.flag[i] == Xv11Flag::kWeak;
-    out->ranges_m[i] = range ? static_cast<float>(t.distance_mm[i]) * 1e-3f : 0.0f;
+    const bool valid = t.flag[i] == Xv11Flag::kValid;
+    out->ranges_m[i] = valid ? static_cast<float>(t.distance_mm[i]) * 1e-3f : 0.0f;
   }
+  out->distance_mm = t.distance_mm;
   out->flag = t.flag;
   out->strength = t.strength;
   ++counters_.scans;

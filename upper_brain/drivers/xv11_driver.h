@@ -44,7 +44,11 @@ struct Xv11Scan {
   double rpm = 0.0;           ///< mean reported speed of the turn
   int packets = 0;            ///< of 90
   double angle_increment_rad = M_PI / 180.0;
-  std::array<float, 360> ranges_m{};  ///< 0 unless flag is kValid or kWeak
+  /// 0 unless flag is kValid: weak readings stay out of mapping (their distance is in
+  /// distance_mm). ScanView{ranges_m.data(), 360, 0, angle_increment_rad, t_first_beam_s,
+  /// time_increment_s} feeds the terrain.
+  std::array<float, 360> ranges_m{};
+  std::array<uint16_t, 360> distance_mm{};  ///< as sent, for kValid and kWeak; else 0
   std::array<Xv11Flag, 360> flag{};
   std::array<uint16_t, 360> strength{};
 };

@@ -48,6 +48,7 @@ struct Xv11Model {
       for (int i = 0; i < 4; ++i) {
         r[i].distance_mm = static_cast<uint16_t>(500 + 4 * k + i);
         r[i].strength = 1000;
+        r[i].weak = k == 10;  // readings 40..43: strength warning
       }
       const double reported = std::round(rpm / (1.0 + clock_ppm * 1e-6) * 64.0) / 64.0;
       auto p = lidar_wire::xv11_packet(static_cast<uint8_t>(0xA0 + k), reported, r);
@@ -135,6 +136,12 @@ TEST(Xv11DriverPty, AssemblesTurnsAndMapsTime) {
   EXPECT_EQ(s.packets, 90);
   EXPECT_NEAR(s.rpm, 300.0 / 1.0003, 1.0 / 64);
   for (size_t i = 0; i < 360; ++i) {
+    EXPECT_EQ(s.distance_mm[i], 500 + i) << i;
+    if (i >= 40 && i < 44) {
+      EXPECT_EQ(s.flag[i], Xv11Flag::kWeak) << i;
+      EXPECT_EQ(s.ranges_m[i], 0.0f) << i;  // kept out of mapping
+      continue;
+    }
     ASSERT_EQ(s.flag[i], Xv11Flag::kValid) << i;
     ASSERT_NEAR(s.ranges_m[i], 0.5 + 0.001 * static_cast<double>(i), 1e-6) << i;
   }
