@@ -42,9 +42,9 @@ void TimeSync::add(double sensor_s, double received_s) {
 
 namespace {
 
-// Least-squares slope of y over x (relative to x_ref) for the samples with `use` set.
-bool slope(const std::deque<double>& xs, const std::deque<double>& ys, const std::vector<bool>& use,
-           double* out) {
+// Least-squares slope of y over x for the samples with `use` set.
+bool slope(const std::vector<double>& xs, const std::vector<double>& ys,
+           const std::vector<char>& use, double* out) {
   double n = 0.0, mx = 0.0, my = 0.0;
   for (size_t i = 0; i < xs.size(); ++i) {
     if (use[i]) {
@@ -77,29 +77,31 @@ bool slope(const std::deque<double>& xs, const std::deque<double>& ys, const std
 void TimeSync::refit() {
   x_ref_ = samples_.back().x;
   const size_t n = samples_.size();
-  std::deque<double> xs, ys;
-  for (const Sample& s : samples_) {
-    xs.push_back(s.x - x_ref_);
-    ys.push_back(s.y);
+  // Scratch kept between calls: no allocation once the window is full.
+  xs_.resize(n);
+  ys_.resize(n);
+  r_.resize(n);
+  use_.assign(n, 1);
+  for (size_t i = 0; i < n; ++i) {
+    xs_[i] = samples_[i].x - x_ref_;
+    ys_[i] = samples_[i].y;
   }
   // Fit the lower edge of the delays, not their mean: a least-squares line, then again through
   // the samples below it (twice), so the skew follows the fastest replies.
-  std::vector<bool> use(n, true);
   double k = 0.0;
-  if (slope(xs, ys, use, &k)) {
+  if (slope(xs_, ys_, use_, &k)) {
     for (int pass = 0; pass < 2; ++pass) {
-      std::vector<double> r(n);
       for (size_t i = 0; i < n; ++i) {
-        r[i] = ys[i] - k * xs[i];
+        r_[i] = ys_[i] - k * xs_[i];
       }
-      std::vector<double> sorted = r;
-      std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(n / 4), sorted.end());
-      const double q = sorted[n / 4];
+      sorted_ = r_;
+      std::nth_element(sorted_.begin(), sorted_.begin() + static_cast<long>(n / 4), sorted_.end());
+      const double q = sorted_[n / 4];
       for (size_t i = 0; i < n; ++i) {
-        use[i] = r[i] <= q;
+        use_[i] = r_[i] <= q;
       }
       double k2;
-      if (slope(xs, ys, use, &k2)) {
+      if (slope(xs_, ys_, use_, &k2)) {
         k = k2;
       }
     }
@@ -108,7 +110,7 @@ void TimeSync::refit() {
   skew_ = std::clamp(k, -1e-3, 1e-3);
   offset_ = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < n; ++i) {
-    offset_ = std::min(offset_, ys[i] - skew_ * xs[i]);
+    offset_ = std::min(offset_, ys_[i] - skew_ * xs_[i]);
   }
 }
 

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <vector>
 
 namespace bluefoot::upper {
 
@@ -53,6 +54,8 @@ class TimeSync {
 
   TimeSyncConfig config_;
   std::deque<Sample> samples_;
+  std::vector<double> xs_, ys_, r_, sorted_;  ///< refit() scratch
+  std::vector<char> use_;
   double x_ref_ = 0.0;
   double skew_ = 0.0;
   double offset_ = 0.0;
