@@ -24,7 +24,7 @@ bluefoot_project_flags(bluefoot_upper_testing)
 bluefoot_add_gtest(upper_drivers_test
   SOURCES drivers/scip_parser_test.cpp drivers/xv11_parser_test.cpp drivers/time_sync_test.cpp
           drivers/urg_driver_pty_test.cpp drivers/urg_drift_test.cpp
-          drivers/xv11_driver_pty_test.cpp
+          drivers/xv11_driver_pty_test.cpp drivers/xv11_drift_test.cpp
           drivers/lidar_fuzz_test.cpp
   LIBS bluefoot_upper_testing)
 
