@@ -232,7 +232,11 @@ ScipParser::Event ScipParser::line_done() {
         ++counters_.replies;
         return Event::kReply;
       }
-      if (l.size() < 2 || checksum(l.data(), l.size() - 1) != l.back()) {
+      // VV/PP/II lines are "NAME:value;" + sum, the sum over "NAME:value" (without the ';': the
+      // SCIP 2.0 specification's PP example, e.g. "DMIN:20;4"); TM's time line has no ';'.
+      if (l.size() < 2 ||
+          checksum(l.data(), l.size() - (l.size() >= 3 && l[l.size() - 2] == ';' ? 2 : 1)) !=
+              l.back()) {
         fail(&counters_.bad_checksum);
         start_echo();
         return Event::kNone;

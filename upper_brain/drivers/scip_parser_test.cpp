@@ -61,6 +61,25 @@ TEST(ScipParser, HandWrittenGdReply) {
   EXPECT_EQ(p.counters().errors(), 0u);
 }
 
+TEST(ScipParser, ParameterLinesAreSummedWithoutTheirSemicolon) {
+  // Lines of the URG-04LX's PP reply as the SCIP 2.0 specification prints them: the sum character
+  // covers "NAME:value", not the ';' before it (DMIN:20 sums to 452, 452 & 63 = 4 -> '4').
+  ScipParser p;
+  const std::string pp = "PP\n00P\nDMIN:20;4\nAMIN:44;7\nAMAX:725;o\nAFRT:384;6\nSCAN:600;e\n\n";
+  const Fed f = feed(p, pp);
+  ASSERT_EQ(f.replies.size(), 1u);
+  EXPECT_EQ(f.replies[0].echo, "PP");
+  EXPECT_EQ(f.replies[0].body_lines, 5);
+  EXPECT_EQ(p.counters().errors(), 0u);
+  // One wrong sum drops the reply and is counted.
+  const Fed bad = feed(p, "PP\n00P\nDMIN:20;5\n\n");
+  EXPECT_TRUE(bad.replies.empty());
+  EXPECT_EQ(p.counters().bad_checksum, 1u);
+  // TM's time line has no ';': its sum covers the whole line.
+  const std::string t = "TM1\n00P\n0000" + std::string(1, ScipParser::checksum("0000", 4)) + "\n\n";
+  EXPECT_EQ(feed(p, t).replies.size(), 1u);
+}
+
 TEST(ScipParser, Scip11AndScip20SwitchReplies) {
   ScipParser p;
   Fed f = feed(p, "SCIP2.0\n0\n\nSCIP2.0\n0Ee\n\nMD0044072501000\n00P\n\n");
