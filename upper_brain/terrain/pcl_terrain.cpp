@@ -97,11 +97,13 @@ void voxel_part(const Cloud& in, float leaf, Cloud* out, size_t* parts, int dept
     lo = lo.cwiseMin(p.getVector3fMap());
     hi = hi.cwiseMax(p.getVector3fMap());
   }
-  // The extent, not the position, decides the split; a far part is shifted instead.
-  const bool fits =
-      voxel_count(lo, hi, leaf) <= static_cast<double>(std::numeric_limits<int32_t>::max()) &&
-      voxel_count(Eigen::Vector3f::Zero(), hi - lo, leaf) <=
-          static_cast<double>(std::numeric_limits<int32_t>::max());
+  // The extent, not the position, decides the split (a far part is shifted instead): all its
+  // voxels in PCL's int index, and each axis's within float's exact integers once shifted.
+  bool fits = voxel_count(lo, hi, leaf) <= static_cast<double>(std::numeric_limits<int32_t>::max());
+  for (int k = 0; k < 3; ++k) {
+    const AxisVoxels a = axis_voxels(lo[k], hi[k], leaf);
+    fits = fits && a.hi - a.lo + 2.0 < kExactFloatIndex;
+  }
   if (fits || depth > 60) {
     voxel_fitting_part(in, leaf, lo, hi, out);
     ++*parts;

@@ -224,6 +224,23 @@ TEST(PclTerrain, VoxelGuardMovesACloudFarFromTheOriginBeforePclSeesIt) {
   }
 }
 
+TEST(PclTerrain, VoxelGuardSplitsALineLongerThanFloatsExactIndices) {
+  // 20 km along x at 1 mm: 2e7 voxels on one axis (within int, beyond float's 2^24 = 1.7e7).
+  Cloud c;
+  for (int k = 0; k <= 20; ++k) {
+    c.push_back(pcl::PointXYZ(1000.0f * static_cast<float>(k), 0.0f, 0.0f));
+  }
+  EXPECT_TRUE(voxel_index_overflows(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(20000, 0, 0), 1e-3f));
+  Cloud out;
+  EXPECT_GT(safe_voxel_filter(c, 1e-3f, &out), 1u);
+  ASSERT_EQ(out.size(), 21u);
+  std::sort(out.points.begin(), out.points.end(),
+            [](const pcl::PointXYZ& a, const pcl::PointXYZ& b) { return a.x < b.x; });
+  for (size_t k = 0; k <= 20; ++k) {
+    EXPECT_NEAR(out.points[k].x, c.points[k].x, 0.002f) << k;
+  }
+}
+
 TEST(PclTerrain, VoxelGuardGivesPclsResultWherePclWorks) {
   Cloud c;
   for (int k = 0; k < 5000; ++k) {
