@@ -9,20 +9,23 @@ add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 
 # LIDAR drivers: parsers as byte-in state machines, the serial port behind a small interface.
 add_library(bluefoot_upper_drivers STATIC
-  drivers/scip_parser.cpp drivers/urg_driver.cpp drivers/xv11_parser.cpp drivers/time_sync.cpp
+  drivers/scip_parser.cpp drivers/urg_driver.cpp drivers/xv11_parser.cpp drivers/xv11_driver.cpp drivers/time_sync.cpp
   drivers/termios_port.cpp drivers/custom_baud.cpp)
 target_include_directories(bluefoot_upper_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 bluefoot_project_flags(bluefoot_upper_drivers)
 
 # Test support: a simulated device behind a pseudo-terminal; the fuzz harness.
-add_library(bluefoot_upper_testing STATIC drivers/testing/pty_device.cpp drivers/lidar_fuzz.cpp)
+add_library(bluefoot_upper_testing STATIC drivers/testing/pty_device.cpp drivers/testing/virtual_port.cpp
+                                          drivers/lidar_fuzz.cpp)
 target_link_libraries(bluefoot_upper_testing PUBLIC bluefoot_upper_drivers bluefoot_lidar_wire util
                                                     pthread)
 bluefoot_project_flags(bluefoot_upper_testing)
 
 bluefoot_add_gtest(upper_drivers_test
   SOURCES drivers/scip_parser_test.cpp drivers/xv11_parser_test.cpp drivers/time_sync_test.cpp
-          drivers/urg_driver_pty_test.cpp drivers/lidar_fuzz_test.cpp
+          drivers/urg_driver_pty_test.cpp drivers/urg_drift_test.cpp
+          drivers/xv11_driver_pty_test.cpp drivers/xv11_drift_test.cpp
+          drivers/lidar_fuzz_test.cpp
   LIBS bluefoot_upper_testing)
 
 add_executable(upper_lidar_fuzz drivers/lidar_fuzz_main.cpp)
@@ -46,6 +49,16 @@ target_link_libraries(bluefoot_upper_terrain PUBLIC bluefoot::eigen bluefoot_lcm
 bluefoot_project_flags(bluefoot_upper_terrain)
 
 bluefoot_add_gtest(upper_terrain_test SOURCES terrain/terrain_test.cpp LIBS bluefoot_upper_terrain)
+
+# Surface reconstruction on small windows (MLS normals and curvature, greedy triangulation). Apart
+# from bluefoot_upper_terrain: libpcl_surface loads VTK's shared libraries (its optional
+# dependency), which only the users of this library need.
+find_package(PCL 1.10 REQUIRED COMPONENTS surface)
+add_library(bluefoot_upper_surface STATIC terrain/surface_patch.cpp)
+target_link_libraries(bluefoot_upper_surface PUBLIC bluefoot_upper_terrain ${PCL_SURFACE_LIBRARIES})
+bluefoot_project_flags(bluefoot_upper_surface)
+bluefoot_add_gtest(upper_surface_test SOURCES terrain/surface_patch_test.cpp
+  LIBS bluefoot_upper_surface)
 
 # The RM48 link (EXI Tables 7-8). bluefoot_exi is PRIVATE: its EIGEN_NO_MALLOC stays in here.
 add_library(bluefoot_upper_link STATIC link/rm48_link.cpp)
@@ -72,8 +85,10 @@ bluefoot_project_flags(bluefoot_upper_vision)
 bluefoot_add_gtest(upper_vision_test SOURCES vision/vision_test.cpp LIBS bluefoot_upper_vision)
 
 # Per-call costs (tools/bluefoot bench upper).
-add_executable(upper_benchmark bench/upper_benchmark.cpp)
+add_executable(upper_benchmark bench/upper_benchmark.cpp bench/surface_benchmark.cpp
+                               bench/xv11_benchmark.cpp)
 target_link_libraries(upper_benchmark PRIVATE bluefoot_upper_nav bluefoot_upper_vision
+                                              bluefoot_upper_surface
                                               bluefoot_upper_drivers bluefoot_lidar_wire
                                               benchmark::benchmark)
 bluefoot_project_flags(upper_benchmark)
