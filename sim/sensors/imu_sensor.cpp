@@ -26,6 +26,12 @@ void ImuSensor::after_step(const World& world) {
   }
   v1_prev_ = v1;
   v2_prev_ = v2;
+  if (have_prev_) {
+    a1_sum_W_ += a1_W_;
+    a2_sum_W_ += a2_W_;
+    w_sum_W_ += world.trunk_angular_velocity_W();
+    ++sum_n_;
+  }
   have_prev_ = true;
 }
 
@@ -46,9 +52,19 @@ hal::ImuSample ImuSensor::sample(const World& world, uint64_t stamp_us) {
   const Eigen::Matrix3d R_WB = world.trunk_pose().linear();
   const Eigen::Vector3d g_W(0, 0, -world.config().gravity_mps2);
   // Specific force: what an accelerometer feels, a - g, in B.
-  const Eigen::Vector3d f1 = R_WB.transpose() * (a1_W_ - g_W);
-  const Eigen::Vector3d f2 = R_WB.transpose() * (a2_W_ - g_W);
-  const Eigen::Vector3d w = R_WB.transpose() * world.trunk_angular_velocity_W();
+  Eigen::Vector3d a1 = a1_W_, a2 = a2_W_, w_W = world.trunk_angular_velocity_W();
+  if (config_.average && sum_n_ > 0) {
+    a1 = a1_sum_W_ / sum_n_;
+    a2 = a2_sum_W_ / sum_n_;
+    w_W = w_sum_W_ / sum_n_;
+  }
+  a1_sum_W_.setZero();
+  a2_sum_W_.setZero();
+  w_sum_W_.setZero();
+  sum_n_ = 0;
+  const Eigen::Vector3d f1 = R_WB.transpose() * (a1 - g_W);
+  const Eigen::Vector3d f2 = R_WB.transpose() * (a2 - g_W);
+  const Eigen::Vector3d w = R_WB.transpose() * w_W;
   const Eigen::Vector3d m = R_WB.transpose() * config_.field_W_T;
   const Eigen::Vector3d gyro = corrupt(w, config_.gyro);
   const Eigen::Vector3d acc1 = corrupt(f1, config_.accel);

@@ -29,6 +29,10 @@ struct ImuConfig {
   ImuChannelNoise gyro{Eigen::Vector3d::Zero(), 0.002, 0.0011};  ///< rad/s (about 0.06 deg/s LSB)
   ImuChannelNoise accel{Eigen::Vector3d::Zero(), 0.02, 0.0024};  ///< m/s^2 (0.244 mg LSB)
   ImuChannelNoise mag{Eigen::Vector3d::Zero(), 1.0e-7, 1.0e-7};  ///< T (1 mG LSB)
+  /// Gyro and accelerometers average the physics steps since the previous sample (the
+  /// MPU-9250's internal 1 kHz sampling, low-pass and decimation); false: the last step only
+  /// (servo transients in step with the 100 Hz control then alias to a DC error).
+  bool average = true;
 };
 
 class ImuSensor {
@@ -47,6 +51,10 @@ class ImuSensor {
   Rng rng_;
   Eigen::Vector3d v1_prev_ = Eigen::Vector3d::Zero(), v2_prev_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d a1_W_ = Eigen::Vector3d::Zero(), a2_W_ = Eigen::Vector3d::Zero();
+  // Sums of the steps since the last sample: the part's anti-aliasing (box) filter.
+  Eigen::Vector3d a1_sum_W_ = Eigen::Vector3d::Zero(), a2_sum_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_sum_W_ = Eigen::Vector3d::Zero();
+  int sum_n_ = 0;
   bool have_prev_ = false;
 };
 
