@@ -58,6 +58,23 @@ void reset_window(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, uint64_t sta
   s.accel_n = T(0);
   s.accel_window_start_us = stamp_us;
   s.accel_window_end_us = stamp_us + window_us(m);
+  s.accel_w_sum = T(0);
+}
+
+/// Variance [(m/s^2)^2 per axis] of a window mean from its samples' rotation into the present
+/// body frame, which does not average down with the window's length: with a gyro scale error e
+/// the rotation of a window turned by mean|w| span is wrong by up to e mean|w| span, half of
+/// that on average over its samples, so g e mean|w| span / 2 of error on the mean.
+/// Why the lever arm left after the model's correction (one accelerometer at an unknown point)
+/// is not a term here: de-weighting fast-rotation windows by r mean|w|^2 (r = 1-5 cm) made the
+/// worst hand-held tilt worse (docs/attitude.md): there the gyro's scale error tilts the
+/// estimate faster than the lever arm biases the window, and the gravity update is the only
+/// correction.
+template <typename T>
+T rotation_variance(const AttitudeModelT<T>& m, const AttitudeStateT<T>& s, T span) {
+  const T n = s.accel_n > T(0) ? s.accel_n : T(1);
+  const T turn = m.gravity * m.gyro_scale_error * (s.accel_w_sum / n) * span * T(0.5);
+  return turn * turn;
 }
 
 template <typename T>
@@ -99,6 +116,7 @@ void start(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const AttitudeInput
   s.accel_lp = f;
   s.rest_s = T(0);
   s.mag_reject_s = T(0);
+  s.rate_radps = in.gyro_radps - s.gyro_bias;
   reset_window(m, s, in.stamp_us);
   {
     // A (re-)start knows nothing of the motion: the noise starts from the prior.
@@ -109,7 +127,6 @@ void start(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const AttitudeInput
   s.since_start_s = T(0);
   s.last_stamp_us = in.stamp_us;
   s.gyro_prev = in.gyro_radps;
-  s.rate_radps = in.gyro_radps - s.gyro_bias;
   s.last_dt_s = m.max_step_s;
   s.initialized = true;
 }
@@ -170,6 +187,7 @@ void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>
   }
   s.accel_sum_B += f;
   s.accel_n += T(1);
+  s.accel_w_sum += s.rate_radps.norm();
   s.last.accel_tried = false;
   // The sample nearest the window's end closes it.
   if (stamp_us + dt_us / 2U < s.accel_window_end_us) {
@@ -183,7 +201,8 @@ void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>
   const T floor2 = m.accel_dynamic_floor * m.accel_dynamic_floor;
   const T density2 = s.accel_noise_density2 > floor2 ? s.accel_noise_density2 : floor2;
   // The density covers the sensors' white noise too (its window variance is sigma^2 dt / span).
-  const T var_f = density2 / span;
+  const T var_rot = rotation_variance(m, s, span);
+  const T var_f = density2 / span + var_rot;
   AccelUpdateInfo<T> info;
   UpdateResult r = ekf_accel_update(m, s, f_mean, var_f, false, &info);
   if (r != UpdateResult::kRejectedGate && s.since_start_s >= m.mag_warmup_s) {
@@ -191,7 +210,8 @@ void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>
     // Innovation covariance matching: what |y|^2 holds beyond the state's share is the
     // measurement's (2 dof), as a density. One window may raise it by at most a factor 30 (one
     // freak window is not the noise).
-    T sample = (info.y2 - info.hph_trace) * T(0.5) * m.gravity * m.gravity * span;
+    // The rotation's share is known and not the noise: it is not learned.
+    T sample = ((info.y2 - info.hph_trace) * T(0.5) * m.gravity * m.gravity - var_rot) * span;
     const T cap = T(30) * density2;
     sample = sample < cap ? sample : cap;
     const T a = span < m.accel_adapt_tau_s ? span / m.accel_adapt_tau_s : T(1);

@@ -137,6 +137,7 @@ struct AttitudeStateT {
   T accel_n = T(0);                         ///< samples in the window
   uint64_t accel_window_start_us = 0;       ///< stamp the window's span starts at [us]
   uint64_t accel_window_end_us = 0;         ///< the sample nearest this closes it [us]
+  T accel_w_sum = T(0);                     ///< sum of |w| of the window's samples [rad/s]
   T accel_noise_density2 = T(0);            ///< adapted density^2 [(m/s^2)^2 s]; 0: not yet
   T since_start_s = T(0);                   ///< time since the last (re-)start [s]
   // rest detector
