@@ -38,6 +38,7 @@ bluefoot_add_gtest(bluefoot_sim_world_test
 find_package(yaml-cpp REQUIRED)
 add_library(bluefoot_sim_run STATIC
   scenario/scenario.cpp scenario/map_reader.cpp control/stand_controller.cpp run/metrics.cpp
+  scenario/free_path.cpp scenario/random_boxes.cpp
   run/simulation.cpp
   run/sim_messages.cpp
   run/servo_bus_endpoint.cpp run/attitude_metrics.cpp firmware/firmware_rig.cpp

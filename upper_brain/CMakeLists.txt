@@ -89,6 +89,25 @@ bluefoot_add_gtest(upper_stairs_sil_test SOURCES sil/stairs_terrain_test.cpp
   LIBS bluefoot_upper_terrain bluefoot_upper_link bluefoot_upper_drivers bluefoot_lidar_wire
        bluefoot_upper_sil)
 
+# The upper brain in the walking simulation, in process (docs/upper_brain.md, "In the loop"):
+# the ODROID's devices on the simulator's side (URG emulator on a simulated line, the RM48 link),
+# kept apart from the PCL/OpenCV code by a header without simulator types.
+add_library(bluefoot_upper_sil_devices STATIC sil/odroid_devices.cpp sil/sim_serial_port.cpp)
+target_include_directories(bluefoot_upper_sil_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bluefoot_upper_sil_devices PUBLIC bluefoot::eigen bluefoot::lcm
+                      PRIVATE bluefoot_sim_run bluefoot_lidar_wire)
+bluefoot_project_flags(bluefoot_upper_sil_devices)
+add_library(bluefoot_upper_sil_node STATIC sil/odroid_sil.cpp app/upper_node.cpp)
+target_include_directories(bluefoot_upper_sil_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bluefoot_upper_sil_node PUBLIC bluefoot_upper_sil_devices
+  PRIVATE bluefoot_upper_nav bluefoot_upper_vision bluefoot_upper_link bluefoot_upper_drivers)
+bluefoot_project_flags(bluefoot_upper_sil_node)
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp)
+target_link_libraries(bluefoot_nav_sim PRIVATE bluefoot_upper_sil_node bluefoot_sim_run
+                                               nlohmann_json::nlohmann_json)
+bluefoot_project_flags(bluefoot_nav_sim)
+
 # The program (tools/bluefoot upper).
 add_executable(bluefoot_upper app/upper_main.cpp app/upper_node.cpp)
 target_link_libraries(bluefoot_upper PRIVATE bluefoot_upper_nav bluefoot_upper_vision

@@ -47,6 +47,12 @@ Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
   scenario_.world.physics.step_s = 1.0 / static_cast<double>(model_.rates.simulator_hz);
   step_us_ = static_cast<int64_t>(std::llround(scenario_.world.physics.step_s * 1e6));
   scenario_.world.terrain.seed = derive_seed(scenario_.seed, "terrain");
+  if (scenario_.goal_xy_m) {  // `random_boxes:` (nav_*): the seed picks the world
+    const std::vector<BoxObstacle> boxes =
+        random_boxes(scenario_.random_boxes, scenario_.seed, scenario_.start_xyz_m.head<2>(),
+                     *scenario_.goal_xy_m, scenario_.world.obstacles);
+    scenario_.world.obstacles.insert(scenario_.world.obstacles.end(), boxes.begin(), boxes.end());
+  }
   world_ = std::make_unique<World>(model_, scenario_.world);
   harness_ = std::make_unique<SilHarness>(*lcm_, step_us_);
   controller_ = std::make_unique<StandController>(model_, scenario_.controller);

@@ -226,19 +226,21 @@ std::vector<std::pair<std::string, double>> MapReader::params(const std::string&
   return out;
 }
 
-Eigen::Vector3d MapReader::vector3(const std::string& key, const Eigen::Vector3d& def, double lo,
-                                   double hi, const char* unit) {
+template <int N>
+Eigen::Matrix<double, N, 1> MapReader::vector_n(const std::string& key,
+                                                const Eigen::Matrix<double, N, 1>& def, double lo,
+                                                double hi, const char* unit) {
   YAML::Node n = child(key);
   if (!n) {
     return def;
   }
   std::ostringstream what;
-  what << "a list of 3 numbers (" << unit << ") in [" << lo << ", " << hi << "]";
-  if (!n.IsSequence() || n.size() != 3) {
+  what << "a list of " << N << " numbers (" << unit << ") in [" << lo << ", " << hi << "]";
+  if (!n.IsSequence() || n.size() != static_cast<size_t>(N)) {
     fail(key_path(key), what.str(), n);
   }
-  Eigen::Vector3d v;
-  for (size_t i = 0; i < 3; ++i) {
+  Eigen::Matrix<double, N, 1> v;
+  for (size_t i = 0; i < static_cast<size_t>(N); ++i) {
     const YAML::Node e = n[i];
     double x = 0.0;
     if (!e.IsScalar()) {
@@ -255,6 +257,16 @@ Eigen::Vector3d MapReader::vector3(const std::string& key, const Eigen::Vector3d
     v[static_cast<Eigen::Index>(i)] = x;
   }
   return v;
+}
+
+Eigen::Vector3d MapReader::vector3(const std::string& key, const Eigen::Vector3d& def, double lo,
+                                   double hi, const char* unit) {
+  return vector_n<3>(key, def, lo, hi, unit);
+}
+
+Eigen::Vector2d MapReader::vector2(const std::string& key, const Eigen::Vector2d& def, double lo,
+                                   double hi, const char* unit) {
+  return vector_n<2>(key, def, lo, hi, unit);
 }
 
 std::vector<std::pair<double, double>> MapReader::intervals(const std::string& key, double lo,

@@ -45,6 +45,9 @@ class MapReader {
   /// Three numbers, each in [lo, hi].
   Eigen::Vector3d vector3(const std::string& key, const Eigen::Vector3d& def, double lo, double hi,
                           const char* unit);
+  /// Two numbers, each in [lo, hi].
+  Eigen::Vector2d vector2(const std::string& key, const Eigen::Vector2d& def, double lo, double hi,
+                          const char* unit);
 
   /// A list of [FROM, TO] pairs with lo <= FROM < TO <= hi (time windows); empty when absent.
   std::vector<std::pair<double, double>> intervals(const std::string& key, double lo, double hi,
@@ -61,6 +64,10 @@ class MapReader {
 
  private:
   YAML::Node child(const std::string& key);
+  template <int N>
+  Eigen::Matrix<double, N, 1> vector_n(const std::string& key,
+                                       const Eigen::Matrix<double, N, 1>& def, double lo, double hi,
+                                       const char* unit);
 
   YAML::Node node_;
   std::string path_;

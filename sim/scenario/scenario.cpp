@@ -205,6 +205,36 @@ size_t first_invalid_utf8(const std::string& t) {
   return std::string::npos;
 }
 
+// `goal:` and `random_boxes:` (the nav_* scenarios, docs/simulator.md).
+void read_goal(MapReader& top, Scenario& s) {
+  {
+    MapReader g = top.map("goal");
+    const Eigen::Vector2d nan(NAN, NAN);
+    const Eigen::Vector2d p = g.vector2("position_m", nan, -kMaxPosition_m, kMaxPosition_m, "m");
+    g.finish();
+    if (p.allFinite()) {
+      s.goal_xy_m = p;
+    }
+  }
+  MapReader r = top.map("random_boxes");
+  RandomBoxesConfig& c = s.random_boxes;
+  c.count = static_cast<int>(r.integer("count", 0, 0, 50));
+  c.side_min_m = r.number("side_min_m", c.side_min_m, 0.02, 2.0, "m");
+  c.side_max_m = r.number("side_max_m", c.side_max_m, 0.02, 2.0, "m");
+  r.require(c.side_max_m >= c.side_min_m, "side_max_m", "a side_max_m >= side_min_m");
+  c.height_m = r.number("height_m", c.height_m, kMinObstacle_m, 2.0, "m");
+  c.area_min_m = r.vector2("area_min_m", c.area_min_m, -kMaxPosition_m, kMaxPosition_m, "m");
+  c.area_max_m = r.vector2("area_max_m", c.area_max_m, -kMaxPosition_m, kMaxPosition_m, "m");
+  r.require((c.area_max_m - c.area_min_m).minCoeff() > 0.0, "area_max_m",
+            "an area_max_m above area_min_m in x and y");
+  r.require((c.area_max_m - c.area_min_m).maxCoeff() <= 20.0, "area_max_m",
+            "an area of at most 20 m per side");
+  c.clearance_m = r.number("clearance_m", c.clearance_m, 0.0, 5.0, "m");
+  r.finish();
+  top.require(c.count == 0 || s.goal_xy_m.has_value(), "random_boxes",
+              "a goal (key 'goal') to keep a free path to");
+}
+
 Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   Scenario s;
   s.source = source;
@@ -240,6 +270,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
     s.commands.push_back(seg);
   }
   read_sensors(top.map("sensors"), s);
+  read_goal(top, s);
   s.faults = parse_faults(top.map("faults"));
   {
     MapReader g = top.map("log");

@@ -14,6 +14,7 @@
 #include "control/stand_controller.h"
 #include "link/uart_line.h"
 #include "scenario/faults.h"
+#include "scenario/random_boxes.h"
 #include "sensors/battery_model.h"
 #include "sensors/imu_sensor.h"
 #include "sensors/lidar_sensor.h"
@@ -73,6 +74,12 @@ struct Scenario {
   double truth_rate_hz = 100.0;   ///< lcmt_sim_truth in the log
   double feedback_rate_hz = 0.0;  ///< lcmt_joint_feedback; 0: the servo bus rate of the model
   FaultsConfig faults;            ///< `faults:` (scenario/faults.h)
+  /// `goal: {position_m: [X, Y]}`: the coloured goal object on the ground (a marker the camera
+  /// sees; no collision, the LIDARs do not see it), the target of the nav_* runs.
+  std::optional<Eigen::Vector2d> goal_xy_m;
+  /// `random_boxes:` (scenario/random_boxes.h): seeded boxes added to `obstacles` when the run
+  /// is built (so that --seed picks the world); needs `goal`.
+  RandomBoxesConfig random_boxes;
 };
 
 /// Loads `path` (a regular file of at most kMaxScenarioBytes); throws

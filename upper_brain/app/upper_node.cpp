@@ -18,7 +18,22 @@ UpperNode::UpperNode(const UpperNodeConfig& config)
     : config_(config),
       mapper_(config.projection, config.map),
       nav_(config.nav),
-      tracker_(config.tracker) {}
+      tracker_(config.tracker),
+      goal_est_W_(config.goal_W) {}
+
+double UpperNode::yaw() const {
+  const TrunkPose& p = poses_.latest();
+  return std::atan2(2.0 * (p.q_WB.w() * p.q_WB.z() + p.q_WB.x() * p.q_WB.y()),
+                    1.0 - 2.0 * (p.q_WB.y() * p.q_WB.y() + p.q_WB.z() * p.q_WB.z()));
+}
+
+Eigen::Vector3d UpperNode::pose_xy_yaw() const {
+  if (poses_.size() == 0) {
+    return Eigen::Vector3d::Zero();
+  }
+  const TrunkPose& p = poses_.latest();
+  return Eigen::Vector3d(p.p_WB_m.x(), p.p_WB_m.y(), yaw());
+}
 
 void UpperNode::on_state(const StateSample& s) {
   if (poses_.add(trunk_pose_from_rpy(s.orientation_rad.data(), s.trunk_position_m.data(), s.t_s))) {
@@ -44,27 +59,38 @@ void UpperNode::on_frame(const cv::Mat& bgr) {
   if (d.found) {
     goal_area_px_ = d.area_px;
   }
+  // A sighting near enough corrects the goal estimate in the odometry frame: the odometry has
+  // drifted by then (it integrates the commanded twist), the camera sees where the goal is now.
+  const std::optional<Eigen::Vector2d> b = camera_goal_in_body();
+  if (d.found && track_.measured && b && poses_.size() > 0 &&
+      b->norm() < config_.camera_trust_range_m) {
+    const TrunkPose& p = poses_.latest();
+    const Eigen::Vector2d w = p.p_WB_m.head<2>() + Eigen::Rotation2Dd(yaw()) * *b;
+    goal_est_W_ =
+        goal_est_W_ ? Eigen::Vector2d(*goal_est_W_ + config_.camera_gain * (w - *goal_est_W_)) : w;
+  }
+}
+
+std::optional<Eigen::Vector2d> UpperNode::camera_goal_in_body() const {
+  if (!track_.tracking) {
+    return std::nullopt;
+  }
+  // Bearing from the column, range from the apparent radius (pinhole: r_px = f R / range).
+  const CameraModel& cam = config_.camera;
+  const double f = 0.5 * cam.width / std::tan(0.5 * cam.hfov_rad);
+  const double bearing = cam.bearing_of(track_.u);
+  const double r_px = std::max(2.0, std::sqrt(std::max(1.0, goal_area_px_) / M_PI));
+  const double range = f * config_.goal_radius_m / r_px;
+  return Eigen::Vector2d(range * std::cos(bearing), range * std::sin(bearing)) +
+         cam.p_BC_m.head<2>();
 }
 
 std::optional<Eigen::Vector2d> UpperNode::goal_in_body() const {
-  if (track_.tracking) {
-    // Bearing from the column, range from the apparent radius (pinhole: r_px = f R / range).
-    const CameraModel& cam = config_.camera;
-    const double f = 0.5 * cam.width / std::tan(0.5 * cam.hfov_rad);
-    const double bearing = cam.bearing_of(track_.u);
-    const double r_px = std::max(2.0, std::sqrt(std::max(1.0, goal_area_px_) / M_PI));
-    const double range = f * config_.goal_radius_m / r_px;
-    return Eigen::Vector2d(range * std::cos(bearing), range * std::sin(bearing)) +
-           cam.p_BC_m.head<2>();
-  }
-  if (config_.goal_W && poses_.size() > 0) {
+  if (poses_.size() > 0 && goal_est_W_) {
     const TrunkPose& p = poses_.latest();
-    const double yaw = std::atan2(2.0 * (p.q_WB.w() * p.q_WB.z() + p.q_WB.x() * p.q_WB.y()),
-                                  1.0 - 2.0 * (p.q_WB.y() * p.q_WB.y() + p.q_WB.z() * p.q_WB.z()));
-    const Eigen::Vector2d d = *config_.goal_W - p.p_WB_m.head<2>();
-    return Eigen::Rotation2Dd(-yaw) * d;
+    return Eigen::Rotation2Dd(-yaw()) * (*goal_est_W_ - p.p_WB_m.head<2>());
   }
-  return std::nullopt;
+  return camera_goal_in_body();  // no mission point: the camera alone
 }
 
 std::vector<Eigen::Vector2d> UpperNode::obstacles_in_body() const {
@@ -104,6 +130,7 @@ UpperCommand UpperNode::command(double dt) {
   const std::optional<Eigen::Vector2d> goal = goal_in_body();
   if (goal) {
     const NavCommand n = nav_.update(*goal, obstacles_in_body(), dt);
+    nav_cmd_ = n;
     c.forward_velocity_mps = static_cast<float>(n.forward_mps);
     c.turning_rate_radps = static_cast<float>(n.turn_radps);
   }

@@ -29,7 +29,11 @@ struct UpperNodeConfig {
   double standing_height_m = 0.12;        ///< trunk above the ground it stands on
   double obstacle_height_m = 0.06;        ///< higher than a step the gait can take: an obstacle
   double step_period_s = 0.5;             ///< footholds are planned this far ahead
-  std::optional<Eigen::Vector2d> goal_W;  ///< a known goal (world), used when none is tracked
+  std::optional<Eigen::Vector2d> goal_W;  ///< a known goal (odometry frame), the mission
+  /// Camera sightings nearer than this correct the goal estimate (farther, the range from the
+  /// blob's size is too coarse: a 6 cm ball is a few rendered pixels across at 2 m).
+  double camera_trust_range_m = 1.3;
+  double camera_gain = 0.2;  ///< per sighting, toward the camera's goal position
 };
 
 struct NodeStats {
@@ -50,9 +54,17 @@ class UpperNode {
   const NodeStats& stats() const { return stats_; }
   const TrackState& track() const { return track_; }
   bool have_pose() const { return poses_.size() > 0; }
+  /// The last navigation command (at_goal, escaping).
+  const NavCommand& navigation() const { return nav_cmd_; }
+  /// The goal in the odometry frame: the mission point, corrected by the camera's sightings.
+  const std::optional<Eigen::Vector2d>& goal_estimate() const { return goal_est_W_; }
+  /// The latest trunk estimate: x, y (odometry frame) and yaw.
+  Eigen::Vector3d pose_xy_yaw() const;
 
  private:
   std::optional<Eigen::Vector2d> goal_in_body() const;
+  std::optional<Eigen::Vector2d> camera_goal_in_body() const;
+  double yaw() const;
   std::vector<Eigen::Vector2d> obstacles_in_body() const;
 
   UpperNodeConfig config_;
@@ -64,6 +76,8 @@ class UpperNode {
   cv::Mat hsv_, mask_;
   StateSample last_state_;
   double goal_area_px_ = 0.0;
+  std::optional<Eigen::Vector2d> goal_est_W_;
+  NavCommand nav_cmd_;
   NodeStats stats_;
 };
 
