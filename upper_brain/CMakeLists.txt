@@ -55,7 +55,7 @@ bluefoot_project_flags(bluefoot_upper_link)
 bluefoot_add_gtest(upper_link_test SOURCES link/rm48_link_test.cpp LIBS bluefoot_upper_link)
 
 # Footholds on the map and potential-field navigation.
-add_library(bluefoot_upper_nav STATIC nav/foothold_cost.cpp nav/potential_field.cpp)
+add_library(bluefoot_upper_nav STATIC nav/foothold_cost.cpp nav/potential_field.cpp nav/grid_planner.cpp)
 target_link_libraries(bluefoot_upper_nav PUBLIC bluefoot_upper_terrain)
 bluefoot_project_flags(bluefoot_upper_nav)
 bluefoot_add_gtest(upper_nav_test SOURCES nav/nav_test.cpp LIBS bluefoot_upper_nav)

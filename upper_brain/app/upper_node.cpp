@@ -19,7 +19,8 @@ UpperNode::UpperNode(const UpperNodeConfig& config)
       mapper_(config.projection, config.map),
       nav_(config.nav),
       tracker_(config.tracker),
-      goal_est_W_(config.goal_W) {}
+      goal_est_W_(config.goal_W),
+      planner_(config.planner) {}
 
 double UpperNode::yaw() const {
   const TrunkPose& p = poses_.latest();
@@ -39,12 +40,18 @@ void UpperNode::on_state(const StateSample& s) {
   if (poses_.add(trunk_pose_from_rpy(s.orientation_rad.data(), s.trunk_position_m.data(), s.t_s))) {
     last_state_ = s;
     ++stats_.states;
+    if (first_state_s_ < 0.0) {
+      first_state_s_ = s.t_s;
+    }
   }
 }
 
 void UpperNode::on_scan(const ScanView& scan) {
   const double t0 = cpu_s();
   mapper_.add_scan(poses_, scan);
+  if (config_.use_planner && poses_.size() > 0) {
+    planner_.update(mapper_.map(), poses_.latest().p_WB_m.z() - config_.standing_height_m);
+  }
   stats_.fuse_s += cpu_s() - t0;
   ++stats_.scans;
 }
@@ -127,7 +134,27 @@ UpperCommand UpperNode::command(double dt) {
   const TrunkPose& p = poses_.latest();
   for (int k = 0; k < 3; ++k)
     c.trunk_position_m[static_cast<size_t>(k)] = static_cast<float>(p.p_WB_m[k]);
-  const std::optional<Eigen::Vector2d> goal = goal_in_body();
+  std::optional<Eigen::Vector2d> goal = goal_in_body();
+  if (last_state_.t_s - first_state_s_ < config_.start_delay_s) {
+    goal.reset();  // still standing up: no walking command yet
+  }
+  if (goal && config_.use_planner && goal_est_W_) {
+    // The field follows a carrot on the planned path (nav/grid_planner.h).
+    if (stats_.commands % static_cast<uint64_t>(config_.plan_every_commands) == 1 || !plan_.found) {
+      plan_ = planner_.plan(p.p_WB_m.head<2>(), *goal_est_W_);
+      ++stats_.plans;
+      stats_.plans_failed += !plan_.found;
+    }
+    nav_.set_escape_enabled(!plan_.found);
+    if (plan_.found && !plan_.carrot_is_goal) {
+      Eigen::Vector2d d = plan_.carrot - p.p_WB_m.head<2>();
+      const double n = d.norm();
+      // A carrot never nearer than the lookahead: the field must not read it as the goal.
+      d = n > 1e-6 ? Eigen::Vector2d(d * std::max(1.0, config_.planner.lookahead_m / n))
+                   : Eigen::Vector2d(*goal);
+      goal = Eigen::Rotation2Dd(-yaw()) * d;
+    }
+  }
   if (goal) {
     const NavCommand n = nav_.update(*goal, obstacles_in_body(), dt);
     nav_cmd_ = n;

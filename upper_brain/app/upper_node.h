@@ -10,6 +10,7 @@
 
 #include "link/rm48_link.h"
 #include "nav/foothold_cost.h"
+#include "nav/grid_planner.h"
 #include "nav/potential_field.h"
 #include "terrain/terrain_mapper.h"
 #include "vision/goal_tracker.h"
@@ -22,6 +23,12 @@ struct UpperNodeConfig {
   ElevationMapConfig map;
   FootholdModel foothold;
   PotentialFieldModel nav;
+  GridPlannerModel planner;
+  bool use_planner = true;  ///< the global layer under the field (nav/grid_planner.h)
+  int plan_every_commands = 5;
+  /// No walking command before the state stream is this old: the motion brain stands up and the
+  /// EKF's attitude settles first (stand_up_s + settle_s of the motion brain, about 2.5 s).
+  double start_delay_s = 3.0;
   GoalColour colour;
   TrackerConfig tracker;
   CameraModel camera;
@@ -38,6 +45,7 @@ struct UpperNodeConfig {
 
 struct NodeStats {
   uint64_t states = 0, scans = 0, frames = 0, detections = 0, commands = 0, footholds = 0;
+  uint64_t plans = 0, plans_failed = 0;
   double fuse_s = 0.0;  ///< CPU seconds in scan fusion
   double vision_s = 0.0;
 };
@@ -78,6 +86,10 @@ class UpperNode {
   double goal_area_px_ = 0.0;
   std::optional<Eigen::Vector2d> goal_est_W_;
   NavCommand nav_cmd_;
+  GridPlanner planner_;
+  PlanResult plan_;
+  uint64_t plans_ = 0;
+  double first_state_s_ = -1.0;
   NodeStats stats_;
 };
 

@@ -24,6 +24,17 @@ void PotentialField::reset() {
   escaping_ = false;
 }
 
+void PotentialField::set_escape_enabled(bool on) {
+  if (on && !escape_enabled_) {
+    best_dist_ = 1e9;  // progress is measured afresh from here
+    best_time_ = time_s_;
+  }
+  if (!on) {
+    escaping_ = false;
+  }
+  escape_enabled_ = on;
+}
+
 NavCommand PotentialField::update(const Eigen::Vector2d& goal,
                                   const std::vector<Eigen::Vector2d>& obs, double dt) {
   NavCommand cmd;
@@ -139,7 +150,10 @@ NavCommand PotentialField::update(const Eigen::Vector2d& goal,
     best_dist_ = dg;
     best_time_ = time_s_;
   }
-  if (!escaping_ && time_s_ - best_time_ > m_.stall_window_s) {
+  if (!escape_enabled_) {
+    best_time_ = time_s_;
+  }
+  if (!escaping_ && escape_enabled_ && time_s_ - best_time_ > m_.stall_window_s) {
     escaping_ = true;
     escape_dist_ = dg;
     escape_start_s_ = time_s_;

@@ -56,6 +56,9 @@ class PotentialField {
   /// The force the field exerts (robot frame) for the last update, for tests and logs.
   const Eigen::Vector2d& force() const { return force_; }
   void reset();
+  /// Off while a global planner (grid_planner.h) routes around the obstacles: the stall test
+  /// measures progress to the goal, which a carrot on a detour does not show.
+  void set_escape_enabled(bool on);
 
  private:
   PotentialFieldModel m_;
@@ -68,6 +71,7 @@ class PotentialField {
   double escape_dist_ = 0.0;  ///< distance to the goal when the escape began
   double escape_start_s_ = 0.0;
   int escape_side_ = 1;  ///< +1 keep the obstacle on the right
+  bool escape_enabled_ = true;
 };
 
 }  // namespace bluefoot::upper

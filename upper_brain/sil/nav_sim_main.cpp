@@ -8,6 +8,7 @@
 // Exit codes as bluefoot_sim's (docs/running.md): 2 usage, 3 scenario refused, 4 log, 5 diverged.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -42,7 +43,7 @@ nlohmann::ordered_json or_null(bool valid, double v) {
 int main(int argc, char** argv) {
   using namespace bluefoot;
   sim::install_stop_handlers();
-  std::string scenario_path, log_path, out_dir;
+  std::string scenario_path, log_path, out_dir, trace_path;
   sim::ScenarioOverrides over;
   bool json = false, progress = false, camera = true;
   for (int i = 1; i < argc; ++i) {
@@ -63,6 +64,8 @@ int main(int argc, char** argv) {
       log_path = value("--log");
     } else if (a == "--out") {
       out_dir = value("--out");
+    } else if (a == "--trace") {
+      trace_path = value("--trace");
     } else if (a == "--no-camera") {
       camera = false;
     } else if (a == "--progress") {
@@ -124,6 +127,26 @@ int main(int argc, char** argv) {
     upper::OdroidSil odroid(s, oc);
     upper::NavMetrics metrics(s);
     s.harness().add_post_step([&](int64_t) { reached = metrics.reached(); });
+    // --trace FILE: 5 Hz CSV of the true and the estimated trunk and the navigator's command.
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace(
+        trace_path.empty() ? nullptr : std::fopen(trace_path.c_str(), "w"), &std::fclose);
+    if (trace) {
+      std::fprintf(trace.get(),
+                   "t_s,x_m,y_m,yaw_rad,est_x_m,est_y_m,est_yaw_rad,goal_x_m,"
+                   "goal_y_m,forward_mps,turn_radps,escaping\n");
+      s.harness().add_post_step([&](int64_t t_us) {
+        if ((t_us + 1000) % 200000 != 0) {
+          return;
+        }
+        const Eigen::Isometry3d T = s.world().trunk_pose();
+        const double yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
+        const upper::OdroidSilStats st = odroid.stats();
+        std::fprintf(trace.get(), "%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d\n",
+                     s.world().time_s(), T.translation().x(), T.translation().y(), yaw, st.pose_x_m,
+                     st.pose_y_m, st.pose_yaw_rad, st.goal_est_x_m, st.goal_est_y_m, st.forward_mps,
+                     st.turn_radps, st.escaping ? 1 : 0);
+      });
+    }
     r = s.run();
     nav = metrics.figures();
     up = odroid.stats();

@@ -144,6 +144,9 @@ OdroidSilStats OdroidSil::stats() const {
   s.link_rejected = impl_->link.counters().rejected_frames;
   s.commands_sent = impl_->link.counters().commands_sent;
   s.at_goal = impl_->node->navigation().at_goal;
+  s.escaping = impl_->node->navigation().escaping;
+  s.forward_mps = impl_->node->navigation().forward_mps;
+  s.turn_radps = impl_->node->navigation().turn_radps;
   const std::optional<Eigen::Vector2d> g = impl_->node->goal_estimate();
   if (g) {
     s.goal_est_x_m = g->x();

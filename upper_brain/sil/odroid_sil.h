@@ -35,6 +35,8 @@ struct OdroidSilStats {
   uint64_t link_states = 0, link_rejected = 0, commands_sent = 0;
   uint64_t escapes = 0;                           ///< local-minimum escapes begun
   bool at_goal = false;                           ///< the navigator says it has arrived
+  bool escaping = false;                          ///< following a boundary out of a local minimum
+  double forward_mps = 0.0, turn_radps = 0.0;     ///< the last command
   double goal_est_x_m = 0.0, goal_est_y_m = 0.0;  ///< its goal estimate (odometry frame)
   double pose_x_m = 0.0, pose_y_m = 0.0, pose_yaw_rad = 0.0;  ///< its trunk estimate
   OdroidDevicesStats devices;
