@@ -36,7 +36,22 @@ Eigen::Vector3d UpperNode::pose_xy_yaw() const {
   return Eigen::Vector3d(p.p_WB_m.x(), p.p_WB_m.y(), yaw());
 }
 
-void UpperNode::on_state(const StateSample& s) {
+void UpperNode::on_state(const StateSample& in) {
+  StateSample s = in;
+  const Eigen::Vector2d odom(static_cast<double>(in.trunk_position_m[0]),
+                             static_cast<double>(in.trunk_position_m[1]));
+  if (config_.reheaded_odometry && odom.allFinite() && std::isfinite(in.orientation_rad[2])) {
+    // The gait only walks forward here (the navigator commands vx >= 0, vy = 0): each odometry
+    // step's length goes along the EKF's heading.
+    if (have_odom_) {
+      const double yaw = static_cast<double>(in.orientation_rad[2]);
+      position_ += (odom - last_odom_).norm() * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+    }
+    last_odom_ = odom;
+    have_odom_ = true;
+    s.trunk_position_m[0] = static_cast<float>(position_.x());
+    s.trunk_position_m[1] = static_cast<float>(position_.y());
+  }
   if (poses_.add(trunk_pose_from_rpy(s.orientation_rad.data(), s.trunk_position_m.data(), s.t_s))) {
     last_state_ = s;
     ++stats_.states;
@@ -47,6 +62,9 @@ void UpperNode::on_state(const StateSample& s) {
 }
 
 void UpperNode::on_scan(const ScanView& scan) {
+  if (first_state_s_ < 0.0 || scan.t_first_beam_s - first_state_s_ < config_.start_delay_s) {
+    return;  // standing up: the trunk is not at the height and attitude the state says yet
+  }
   const double t0 = cpu_s();
   mapper_.add_scan(poses_, scan);
   if (config_.use_planner && poses_.size() > 0) {

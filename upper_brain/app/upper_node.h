@@ -29,6 +29,8 @@ struct UpperNodeConfig {
   /// No walking command before the state stream is this old: the motion brain stands up and the
   /// EKF's attitude settles first (stand_up_s + settle_s of the motion brain, about 2.5 s).
   double start_delay_s = 3.0;
+  /// Re-head the RM48's odometry steps with the EKF yaw (see on_state).
+  bool reheaded_odometry = true;
   GoalColour colour;
   TrackerConfig tracker;
   CameraModel camera;
@@ -64,6 +66,8 @@ class UpperNode {
   bool have_pose() const { return poses_.size() > 0; }
   /// The last navigation command (at_goal, escaping).
   const NavCommand& navigation() const { return nav_cmd_; }
+  const PlanResult& plan() const { return plan_; }
+  const GridPlanner& planner() const { return planner_; }
   /// The goal in the odometry frame: the mission point, corrected by the camera's sightings.
   const std::optional<Eigen::Vector2d>& goal_estimate() const { return goal_est_W_; }
   /// The latest trunk estimate: x, y (odometry frame) and yaw.
@@ -90,6 +94,11 @@ class UpperNode {
   PlanResult plan_;
   uint64_t plans_ = 0;
   double first_state_s_ = -1.0;
+  // Dead reckoning: the RM48's open-loop odometry turns with the commanded yaw rate; its steps
+  // are re-headed here with the EKF's yaw (which follows the real turn).
+  bool have_odom_ = false;
+  Eigen::Vector2d last_odom_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d position_ = Eigen::Vector2d::Zero();
   NodeStats stats_;
 };
 

@@ -131,9 +131,10 @@ int main(int argc, char** argv) {
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace(
         trace_path.empty() ? nullptr : std::fopen(trace_path.c_str(), "w"), &std::fclose);
     if (trace) {
-      std::fprintf(trace.get(),
-                   "t_s,x_m,y_m,yaw_rad,est_x_m,est_y_m,est_yaw_rad,goal_x_m,"
-                   "goal_y_m,forward_mps,turn_radps,escaping\n");
+      std::fprintf(
+          trace.get(),
+          "t_s,x_m,y_m,yaw_rad,est_x_m,est_y_m,est_yaw_rad,goal_x_m,"
+          "goal_y_m,forward_mps,turn_radps,escaping,carrot_x_m,carrot_y_m,plan,occupied\n");
       s.harness().add_post_step([&](int64_t t_us) {
         if ((t_us + 1000) % 200000 != 0) {
           return;
@@ -141,10 +142,12 @@ int main(int argc, char** argv) {
         const Eigen::Isometry3d T = s.world().trunk_pose();
         const double yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
         const upper::OdroidSilStats st = odroid.stats();
-        std::fprintf(trace.get(), "%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d\n",
+        std::fprintf(trace.get(),
+                     "%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.3f,%.3f,%d,%d\n",
                      s.world().time_s(), T.translation().x(), T.translation().y(), yaw, st.pose_x_m,
                      st.pose_y_m, st.pose_yaw_rad, st.goal_est_x_m, st.goal_est_y_m, st.forward_mps,
-                     st.turn_radps, st.escaping ? 1 : 0);
+                     st.turn_radps, st.escaping ? 1 : 0, st.carrot_x_m, st.carrot_y_m,
+                     st.plan_found ? 1 : 0, st.occupied_cells);
       });
     }
     r = s.run();

@@ -147,6 +147,10 @@ OdroidSilStats OdroidSil::stats() const {
   s.escaping = impl_->node->navigation().escaping;
   s.forward_mps = impl_->node->navigation().forward_mps;
   s.turn_radps = impl_->node->navigation().turn_radps;
+  s.carrot_x_m = impl_->node->plan().carrot.x();
+  s.carrot_y_m = impl_->node->plan().carrot.y();
+  s.plan_found = impl_->node->plan().found;
+  s.occupied_cells = impl_->node->planner().occupied_cells();
   const std::optional<Eigen::Vector2d> g = impl_->node->goal_estimate();
   if (g) {
     s.goal_est_x_m = g->x();

@@ -33,10 +33,13 @@ struct OdroidSilStats {
   double render_s = 0.0;  ///< CPU of the simulated camera (the simulator's work)
   uint64_t urg_opens = 0, urg_scans = 0, urg_parser_errors = 0, urg_timeouts = 0;
   uint64_t link_states = 0, link_rejected = 0, commands_sent = 0;
-  uint64_t escapes = 0;                           ///< local-minimum escapes begun
-  bool at_goal = false;                           ///< the navigator says it has arrived
-  bool escaping = false;                          ///< following a boundary out of a local minimum
-  double forward_mps = 0.0, turn_radps = 0.0;     ///< the last command
+  uint64_t escapes = 0;   ///< local-minimum escapes begun
+  bool at_goal = false;   ///< the navigator says it has arrived
+  bool escaping = false;  ///< following a boundary out of a local minimum
+  double forward_mps = 0.0, turn_radps = 0.0;
+  double carrot_x_m = 0.0, carrot_y_m = 0.0;  ///< the planner's carrot (odometry frame)
+  bool plan_found = false;
+  int occupied_cells = 0;  ///< in the planner's obstacle memory     ///< the last command
   double goal_est_x_m = 0.0, goal_est_y_m = 0.0;  ///< its goal estimate (odometry frame)
   double pose_x_m = 0.0, pose_y_m = 0.0, pose_yaw_rad = 0.0;  ///< its trunk estimate
   OdroidDevicesStats devices;
