@@ -107,6 +107,12 @@ add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp)
 target_link_libraries(bluefoot_nav_sim PRIVATE bluefoot_upper_sil_node bluefoot_sim_run
                                                nlohmann_json::nlohmann_json)
 bluefoot_project_flags(bluefoot_nav_sim)
+bluefoot_add_gtest(upper_nav_sil_test SOURCES sil/nav_sil_test.cpp sil/nav_metrics.cpp
+  LIBS bluefoot_upper_sil_node bluefoot_sim_run)
+if(TARGET upper_nav_sil_test)
+  target_compile_definitions(upper_nav_sil_test PRIVATE
+    BLUEFOOT_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sim/scenarios")
+endif()
 
 # The program (tools/bluefoot upper).
 add_executable(bluefoot_upper app/upper_main.cpp app/upper_node.cpp)

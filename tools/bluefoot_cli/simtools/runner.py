@@ -2,6 +2,7 @@
 import hashlib
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -11,8 +12,21 @@ SCENARIOS = os.path.join(paths.REPO, "sim", "scenarios")
 DEFAULT_SCENARIO = "trot_flat"
 
 
-def exe_path():
+def exe_path(scenario_file=None):
+    """bluefoot_sim, or bluefoot_nav_sim (the upper brain in the loop) for a scenario with a goal."""
+    if scenario_file and needs_upper_brain(scenario_file):
+        return os.path.join(paths.build_dir("host"), "upper_brain", "bluefoot_nav_sim")
     return os.path.join(paths.build_dir("host"), "sim", "bluefoot_sim")
+
+
+def needs_upper_brain(scenario_file):
+    """True for a scenario with a top-level `goal:` key (the nav_* family, docs/simulator.md)."""
+    try:
+        with open(scenario_file, encoding="utf-8", errors="replace") as f:
+            text = f.read(1 << 20)
+    except OSError:
+        return False
+    return re.search(r'^(goal|"goal")\s*:', text, re.M) is not None
 
 
 def lcmtypes_python_path():
@@ -22,7 +36,8 @@ def lcmtypes_python_path():
 def ensure_built(quiet=True):
     """Configures the host preset if needed and builds the simulator; returns an error or None."""
     try:
-        cmake_build.build("host", ["bluefoot_sim", "bluefoot_lcmtypes_gen"], quiet=quiet)
+        cmake_build.build("host", ["bluefoot_sim", "bluefoot_nav_sim", "bluefoot_lcmtypes_gen"],
+                          quiet=quiet)
     except cmake_build.BuildError as e:
         return str(e)
     if not os.path.exists(exe_path()):
@@ -60,7 +75,7 @@ def run_sim(scenario_file, log_path, extra_args=(), progress=None, pass_fds=()):
     (issue 14) returns its exit code (128 + signal) with the summary the simulator wrote, which
     has "interrupted": true. Call it inside procs.deferred() to get that summary back.
     """
-    cmd = [exe_path(), "--scenario", scenario_file, "--json"]
+    cmd = [exe_path(scenario_file), "--scenario", scenario_file, "--json"]
     if log_path:
         cmd += ["--log", log_path]
     if progress is not None:
