@@ -34,6 +34,8 @@ def add_arguments(parser):
     parser.add_argument("--min-time", type=float, default=0.5, help="seconds per benchmark")
     parser.add_argument("--sil-seconds", type=float, default=10.0,
                         help="length of the SIL run for the CPU share (0: skip)")
+    parser.add_argument("--walk-seed", type=int, default=1,
+                        help="nav_random seed of the walking run for the CPU share (0: skip)")
 
 
 def run(args):
@@ -95,4 +97,30 @@ def run(args):
         print(f"| whole process (with the simulated devices' ray casting) | {100 * cpu / wall:.1f} |")
         print(f"(goal: under 60 % of the ODROID's four cores = 240 % of one; measured here on one "
               f"core of this machine, not an ODROID)")
+    if args.walk_seed > 0:
+        # The whole upper brain (drivers, map, planner, field, tracking) on the walking robot:
+        # bluefoot_nav_sim's thread CPU per simulated second, the camera's rendering excluded.
+        try:
+            cmake_build.build("host", ["bluefoot_nav_sim"])
+        except cmake_build.BuildError:
+            sys.stderr.write("bench upper: building bluefoot_nav_sim failed\n")
+            return 1
+        nav = os.path.join(paths.build_dir("host"), "upper_brain", "bluefoot_nav_sim")
+        scen = os.path.join(paths.REPO, "sim", "scenarios", "nav_random.yaml")
+        r = procs.run([nav, "--scenario", scen, "--seed", str(args.walk_seed), "--json"],
+                      capture_output=True, text=True)
+        if r.returncode != 0:
+            sys.stderr.write(r.stderr)
+            return r.returncode
+        s = json.loads(r.stdout)
+        u = s["upper"]
+        print()
+        print(f"Walking robot (nav_random seed {args.walk_seed}, {s['sim_time_s']:.1f} s simulated, "
+              f"{u['scans']} URG scans, {u['frames']} camera frames, {u['commands']} commands):")
+        print("| share of one core while walking | % |")
+        print("|---|---|")
+        print(f"| whole upper brain (drivers, map, planner, field, goal tracking) | "
+              f"{100 * u['cpu_share_one_core']:.1f} |")
+        print(f"| of which scan fusion ({u['fuse_ms_per_scan']:.2f} ms per scan) | "
+              f"{100 * u['fuse_ms_per_scan'] * u['scans'] / 1e3 / s['sim_time_s']:.1f} |")
     return 0 if ok else 1
