@@ -12,3 +12,5 @@ bluefoot_add_pytest(cli.bench_doc ${CMAKE_CURRENT_SOURCE_DIR}/bluefoot_cli/tests
 # Stopping a command stops everything it started (issue 14; tools/bluefoot_cli/procs.py).
 bluefoot_add_pytest(tools.stop_signals ${CMAKE_CURRENT_SOURCE_DIR}/bluefoot_cli/tests/test_stop_signals.py)
 bluefoot_add_pytest(tools.cli_input ${CMAKE_CURRENT_SOURCE_DIR}/bluefoot_cli/tests/test_cli_input.py)
+# Scenarios with a goal run with the upper brain in the loop (bluefoot_nav_sim, issue 12).
+bluefoot_add_pytest(cli.nav_runner ${CMAKE_CURRENT_SOURCE_DIR}/bluefoot_cli/tests/test_nav_runner.py)

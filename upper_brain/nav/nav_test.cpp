@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "nav/foothold_cost.h"
+#include "nav/grid_planner.h"
 #include "nav/potential_field.h"
 
 namespace bluefoot::upper {
@@ -177,6 +178,53 @@ TEST(PotentialField, NonFiniteInputStandsStill) {
   std::vector<Eigen::Vector2d> bad{Eigen::Vector2d(NAN, 1)};
   const NavCommand d = pf.update(Eigen::Vector2d(1, 0), bad, 0.1);
   EXPECT_TRUE(std::isfinite(d.forward_mps) && std::isfinite(d.turn_radps));
+}
+
+}  // namespace
+}  // namespace bluefoot::upper
+
+namespace bluefoot::upper {
+namespace {
+
+// A wall of obstacle cells 0.6 m ahead seen in the map: the planner routes around its end.
+TEST(GridPlanner, RoutesAroundASeenWallAndForgetsItWhenSeenFree) {
+  ElevationMap map;
+  map.recentre(0.5, 0.0, 0.0);
+  std::vector<TerrainPoint> pts;
+  for (int i = 0; i < 150; ++i) {
+    for (int j = 0; j < 150; ++j) {
+      const float x = static_cast<float>(map.origin_x_m() + (i + 0.5) * 0.01);
+      const float y = static_cast<float>(map.origin_y_m() + (j + 0.5) * 0.01);
+      const bool wall = x > 0.55f && x < 0.65f && y > -0.5f && y < 0.3f;
+      pts.push_back({Eigen::Vector3f(x, y, wall ? 0.2f : 0.0f), 1e-6f});
+    }
+  }
+  map.fuse(pts);
+  GridPlanner planner;
+  planner.update(map, 0.0);
+  planner.update(map, 0.0);  // two sightings make a cell occupied
+  EXPECT_TRUE(planner.occupied({0.6, 0.0}));
+  EXPECT_FALSE(planner.occupied({0.3, 0.0}));
+  const PlanResult p = planner.plan({0.0, 0.0}, {1.2, 0.0});
+  ASSERT_TRUE(p.found);
+  EXPECT_FALSE(p.carrot_is_goal);
+  EXPECT_GT(p.carrot.y(), 0.05);  // toward the wall's open end (y > 0.3 + footprint)
+  EXPECT_GT(p.length_m, 1.3);     // longer than the straight 1.2 m
+  // Seen as ground again (the box was moved): the memory clears and the way is straight.
+  for (TerrainPoint& t : pts)
+    t.p_W_m.z() = 0.0f;
+  ElevationMap flat;
+  flat.recentre(0.5, 0.0, 0.0);
+  flat.fuse(pts);
+  for (int k = 0; k < 3; ++k)
+    planner.update(flat, 0.0);
+  EXPECT_FALSE(planner.occupied({0.6, 0.0}));
+  const PlanResult q = planner.plan({0.0, 0.0}, {1.2, 0.0});
+  ASSERT_TRUE(q.found);
+  EXPECT_NEAR(q.length_m, 1.2, 0.06);
+  // Outside the memory, or a non-finite goal: no plan, never a crash.
+  EXPECT_FALSE(planner.plan({0.0, 0.0}, {100.0, 0.0}).found);
+  EXPECT_FALSE(planner.plan({0.0, 0.0}, {NAN, 0.0}).found);
 }
 
 }  // namespace
