@@ -192,6 +192,9 @@ int main(int argc, char** argv) {
   const double t_start = clock.now_s();
   UpperNodeConfig cfg;
   cfg.goal_W = o.goal;
+  if (o.sil) {
+    cfg.start_delay_s = 0.0;  // the scripted trunk walks from t = 0: no stand-up to wait for
+  }
   UpperNode node(cfg);
   std::unique_ptr<SilDevices> sil;
   // Robot time: the steady clock, from 0 at start (the SIL devices use the same origin).
