@@ -18,7 +18,6 @@ std::vector<BoxObstacle> random_boxes(const RandomBoxesConfig& c, uint64_t seed,
   Rng rng(derive_seed(seed, "random_boxes"));
   FreePathConfig fp;
   fp.footprint_radius_m = c.footprint_radius_m + c.gap_margin_m;
-  fp.cell_m = 0.04;  // only whether a way exists is asked here: a coarser grid is enough
   const Eigen::Vector2d lo = start.cwiseMin(goal).cwiseMin(c.area_min_m);
   const Eigen::Vector2d hi = start.cwiseMax(goal).cwiseMax(c.area_max_m);
   // The searched area: the box area and the ends with room to walk around everything.
