@@ -18,18 +18,58 @@ UpperNode::UpperNode(const UpperNodeConfig& config)
     : config_(config),
       mapper_(config.projection, config.map),
       nav_(config.nav),
-      tracker_(config.tracker) {}
+      tracker_(config.tracker),
+      goal_est_W_(config.goal_W),
+      planner_(config.planner) {}
 
-void UpperNode::on_state(const StateSample& s) {
+double UpperNode::yaw() const {
+  const TrunkPose& p = poses_.latest();
+  return std::atan2(2.0 * (p.q_WB.w() * p.q_WB.z() + p.q_WB.x() * p.q_WB.y()),
+                    1.0 - 2.0 * (p.q_WB.y() * p.q_WB.y() + p.q_WB.z() * p.q_WB.z()));
+}
+
+Eigen::Vector3d UpperNode::pose_xy_yaw() const {
+  if (poses_.size() == 0) {
+    return Eigen::Vector3d::Zero();
+  }
+  const TrunkPose& p = poses_.latest();
+  return Eigen::Vector3d(p.p_WB_m.x(), p.p_WB_m.y(), yaw());
+}
+
+void UpperNode::on_state(const StateSample& in) {
+  StateSample s = in;
+  const Eigen::Vector2d odom(static_cast<double>(in.trunk_position_m[0]),
+                             static_cast<double>(in.trunk_position_m[1]));
+  if (config_.reheaded_odometry && odom.allFinite() && std::isfinite(in.orientation_rad[2])) {
+    // The gait only walks forward here (the navigator commands vx >= 0, vy = 0): each odometry
+    // step's length goes along the EKF's heading.
+    if (have_odom_) {
+      const double yaw = static_cast<double>(in.orientation_rad[2]);
+      position_ += (odom - last_odom_).norm() * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+    }
+    last_odom_ = odom;
+    have_odom_ = true;
+    s.trunk_position_m[0] = static_cast<float>(position_.x());
+    s.trunk_position_m[1] = static_cast<float>(position_.y());
+  }
   if (poses_.add(trunk_pose_from_rpy(s.orientation_rad.data(), s.trunk_position_m.data(), s.t_s))) {
     last_state_ = s;
     ++stats_.states;
+    if (first_state_s_ < 0.0) {
+      first_state_s_ = s.t_s;
+    }
   }
 }
 
 void UpperNode::on_scan(const ScanView& scan) {
+  if (first_state_s_ < 0.0 || scan.t_first_beam_s - first_state_s_ < config_.start_delay_s) {
+    return;  // standing up: the trunk is not at the height and attitude the state says yet
+  }
   const double t0 = cpu_s();
   mapper_.add_scan(poses_, scan);
+  if (config_.use_planner && poses_.size() > 0) {
+    planner_.update(mapper_.map(), poses_.latest().p_WB_m.z() - config_.standing_height_m);
+  }
   stats_.fuse_s += cpu_s() - t0;
   ++stats_.scans;
 }
@@ -44,27 +84,38 @@ void UpperNode::on_frame(const cv::Mat& bgr) {
   if (d.found) {
     goal_area_px_ = d.area_px;
   }
+  // A sighting near enough corrects the goal estimate in the odometry frame: the odometry has
+  // drifted by then (it integrates the commanded twist), the camera sees where the goal is now.
+  const std::optional<Eigen::Vector2d> b = camera_goal_in_body();
+  if (d.found && track_.measured && b && poses_.size() > 0 &&
+      b->norm() < config_.camera_trust_range_m) {
+    const TrunkPose& p = poses_.latest();
+    const Eigen::Vector2d w = p.p_WB_m.head<2>() + Eigen::Rotation2Dd(yaw()) * *b;
+    goal_est_W_ =
+        goal_est_W_ ? Eigen::Vector2d(*goal_est_W_ + config_.camera_gain * (w - *goal_est_W_)) : w;
+  }
+}
+
+std::optional<Eigen::Vector2d> UpperNode::camera_goal_in_body() const {
+  if (!track_.tracking) {
+    return std::nullopt;
+  }
+  // Bearing from the column, range from the apparent radius (pinhole: r_px = f R / range).
+  const CameraModel& cam = config_.camera;
+  const double f = 0.5 * cam.width / std::tan(0.5 * cam.hfov_rad);
+  const double bearing = cam.bearing_of(track_.u);
+  const double r_px = std::max(2.0, std::sqrt(std::max(1.0, goal_area_px_) / M_PI));
+  const double range = f * config_.goal_radius_m / r_px;
+  return Eigen::Vector2d(range * std::cos(bearing), range * std::sin(bearing)) +
+         cam.p_BC_m.head<2>();
 }
 
 std::optional<Eigen::Vector2d> UpperNode::goal_in_body() const {
-  if (track_.tracking) {
-    // Bearing from the column, range from the apparent radius (pinhole: r_px = f R / range).
-    const CameraModel& cam = config_.camera;
-    const double f = 0.5 * cam.width / std::tan(0.5 * cam.hfov_rad);
-    const double bearing = cam.bearing_of(track_.u);
-    const double r_px = std::max(2.0, std::sqrt(std::max(1.0, goal_area_px_) / M_PI));
-    const double range = f * config_.goal_radius_m / r_px;
-    return Eigen::Vector2d(range * std::cos(bearing), range * std::sin(bearing)) +
-           cam.p_BC_m.head<2>();
-  }
-  if (config_.goal_W && poses_.size() > 0) {
+  if (poses_.size() > 0 && goal_est_W_) {
     const TrunkPose& p = poses_.latest();
-    const double yaw = std::atan2(2.0 * (p.q_WB.w() * p.q_WB.z() + p.q_WB.x() * p.q_WB.y()),
-                                  1.0 - 2.0 * (p.q_WB.y() * p.q_WB.y() + p.q_WB.z() * p.q_WB.z()));
-    const Eigen::Vector2d d = *config_.goal_W - p.p_WB_m.head<2>();
-    return Eigen::Rotation2Dd(-yaw) * d;
+    return Eigen::Rotation2Dd(-yaw()) * (*goal_est_W_ - p.p_WB_m.head<2>());
   }
-  return std::nullopt;
+  return camera_goal_in_body();  // no mission point: the camera alone
 }
 
 std::vector<Eigen::Vector2d> UpperNode::obstacles_in_body() const {
@@ -101,9 +152,30 @@ UpperCommand UpperNode::command(double dt) {
   const TrunkPose& p = poses_.latest();
   for (int k = 0; k < 3; ++k)
     c.trunk_position_m[static_cast<size_t>(k)] = static_cast<float>(p.p_WB_m[k]);
-  const std::optional<Eigen::Vector2d> goal = goal_in_body();
+  std::optional<Eigen::Vector2d> goal = goal_in_body();
+  if (last_state_.t_s - first_state_s_ < config_.start_delay_s) {
+    goal.reset();  // still standing up: no walking command yet
+  }
+  if (goal && config_.use_planner && goal_est_W_) {
+    // The field follows a carrot on the planned path (nav/grid_planner.h).
+    if (stats_.commands % static_cast<uint64_t>(config_.plan_every_commands) == 1 || !plan_.found) {
+      plan_ = planner_.plan(p.p_WB_m.head<2>(), *goal_est_W_);
+      ++stats_.plans;
+      stats_.plans_failed += !plan_.found;
+    }
+    nav_.set_escape_enabled(!plan_.found);
+    if (plan_.found && !plan_.carrot_is_goal) {
+      Eigen::Vector2d d = plan_.carrot - p.p_WB_m.head<2>();
+      const double n = d.norm();
+      // A carrot never nearer than the lookahead: the field must not read it as the goal.
+      d = n > 1e-6 ? Eigen::Vector2d(d * std::max(1.0, config_.planner.lookahead_m / n))
+                   : Eigen::Vector2d(*goal);
+      goal = Eigen::Rotation2Dd(-yaw()) * d;
+    }
+  }
   if (goal) {
     const NavCommand n = nav_.update(*goal, obstacles_in_body(), dt);
+    nav_cmd_ = n;
     c.forward_velocity_mps = static_cast<float>(n.forward_mps);
     c.turning_rate_radps = static_cast<float>(n.turn_radps);
   }
