@@ -6,7 +6,7 @@ add_subdirectory(sensors/lidar_wire)  # LIDAR serial emulators (no ODE), also us
 add_library(bluefoot_sim_link STATIC
   support/rng.cpp support/event_log.cpp support/stop_request.cpp
   link/uart_line.cpp link/lcm_uart.cpp link/half_duplex.cpp
-  harness/sil_harness.cpp harness/lockstep.cpp harness/hal_demo_setup.cpp)
+  harness/sil_harness.cpp harness/lockstep.cpp harness/board_io.cpp harness/hal_demo_setup.cpp)
 target_include_directories(bluefoot_sim_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(bluefoot_sim_link PUBLIC bluefoot_port_host bluefoot_lcmtypes bluefoot::lcm

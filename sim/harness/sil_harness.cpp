@@ -8,7 +8,7 @@ SimProcessor& SilHarness::add_processor(const std::string& name, int64_t period_
   auto p = std::make_unique<SimProcessor>();
   p->name = name;
   p->period_us = period_us > step_us_ ? period_us : step_us_;
-  p->local = local;
+  p->local = local && (!is_local_ || is_local_(name));
   processors_.push_back(std::move(p));
   return *processors_.back();
 }
@@ -46,11 +46,34 @@ SilHarness::DeviceLink SilHarness::connect_device(const std::string& to_device,
                                                   const std::string& from_device, SimProcessor& p,
                                                   hal::UartId uart, const LineConfig& config) {
   p.board.enable_uart(uart, config.baud_bps);
+  connections_.push_back(UartConnection{p.name, "", uart, uart, to_device, config});
+  connections_.push_back(UartConnection{"", p.name, uart, uart, from_device, config});
+  if (!p.local) {
+    return DeviceLink{nullptr, nullptr};
+  }
   senders_.push_back(
       std::make_unique<LcmUartSender>(lcm_, to_device, config, &p.board.uart_at(uart)));
   receivers_.push_back(
       std::make_unique<LcmUartReceiver>(lcm_, from_device, &p.board.uart_at(uart)));
   return DeviceLink{senders_.back().get(), receivers_.back().get()};
+}
+
+LcmUartSender* SilHarness::sender(const std::string& channel) {
+  for (auto& s : senders_) {
+    if (s->channel() == channel) {
+      return s.get();
+    }
+  }
+  return nullptr;
+}
+
+LcmUartReceiver* SilHarness::receiver(const std::string& channel) {
+  for (auto& r : receivers_) {
+    if (r->channel() == channel) {
+      return r.get();
+    }
+  }
+  return nullptr;
 }
 
 void SilHarness::deliver_bytes() {

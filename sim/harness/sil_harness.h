@@ -45,8 +45,14 @@ class SilHarness {
   explicit SilHarness(lcm::LCM& lcm, int64_t step_us = 1000);
 
   /// Adds a processor stepping every `period_us` (a multiple of the step). The board lives as long
-  /// as the harness; the application is bound afterwards with set_step().
+  /// as the harness; the application is bound afterwards with set_step(). It is local unless
+  /// `local` is false or the filter of set_local_filter() says otherwise.
   SimProcessor& add_processor(const std::string& name, int64_t period_us, bool local = true);
+  /// Multi-process (lockstep.h): which processors this process steps; the others get a proxy
+  /// board and no line ends here. Set before the processors are added.
+  void set_local_filter(std::function<bool(const std::string& name)> is_local) {
+    is_local_ = std::move(is_local);
+  }
   SimProcessor* processor(const std::string& name);
   /// One direction of a UART from `from`'s `from_uart` to `to`'s `to_uart` on LCM `channel`.
   /// Creates the sender where `from` is local and the receiver where `to` is local.
@@ -59,7 +65,8 @@ class SilHarness {
     LcmUartReceiver* from_device;
   };
   /// Both directions between `p`'s `uart` and a simulated device (the servos, a LIDAR) that is
-  /// not a HAL processor: a sender on `to_device` and a receiver on `from_device`.
+  /// not a HAL processor: a sender on `to_device` and a receiver on `from_device` (both nullptr
+  /// where `p` is not local). The device's side is named "" in connections().
   DeviceLink connect_device(const std::string& to_device, const std::string& from_device,
                             SimProcessor& p, hal::UartId uart, const LineConfig& config);
 
@@ -86,6 +93,10 @@ class SilHarness {
   const std::vector<std::unique_ptr<LcmUartSender>>& senders() const { return senders_; }
   const std::vector<std::unique_ptr<LcmUartReceiver>>& receivers() const { return receivers_; }
   const std::vector<std::unique_ptr<SimProcessor>>& processors() const { return processors_; }
+  /// Every UART direction added, local or not (the lockstep bridges the ones that cross).
+  const std::vector<UartConnection>& connections() const { return connections_; }
+  LcmUartSender* sender(const std::string& channel);
+  LcmUartReceiver* receiver(const std::string& channel);
   /// Publishes lcmt_link_stats for every local sender.
   void publish_link_stats();
 
@@ -98,6 +109,7 @@ class SilHarness {
   std::vector<std::unique_ptr<LcmUartReceiver>> receivers_;
   std::vector<UartConnection> connections_;
   std::vector<std::function<void(int64_t)>> pre_, post_;
+  std::function<bool(const std::string&)> is_local_;
 };
 
 }  // namespace bluefoot::sim
