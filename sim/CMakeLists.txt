@@ -47,7 +47,7 @@ target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_sim_world bluefoot_sim_li
                                               bluefoot_motion_brain yaml-cpp)
 bluefoot_project_flags(bluefoot_sim_run)
 
-add_executable(bluefoot_sim app/bluefoot_sim_main.cpp)
+add_executable(bluefoot_sim app/bluefoot_sim_main.cpp app/multiprocess.cpp)
 target_link_libraries(bluefoot_sim PRIVATE bluefoot_sim_run nlohmann_json::nlohmann_json)
 bluefoot_project_flags(bluefoot_sim)
 
@@ -86,7 +86,7 @@ bluefoot_project_flags(bluefoot_sim_benchmark)
 # lower brain with its simulated peers, the bus cycles counted on the wire.
 target_sources(bluefoot_sim_run PRIVATE scenario/faults.cpp run/lower_brain_sil.cpp
                                         run/sil_peers.cpp run/servo_wire_monitor.cpp
-                                        run/servo_bus_substeps.cpp)
+                                        run/servo_bus_substeps.cpp run/lockstep_sim.cpp)
 target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_lower_brain)
 bluefoot_add_gtest(bluefoot_sim_lower_brain_test
                    SOURCES scenario/faults_test.cpp run/lower_brain_sil_test.cpp

@@ -2,7 +2,12 @@
 //   bluefoot_sim --scenario FILE [--duration S] [--seed N] [--log FILE] [--friction MU]
 //                [--gait walk|trot] [--speed MPS] [--turn RADPS] [--stepper quickstep|exact]
 //                [--iterations N] [--progress] [--json] [--no-sensors]
+//                [--multiprocess [--lcm-url URL]]
+// --multiprocess: the lower brain and the motion brain run as two more processes of this program
+// (--lockstep-node NAME, started by it) in lockstep over LCM UDP multicast (docs/simulator.md).
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -15,9 +20,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/multiprocess.h"
 #include "bluefoot/kinematics/types.h"
 #include "bluefoot/params/param_table.h"
 #include "firmware/firmware_rig.h"
+#include "harness/lockstep.h"
+#include "run/lockstep_sim.h"
 #include "run/lower_brain_sil.h"
 #include "run/simulation.h"
 #include "scenario/scenario.h"
@@ -79,14 +87,16 @@ constexpr int kExitUsage = 2;
 constexpr int kExitScenario = 3;
 constexpr int kExitLog = 4;
 constexpr int kExitDiverged = 5;
+// 6: a multi-process run lost its lockstep (a node did not answer or ended).
+constexpr int kExitLockstep = 6;
 
 int usage(const char* why) {
-  std::fprintf(
-      stderr,
-      "bluefoot_sim: %s\nusage: bluefoot_sim --scenario FILE [--duration S] [--seed N] "
-      "[--log FILE] [--friction MU] [--gait walk|trot] [--speed MPS] [--turn RADPS] "
-      "[--stepper quickstep|exact] [--iterations N] [--progress] [--json] [--no-sensors]\n",
-      why);
+  std::fprintf(stderr,
+               "bluefoot_sim: %s\nusage: bluefoot_sim --scenario FILE [--duration S] [--seed N] "
+               "[--log FILE] [--friction MU] [--gait walk|trot] [--speed MPS] [--turn RADPS] "
+               "[--stepper quickstep|exact] [--iterations N] [--progress] [--json] [--no-sensors] "
+               "[--multiprocess [--lcm-url URL]]\n",
+               why);
   return kExitUsage;
 }
 
@@ -104,132 +114,23 @@ nlohmann::ordered_json ik_flags(uint8_t status) {
   return f;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::vector<std::pair<std::string, double>> param_overrides;
+// The summary of a run (`sim --json`): the world's metrics, the motion brain's and the lower
+// brain's accounts. Also called before the first step (a multi-process run's baseline).
+nlohmann::ordered_json summary_json(const bluefoot::sim::Scenario& sc,
+                                    const bluefoot::sim::RunSummary& r,
+                                    bluefoot::sim::Simulation& sim,
+                                    const bluefoot::sim::LowerBrainSil* lb) {
   using namespace bluefoot::sim;
-  // SIGTERM/SIGINT/SIGHUP or the parent's death end the run at the next step: the log is closed
-  // complete up to there and the summary says "interrupted" (issue 14, docs/running.md).
-  install_stop_handlers();
-  std::string scenario_path, log_path;
-  // The overrides are kept as typed and checked by the scenario keys' own readers.
-  ScenarioOverrides over;
-  bool progress = false, json = false, sensors = true;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const char* name) -> const char* {
-      if (i + 1 >= argc) {
-        std::exit(usage((std::string(name) + " needs a value").c_str()));
-      }
-      return argv[++i];
-    };
-    if (a == "--scenario") {
-      scenario_path = value("--scenario");
-    } else if (a == "--log") {
-      log_path = value("--log");
-    } else if (a == "--duration") {
-      over.duration_s = value("--duration");
-    } else if (a == "--seed") {
-      over.seed = value("--seed");
-    } else if (a == "--friction") {
-      over.friction = value("--friction");
-    } else if (a == "--speed") {
-      over.speed_mps = value("--speed");
-    } else if (a == "--turn") {
-      over.turn_radps = value("--turn");
-    } else if (a == "--gait") {
-      over.gait = value("--gait");
-    } else if (a == "--stepper") {
-      over.stepper = value("--stepper");
-    } else if (a == "--iterations") {
-      over.iterations = value("--iterations");
-    } else if (a == "--progress") {
-      progress = true;
-    } else if (a == "--json") {
-      json = true;
-    } else if (a == "--no-sensors") {
-      sensors = false;
-    } else if (a == "--param") {
-      // --param NAME=VALUE: a firmware parameter (docs/parameters.md), range-checked.
-      const std::string nv = value("--param");
-      const size_t eq = nv.find('=');
-      double v = 0.0;
-      std::string name = eq == std::string::npos ? nv : nv.substr(0, eq);
-      if (name.find('.') == std::string::npos)
-        name = "motion_brain." + name;
-      const bluefoot::params::ParamInfo* info = bluefoot::params::param_find(name.c_str());
-      if (eq == std::string::npos || info == nullptr ||
-          !parse_param_value(nv.c_str() + eq + 1, v) ||
-          !bluefoot::params::param_in_range(*info, static_cast<float>(v))) {
-        return usage(("--param " + nv + ": no such parameter or value out of its range").c_str());
-      }
-      param_overrides.emplace_back(name, v);
-    } else {
-      return usage(("unknown option " + a).c_str());
-    }
-  }
-  if (scenario_path.empty()) {
-    return usage("--scenario is required");
-  }
-  Scenario sc;
-  try {
-    sc = load_scenario(scenario_path);
-  } catch (const ScenarioError& e) {
-    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
-    return kExitScenario;
-  }
-  for (const auto& p : param_overrides) {
-    sc.firmware_params.push_back(p);
-  }
-  try {
-    apply_overrides(sc, over);
-  } catch (const ScenarioError& e) {  // a command-line value: the command line is wrong
-    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
-    return kExitUsage;
-  }
-  RunOptions opt;
-  opt.log_path = log_path;
-  opt.sensors = sensors;
-  opt.stop = stop_requested;
-  if (progress) {
-    opt.progress = [](double t, double total) {
-      std::fprintf(stderr, "progress %.3f %.3f\n", t, total);
-      std::fflush(stderr);
-    };
-  }
-  RunSummary r;
-  int64_t sticking_steps = 0;
-  int64_t redone_steps = 0;
   GaitFigures gf;
   nlohmann::ordered_json firmware;
-  nlohmann::ordered_json lower_brain = LowerBrainSil::empty_report();
-  try {
-    Simulation sim(sc, opt);
-    // controller type lower_brain: the lower brain application on the simulated TM4C moves the
-    // servos (docs/lower_brain.md), fed by the simulated ground station and RM48.
-    std::unique_ptr<LowerBrainSil> lb;
-    if (sc.controller_type == "lower_brain") {
-      lb = std::make_unique<LowerBrainSil>(sim);
-    }
-    r = sim.run();
-    // The motion brain in SIL (scenario controller `type: firmware`).
-    if (FirmwareRig* rig = sim.firmware()) {
-      gf = rig->gait_figures();
-      firmware = firmware_json(*rig);
-    }
-    sticking_steps = sim.world().sticking_steps();
-    redone_steps = sim.world().redone_steps();
-    if (lb) {
-      lower_brain = lb->report();
-    }
-  } catch (const ScenarioError& e) {  // refused by the world before it ran (start overlaps)
-    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
-    return kExitScenario;
-  } catch (const SimulationError& e) {  // no summary: the run did not finish
-    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
-    return e.kind() == SimulationError::Kind::kLog ? kExitLog : kExitDiverged;
-  }  // the log is closed here
+  // The motion brain in SIL (scenario controller `type: firmware`).
+  if (FirmwareRig* rig = sim.firmware()) {
+    gf = rig->gait_figures();
+    firmware = firmware_json(*rig);
+  }
+  const int64_t sticking_steps = sim.world().sticking_steps();
+  const int64_t redone_steps = sim.world().redone_steps();
+  const nlohmann::ordered_json lower_brain = lb ? lb->report() : LowerBrainSil::empty_report();
   const auto& m = r.metrics;
   nlohmann::ordered_json j;
   j["scenario"] = sc.name;
@@ -305,6 +206,252 @@ int main(int argc, char** argv) {
   j["servo_cycle_hz"] = lower_brain["servo_cycle_hz"];
   j["safety_events"] = lower_brain["safety_events"];
   j["links"] = lower_brain["links"];
+  return j;
+}
+
+// Through text and back, as a node's summary comes (NaN becomes null on both sides).
+nlohmann::ordered_json reparse(const nlohmann::ordered_json& j) {
+  return nlohmann::ordered_json::parse(
+      j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
+}
+
+// A lockstep node: steps its processor to the master's clock, then reports its summary before
+// and after (nothing on stdout: the summary is the master's). SIGTERM/SIGINT to the whole group
+// reach it with the master, which then ends the run at its next step: the node waits for that
+// stop (and reports) unless no stop comes within 2 s.
+int run_node(const bluefoot::sim::Scenario& sc, bluefoot::sim::Simulation& sim,
+             const bluefoot::sim::LowerBrainSil* lb, lcm::LCM& net, const std::string& name) {
+  using namespace bluefoot::sim;
+  const std::string base = reparse(summary_json(sc, RunSummary{}, sim, lb)).dump();
+  auto since = std::chrono::steady_clock::time_point::max();
+  const auto stop = [&since] {
+    if (!stop_requested()) {
+      return false;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    since = std::min(since, now);
+    return now - since > std::chrono::seconds(2);
+  };
+  const bool ok = run_lockstep_sim_node(sim, name, stop);
+  const std::string fin = reparse(summary_json(sc, RunSummary{}, sim, lb)).dump();
+  publish_node_report(net, name, ok, sim.harness().now_us(), base, fin);
+  return ok ? 0 : kExitLockstep;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::pair<std::string, double>> param_overrides;
+  using namespace bluefoot::sim;
+  // SIGTERM/SIGINT/SIGHUP or the parent's death end the run at the next step: the log is closed
+  // complete up to there and the summary says "interrupted" (issue 14, docs/running.md).
+  install_stop_handlers();
+  std::string scenario_path, log_path;
+  // The overrides are kept as typed and checked by the scenario keys' own readers.
+  ScenarioOverrides over;
+  bool progress = false, json = false, sensors = true, multiprocess = false;
+  std::string node_name, lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  std::vector<std::string> node_args;  // what a node is started with: the same scenario
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a != "--multiprocess" && a != "--progress" && a != "--json" && a != "--log") {
+      node_args.emplace_back(a);
+    }
+    auto value = [&](const char* name) -> const char* {
+      if (i + 1 >= argc) {
+        std::exit(usage((std::string(name) + " needs a value").c_str()));
+      }
+      ++i;
+      if (std::string(argv[i - 1]) != "--log") {
+        node_args.emplace_back(argv[i]);
+      }
+      return argv[i];
+    };
+    if (a == "--scenario") {
+      scenario_path = value("--scenario");
+    } else if (a == "--log") {
+      log_path = value("--log");
+    } else if (a == "--duration") {
+      over.duration_s = value("--duration");
+    } else if (a == "--seed") {
+      over.seed = value("--seed");
+    } else if (a == "--friction") {
+      over.friction = value("--friction");
+    } else if (a == "--speed") {
+      over.speed_mps = value("--speed");
+    } else if (a == "--turn") {
+      over.turn_radps = value("--turn");
+    } else if (a == "--gait") {
+      over.gait = value("--gait");
+    } else if (a == "--stepper") {
+      over.stepper = value("--stepper");
+    } else if (a == "--iterations") {
+      over.iterations = value("--iterations");
+    } else if (a == "--progress") {
+      progress = true;
+    } else if (a == "--json") {
+      json = true;
+    } else if (a == "--no-sensors") {
+      sensors = false;
+    } else if (a == "--multiprocess") {
+      multiprocess = true;
+    } else if (a == "--lockstep-node") {  // internal: started by --multiprocess
+      node_name = value("--lockstep-node");
+      if (std::find(multiprocess_nodes().begin(), multiprocess_nodes().end(), node_name) ==
+          multiprocess_nodes().end()) {
+        return usage(("--lockstep-node " + node_name + ": not a node processor").c_str());
+      }
+    } else if (a == "--lcm-url") {
+      lcm_url = value("--lcm-url");
+    } else if (a == "--param") {
+      // --param NAME=VALUE: a firmware parameter (docs/parameters.md), range-checked.
+      const std::string nv = value("--param");
+      const size_t eq = nv.find('=');
+      double v = 0.0;
+      std::string name = eq == std::string::npos ? nv : nv.substr(0, eq);
+      if (name.find('.') == std::string::npos)
+        name = "motion_brain." + name;
+      const bluefoot::params::ParamInfo* info = bluefoot::params::param_find(name.c_str());
+      if (eq == std::string::npos || info == nullptr ||
+          !parse_param_value(nv.c_str() + eq + 1, v) ||
+          !bluefoot::params::param_in_range(*info, static_cast<float>(v))) {
+        return usage(("--param " + nv + ": no such parameter or value out of its range").c_str());
+      }
+      param_overrides.emplace_back(name, v);
+    } else {
+      return usage(("unknown option " + a).c_str());
+    }
+  }
+  if (scenario_path.empty()) {
+    return usage("--scenario is required");
+  }
+  Scenario sc;
+  try {
+    sc = load_scenario(scenario_path);
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
+    return kExitScenario;
+  }
+  for (const auto& p : param_overrides) {
+    sc.firmware_params.push_back(p);
+  }
+  try {
+    apply_overrides(sc, over);
+  } catch (const ScenarioError& e) {  // a command-line value: the command line is wrong
+    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
+    return kExitUsage;
+  }
+  RunOptions opt;
+  opt.log_path = log_path;
+  opt.sensors = sensors;
+  opt.stop = stop_requested;
+  if (progress) {
+    opt.progress = [](double t, double total) {
+      std::fprintf(stderr, "progress %.3f %.3f\n", t, total);
+      std::fflush(stderr);
+    };
+  }
+  const bool multi = multiprocess || !node_name.empty();
+  if (multi && (lcm_url.rfind("udpm://", 0) != 0 || !lcm_url_is_local(lcm_url))) {
+    return usage(("--lcm-url must be udpm:// with ttl=0, got " + lcm_url).c_str());
+  }
+  if (multi && sc.controller_type != "lower_brain") {
+    // The firmware rig's TM4C stand-in writes the world's goals directly: it cannot be a node.
+    std::fprintf(stderr,
+                 "bluefoot_sim: %s: key 'controller': --multiprocess runs controller type "
+                 "lower_brain (its processors talk only over lines and board signals), got %s\n",
+                 sc.source.c_str(), sc.controller_type.c_str());
+    return kExitScenario;
+  }
+  std::unique_ptr<lcm::LCM> net;
+  if (multi) {
+    net = std::make_unique<lcm::LCM>(lcm_url);
+    if (!net->good()) {
+      std::fprintf(stderr, "bluefoot_sim: cannot open LCM at %s\n", lcm_url.c_str());
+      return kExitLockstep;
+    }
+  }
+  const std::vector<std::string>& nodes = multiprocess_nodes();
+  if (!node_name.empty()) {
+    opt.processor_is_local = [node_name](const std::string& p) { return p == node_name; };
+    opt.node_lcm = net.get();
+    opt.log_path.clear();
+    opt.progress = nullptr;
+  } else if (multiprocess) {
+    opt.processor_is_local = [&nodes](const std::string& p) {
+      return std::find(nodes.begin(), nodes.end(), p) == nodes.end();
+    };
+  }
+  RunSummary r;
+  nlohmann::ordered_json j;
+  std::vector<pid_t> pids;
+  try {
+    Simulation sim(sc, opt);
+    // controller type lower_brain: the lower brain application on the simulated TM4C moves the
+    // servos (docs/lower_brain.md), fed by the simulated ground station and RM48.
+    std::unique_ptr<LowerBrainSil> lb;
+    if (sc.controller_type == "lower_brain") {
+      lb = std::make_unique<LowerBrainSil>(sim);
+    }
+    if (!node_name.empty()) {
+      return run_node(sc, sim, lb.get(), *net, node_name);
+    }
+    if (!multiprocess) {
+      r = sim.run();
+      j = summary_json(sc, r, sim, lb.get());
+    } else {
+      // The master: the same set-up with the nodes' processors as proxies, then the nodes.
+      LockstepSimMaster master(sim, *net, nodes);
+      pids = spawn_nodes("/proc/self/exe", node_args, nodes);
+      if (pids.empty()) {
+        return kExitLockstep;
+      }
+      master.set_abort([&pids] { return a_node_exited(pids); });
+      const nlohmann::ordered_json base = reparse(summary_json(sc, RunSummary{}, sim, lb.get()));
+      if (!master.connect()) {
+        reap_nodes(pids, 0);
+        return kExitLockstep;
+      }
+      try {
+        r = sim.run();
+      } catch (const SimulationError&) {
+        master.finish();
+        reap_nodes(pids, 2000);
+        throw;
+      }
+      const std::map<std::string, NodeReport> reports = master.finish();
+      reap_nodes(pids, 2000);
+      j = reparse(summary_json(sc, r, sim, lb.get()));
+      const nlohmann::ordered_json master_final = j;
+      std::vector<std::string> conflicts;
+      for (const auto& [name, rep] : reports) {
+        if (!rep.received || !rep.ok) {
+          std::fprintf(stderr, "bluefoot_sim: lockstep node %s %s\n", name.c_str(),
+                       rep.received ? "left the lockstep on an error" : "sent no report");
+          return kExitLockstep;
+        }
+        j = merge_node_summary(j, base, nlohmann::ordered_json::parse(rep.baseline_json),
+                               nlohmann::ordered_json::parse(rep.final_json), conflicts);
+      }
+      for (const std::string& c : conflicts) {
+        std::fprintf(stderr, "bluefoot_sim: summary field %s changed in two processes\n",
+                     c.c_str());
+      }
+      if (!conflicts.empty()) {
+        return kExitLockstep;
+      }
+      (void)master_final;
+    }
+  } catch (const ScenarioError& e) {  // refused by the world before it ran (start overlaps)
+    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
+    return kExitScenario;
+  } catch (const SimulationError& e) {  // no summary: the run did not finish
+    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
+    return e.kind() == SimulationError::Kind::kLog        ? kExitLog
+           : e.kind() == SimulationError::Kind::kLockstep ? kExitLockstep
+                                                          : kExitDiverged;
+  }  // the log is closed here
+  const auto& m = r.metrics;
   // The scenario is valid UTF-8 (the parser checks), so nothing here needs replacing; the
   // handler only makes sure the summary can never throw after a finished run.
   const auto replace = nlohmann::ordered_json::error_handler_t::replace;

@@ -152,8 +152,9 @@ bool LockstepClock::step(int64_t tick, const std::vector<bluefoot::lcmt_board_io
 
 bool LockstepClock::substep(int64_t tick, int64_t sub_us, const std::string& node) {
   publish_clock(tick, sub_us, node, false, {});
-  return wait([&] { return answered(node, tick, sub_us); },
-              ("no answer from " + node + " at sub-step " + std::to_string(sub_us) + " us").c_str());
+  return wait(
+      [&] { return answered(node, tick, sub_us); },
+      ("no answer from " + node + " at sub-step " + std::to_string(sub_us) + " us").c_str());
 }
 
 void LockstepClock::stop(int64_t tick) {
@@ -200,8 +201,8 @@ bool run_lockstep_node(SilHarness& harness, const std::string& name, const Locks
   Key done{-1, 0};
   for (;;) {
     if (!wait_until(
-            lcm, timeout_ms,
-            [&] { return listener.have_clock && key_of(listener.clock) > done; }, stop)) {
+            lcm, timeout_ms, [&] { return listener.have_clock && key_of(listener.clock) > done; },
+            stop)) {
       return fail("clock stopped after tick " + std::to_string(expected_tick - 1));
     }
     const bluefoot::lcmt_sim_clock c = listener.clock;
@@ -215,8 +216,8 @@ bool run_lockstep_node(SilHarness& harness, const std::string& name, const Locks
     }
     if (is_sub ? (c.tick != expected_tick - 1 || !hooks.substep)
                : (c.tick != expected_tick || c.utime != harness.now_us())) {
-      return fail("clock tick " + std::to_string(c.tick) + " sub-step " +
-                  std::to_string(c.sub_us) + ", expected tick " + std::to_string(expected_tick));
+      return fail("clock tick " + std::to_string(c.tick) + " sub-step " + std::to_string(c.sub_us) +
+                  ", expected tick " + std::to_string(expected_tick));
     }
     // Every message the senders had published before this clock must be here first.
     std::map<std::string, int64_t> need;

@@ -48,7 +48,9 @@ Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
   step_us_ = static_cast<int64_t>(std::llround(scenario_.world.physics.step_s * 1e6));
   scenario_.world.terrain.seed = derive_seed(scenario_.seed, "terrain");
   world_ = std::make_unique<World>(model_, scenario_.world);
-  harness_ = std::make_unique<SilHarness>(*lcm_, step_us_);
+  harness_ = std::make_unique<SilHarness>(options_.node_lcm != nullptr ? *options_.node_lcm : *lcm_,
+                                          step_us_);
+  harness_->set_local_filter(options_.processor_is_local);
   controller_ = std::make_unique<StandController>(model_, scenario_.controller);
   goal_period_us_ = period_us(static_cast<double>(model_.rates.servo_command_hz), step_us_);
   const double imu_hz = scenario_.imu.rate_hz > 0.0 ? scenario_.imu.rate_hz
@@ -244,6 +246,9 @@ void Simulation::write_board_inputs() {
 
 void Simulation::step_firmware_processors() {
   harness_->step_processors();
+  if (remote_ != nullptr) {
+    remote_->step(harness_->now_us());  // multi-process: the nodes step now
+  }
 }
 
 void Simulation::step_physics() {
@@ -340,7 +345,11 @@ void Simulation::exchange_servo_bus(int64_t t_us) {
     world_->set_joint_enabled(k, bus.torque_enabled(k));
     bus.set_present(k, world_->q(k), world_->qd(k), world_->tau(k), volts);
   }
-  if (servo_bus_master_->poll) {
+  if (!servo_bus_master_->local) {
+    if (remote_ != nullptr) {
+      remote_->exchange_servo_bus(t_us);  // multi-process: the same sub-steps with the node
+    }
+  } else if (servo_bus_master_->poll) {
     // A master with work between its steps (the lower brain's poll_bus): at its own pace.
     exchange_servo_bus_substeps(*lcm_, *servo_bus_, *servo_bus_master_tx_, *servo_bus_master_rx_,
                                 *servo_bus_master_, t_us, step_us_);
@@ -358,8 +367,11 @@ void Simulation::publish_run_status(int64_t t_us) {
   lcm_->publish("RUN_METRICS", &m);
   harness_->publish_link_stats();
   if (servo_bus_) {
-    const bluefoot::lcmt_link_stats st =
-        servo_bus_->stats(t_us, static_cast<int64_t>(servo_bus_master_rx_->uart().rx_overruns()));
+    // (A master stepped in another process: its UART's overruns are not known here.)
+    const int64_t overruns = servo_bus_master_rx_ != nullptr
+                                 ? static_cast<int64_t>(servo_bus_master_rx_->uart().rx_overruns())
+                                 : 0;
+    const bluefoot::lcmt_link_stats st = servo_bus_->stats(t_us, overruns);
     lcm_->publish("LINK_STATS", &st);
   }
   harness_->handle_pending_messages();
@@ -383,10 +395,17 @@ ServoBusEndpoint& Simulation::wire_servo_bus(SimProcessor& p, const LineConfig& 
   line.seed = derive_seed(scenario_.seed, link.b_to_a);
   servo_bus_ = std::make_unique<ServoBusEndpoint>(*lcm_, link.a_to_b, link.b_to_a, line,
                                                   model_.servo, p.board.gpio);
-  // The direction pin's losses show in both directions' lcmt_link_stats.
-  ends.to_device->set_half_duplex_counters(&servo_bus_->wire().to_devices());
+  // The direction pin's losses show in both directions' lcmt_link_stats. Where the master is
+  // stepped in another process its line ends are there, and the servos' process applies the
+  // gate before the bytes cross (sim/run/lockstep_sim.h); on a lockstep node the servos here
+  // are silent, so their wire decides nothing.
   ServoBusEndpoint* ep = servo_bus_.get();
-  ends.from_device->set_gate([ep](const LineByte& b) { return ep->reaches_master(b); });
+  if (ends.to_device != nullptr) {
+    ends.to_device->set_half_duplex_counters(&servo_bus_->wire().to_devices());
+  }
+  if (ends.from_device != nullptr && options_.node_lcm == nullptr) {
+    ends.from_device->set_gate([ep](const LineByte& b) { return ep->reaches_master(b); });
+  }
   servo_bus_master_rx_ = ends.from_device;
   servo_bus_master_tx_ = ends.to_device;
   servo_bus_master_ = &p;

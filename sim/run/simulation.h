@@ -35,6 +35,22 @@ struct RunOptions {
   /// Polled before every step: true ends the run there (a signal, issue 14). The summary then
   /// covers the steps done and says interrupted; the log holds everything up to that step.
   std::function<bool()> stop;
+  /// Multi-process (sim/run/lockstep_sim.h): the processors this process steps (null: all). The
+  /// others get a proxy board here, and RemoteProcessors runs their part of each tick.
+  std::function<bool(const std::string& processor)> processor_is_local;
+  /// A lockstep node: the harness's lines on this LCM (udpm) instead of the simulator's own
+  /// memq://; the world is never stepped there, its devices (the servos) stay silent.
+  lcm::LCM* node_lcm = nullptr;
+};
+
+/// Multi-process: what the processors stepped in other processes do in tick()'s phases.
+class RemoteProcessors {
+ public:
+  virtual ~RemoteProcessors() = default;
+  /// Phase 4, after the local processors stepped: the remote ones step and pump their lines.
+  virtual void step(int64_t t_us) = 0;
+  /// Phase 10 when the servo bus master is remote: the bus over [t, t + step).
+  virtual void exchange_servo_bus(int64_t t_us) = 0;
 };
 
 /// Who turns the half-duplex servo bus around (the direction pin kServoBusTxEnable).
@@ -48,7 +64,7 @@ enum class ServoBusTurnaround : uint8_t {
 /// the log written until then has been flushed.
 class SimulationError : public std::runtime_error {
  public:
-  enum class Kind { kDiverged, kLog };
+  enum class Kind { kDiverged, kLog, kLockstep };
   SimulationError(Kind kind, const std::string& what) : std::runtime_error(what), kind_(kind) {}
   Kind kind() const { return kind_; }
 
@@ -100,6 +116,11 @@ class Simulation {
   /// The motion brain rig of a `type: firmware` scenario (nullptr for `type: stand`).
   FirmwareRig* firmware() { return firmware_.get(); }
   int64_t now_us() const { return stamp_us_; }
+  /// Multi-process: the processors not local here (set before run(), outlives it).
+  void set_remote(RemoteProcessors* remote) { remote_ = remote; }
+  /// The emulated servos and their bus master (nullptr until wire_servo_bus()).
+  ServoBusEndpoint* servo_bus() { return servo_bus_.get(); }
+  SimProcessor* servo_bus_master() { return servo_bus_master_; }
 
   // --- wiring simulated processors to the robot (extension points) ---
   // A processor is added with harness().add_processor(name, period) and its application bound to
@@ -179,6 +200,7 @@ class Simulation {
   LcmUartReceiver* servo_bus_master_rx_ = nullptr;
   LcmUartSender* servo_bus_master_tx_ = nullptr;
   SimProcessor* servo_bus_master_ = nullptr;
+  RemoteProcessors* remote_ = nullptr;
   RunSummary summary_;
 };
 

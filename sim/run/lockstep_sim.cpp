@@ -1,0 +1,321 @@
+#include "run/lockstep_sim.h"
+
+#include <deque>
+
+#include <bluefoot/lcmt_node_report.hpp>
+#include <bluefoot/lcmt_uart_bytes.hpp>
+
+#include "harness/board_io.h"
+#include "link/table2_links.h"
+#include "run/servo_bus_substeps.h"
+
+namespace bluefoot::sim {
+
+namespace {
+
+constexpr const char* kReportChannel = "SIM_NODE_REPORT";
+
+void handle_all(lcm::LCM& lcm) {
+  while (lcm.handleTimeout(0) > 0) {
+  }
+}
+
+bool is_local(SilHarness& h, const std::string& name) {
+  if (name.empty()) {
+    return true;  // a device of the world (the servos): always in the simulator's process
+  }
+  const SimProcessor* p = h.processor(name);
+  return p != nullptr && p->local;
+}
+
+struct ReportCollector {
+  std::map<std::string, NodeReport> reports;
+  void on_report(const lcm::ReceiveBuffer*, const std::string&,
+                 const bluefoot::lcmt_node_report* m) {
+    auto it = reports.find(m->node);
+    if (it != reports.end()) {
+      it->second = NodeReport{true, m->ok != 0, m->baseline_json, m->final_json};
+    }
+  }
+};
+
+}  // namespace
+
+// The lines that cross between the simulator's memq:// and the network.
+struct LockstepSimMaster::Bridge {
+  // memq -> net: what a sender here (the ground station) publishes for a node.
+  struct Out {
+    lcm::LCM* net;
+    LockstepClock* clock;
+    int64_t published = 0;
+    void on(const lcm::ReceiveBuffer* rb, const std::string& ch) {
+      net->publish(ch, rb->data, rb->data_size);
+      clock->note_published(ch, ++published);
+    }
+  };
+  // net -> memq: what a node publishes (for a receiver here, the servos, the log).
+  struct In {
+    std::string channel;
+    lcm::LCM* memq;
+    int64_t received = 0;
+    void on(const lcm::ReceiveBuffer* rb, const std::string& ch) {
+      memq->publish(ch, rb->data, rb->data_size);
+      ++received;
+    }
+  };
+  // The servos' replies -> net through the half-duplex gate, applied where the in-process
+  // receiver applies it: to the bytes that have arrived by each time the master takes its RX.
+  struct Gated {
+    std::string channel;
+    lcm::LCM* net;
+    LockstepClock* clock;
+    ServoBusEndpoint* servos;
+    std::deque<LineByte> pending;
+    int64_t seq = 0;
+    void on(const lcm::ReceiveBuffer*, const std::string&, const bluefoot::lcmt_uart_bytes* m) {
+      for (size_t i = 0; i < m->data.size() && i < m->arrival_ns.size(); ++i) {
+        pending.push_back(LineByte{m->data[i], m->arrival_ns[i]});
+      }
+    }
+    void gate(int64_t until_ns) {
+      bluefoot::lcmt_uart_bytes msg;
+      while (!pending.empty() && pending.front().arrival_ns <= until_ns) {
+        if (servos->reaches_master(pending.front())) {
+          msg.data.push_back(pending.front().value);
+          msg.arrival_ns.push_back(pending.front().arrival_ns);
+        }
+        pending.pop_front();
+      }
+      if (msg.data.empty()) {
+        return;
+      }
+      msg.utime = until_ns / 1000;
+      msg.seq = seq++;
+      msg.num_bytes = static_cast<int32_t>(msg.data.size());
+      net->publish(channel, &msg);
+      clock->note_published(channel, seq);
+    }
+  };
+  std::vector<std::unique_ptr<Out>> out;
+  std::vector<std::unique_ptr<In>> in;
+  std::unique_ptr<Gated> gated;
+  std::vector<std::pair<lcm::LCM*, lcm::Subscription*>> subs;
+  ReportCollector reports;
+};
+
+LockstepSimMaster::LockstepSimMaster(Simulation& sim, lcm::LCM& net, std::vector<std::string> nodes)
+    : sim_(sim),
+      net_(net),
+      nodes_(nodes),
+      clock_(net, nodes, sim.harness().step_us()),
+      bridge_(std::make_unique<Bridge>()) {
+  SilHarness& h = sim_.harness();
+  lcm::LCM& memq = sim_.lcm();
+  const Table2Link& bus = table2_link(hal::UartId::kServoBus);
+  for (const UartConnection& c : h.connections()) {
+    const bool from_here = is_local(h, c.from);
+    const bool to_here = is_local(h, c.to);
+    if (from_here && to_here) {
+      continue;
+    }
+    if (from_here) {
+      if (c.from.empty() && c.channel == bus.b_to_a && sim_.servo_bus() != nullptr) {
+        bridge_->gated = std::make_unique<Bridge::Gated>(
+            Bridge::Gated{c.channel, &net_, &clock_, sim_.servo_bus(), {}, 0});
+        bridge_->subs.emplace_back(
+            &memq, memq.subscribe(c.channel, &Bridge::Gated::on, bridge_->gated.get()));
+        continue;
+      }
+      bridge_->out.push_back(std::make_unique<Bridge::Out>(Bridge::Out{&net_, &clock_, 0}));
+      bridge_->subs.emplace_back(
+          &memq, memq.subscribe(c.channel, &Bridge::Out::on, bridge_->out.back().get()));
+    } else {
+      bridge_->in.push_back(std::make_unique<Bridge::In>(Bridge::In{c.channel, &memq, 0}));
+      bridge_->subs.emplace_back(
+          &net_, net_.subscribe(c.channel, &Bridge::In::on, bridge_->in.back().get()));
+    }
+  }
+  for (const auto& n : nodes_) {
+    bridge_->reports.reports[n] = NodeReport{};
+  }
+  bridge_->subs.emplace_back(
+      &net_, net_.subscribe(kReportChannel, &ReportCollector::on_report, &bridge_->reports));
+  const SimProcessor* master = sim_.servo_bus_master();
+  if (master != nullptr && !master->local) {
+    bus_node_ = master->name;
+  }
+  sim_.set_remote(this);
+}
+
+LockstepSimMaster::~LockstepSimMaster() {
+  sim_.set_remote(nullptr);
+  for (auto& [lcm, sub] : bridge_->subs) {
+    lcm->unsubscribe(sub);
+  }
+}
+
+bool LockstepSimMaster::connect() {
+  return clock_.connect();
+}
+
+void LockstepSimMaster::fail(const std::string& what) {
+  throw SimulationError(
+      SimulationError::Kind::kLockstep,
+      sim_.scenario().source + ": multi-process run: " + what +
+          " at t = " + std::to_string(static_cast<double>(sim_.harness().now_us()) * 1e-6) + " s");
+}
+
+void LockstepSimMaster::take_outputs() {
+  SilHarness& h = sim_.harness();
+  for (const bluefoot::lcmt_board_io& io : clock_.outputs()) {
+    SimProcessor* p = h.processor(io.processor);
+    if (p != nullptr && !p->local) {
+      apply_board_outputs(io, p->board);
+    }
+  }
+}
+
+bool LockstepSimMaster::caught_up() {
+  // Every message a node published on a line that ends here has arrived (and was handed on).
+  const std::map<std::string, int64_t>& pub = clock_.published();
+  for (const auto& in : bridge_->in) {
+    auto it = pub.find(in->channel);
+    if (it != pub.end() && in->received < it->second) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void LockstepSimMaster::step(int64_t t_us) {
+  SilHarness& h = sim_.harness();
+  if (bridge_->gated) {
+    bridge_->gated->gate(t_us * 1000);  // what the master's RX takes at this tick's delivery
+  }
+  std::vector<bluefoot::lcmt_board_io> boards;
+  for (const auto& p : h.processors()) {
+    if (!p->local) {
+      boards.push_back(capture_board_inputs(p->name, p->board, t_us));
+    }
+  }
+  ++round_trips_;
+  if (!clock_.step(t_us / h.step_us(), boards)) {
+    fail("no answer from every node");
+  }
+  take_outputs();
+  if (!clock_.wait([this] { return caught_up(); }, "line messages from the nodes missing")) {
+    fail("line messages from the nodes missing");
+  }
+}
+
+void LockstepSimMaster::exchange_servo_bus(int64_t t_us) {
+  ServoBusEndpoint& servos = *sim_.servo_bus();
+  SimProcessor& master = *sim_.servo_bus_master();
+  lcm::LCM& memq = sim_.lcm();
+  const int64_t step_us = sim_.harness().step_us();
+  const int64_t end_us = t_us + step_us;
+  if (!master.poll) {
+    servos.pump(t_us * 1000, end_us * 1000);  // as in process: once per tick
+    return;
+  }
+  // The loop of exchange_servo_bus_substeps(), with the master's part on its node.
+  for (int64_t s = t_us; s < end_us; s += kServoBusSubstep_us) {
+    const int64_t e = s + kServoBusSubstep_us < end_us ? s + kServoBusSubstep_us : end_us;
+    handle_all(memq);
+    servos.pump(s * 1000, e * 1000);
+    handle_all(memq);
+    bridge_->gated->gate(e * 1000);
+    if (e >= end_us || master.board.safe_state.active()) {
+      continue;
+    }
+    ++round_trips_;
+    if (!clock_.substep(t_us / step_us, e, bus_node_)) {
+      fail("no answer from " + bus_node_ + " in a servo-bus sub-step");
+    }
+    take_outputs();
+    if (!clock_.wait([this] { return caught_up(); }, "servo-bus bytes from the node missing")) {
+      fail("servo-bus bytes from the node missing");
+    }
+  }
+}
+
+std::map<std::string, NodeReport> LockstepSimMaster::finish() {
+  if (!stopped_) {
+    stopped_ = true;
+    clock_.stop(sim_.harness().now_us() / sim_.harness().step_us());
+  }
+  const auto& r = bridge_->reports.reports;
+  clock_.wait(
+      [&r] {
+        for (const auto& kv : r) {
+          if (!kv.second.received) {
+            return false;
+          }
+        }
+        return true;
+      },
+      "not every node sent its report");
+  return r;
+}
+
+// --- node ---
+
+bool run_lockstep_sim_node(Simulation& sim, const std::string& name,
+                           const std::function<bool()>& stop) {
+  SilHarness& h = sim.harness();
+  const Table2Link& bus = table2_link(hal::UartId::kServoBus);
+  const auto outputs = [&h](int64_t utime) {
+    std::vector<bluefoot::lcmt_board_io> out;
+    for (const auto& p : h.processors()) {
+      if (p->local) {
+        out.push_back(capture_board_outputs(p->name, p->board, utime));
+      }
+    }
+    return out;
+  };
+  LockstepNodeHooks hooks;
+  // The phases 2 to 5 of Simulation::tick() for the processors here (the world's hooks stay with
+  // the world).
+  hooks.step = [&](const bluefoot::lcmt_sim_clock& c) {
+    h.deliver_bytes();
+    for (const bluefoot::lcmt_board_io& io : c.boards) {
+      SimProcessor* p = h.processor(io.processor);
+      if (p != nullptr && p->local) {
+        apply_board_inputs(io, p->board);
+      }
+    }
+    h.step_processors();
+    h.pump_lines();
+    return outputs(c.utime);
+  };
+  // The bus master's part of one servo-bus sub-step (exchange_servo_bus_substeps()).
+  hooks.substep = [&](const bluefoot::lcmt_sim_clock& c) {
+    SimProcessor* master = sim.servo_bus_master();
+    LcmUartReceiver* from_servos = h.receiver(bus.b_to_a);
+    LcmUartSender* to_servos = h.sender(bus.a_to_b);
+    const int64_t e = c.sub_us;
+    const int64_t end_us = c.utime + c.step_us;
+    if (master != nullptr && master->local && master->poll && !master->board.safe_state.active() &&
+        from_servos != nullptr && to_servos != nullptr) {
+      from_servos->deliver(e * 1000);
+      master->board.clock.set_now_us(static_cast<uint64_t>(e));
+      master->poll();
+      to_servos->pump(e * 1000, end_us * 1000);
+    }
+    return outputs(e);
+  };
+  return run_lockstep_node(h, name, hooks, stop);
+}
+
+void publish_node_report(lcm::LCM& net, const std::string& name, bool ok, int64_t utime,
+                         const std::string& baseline_json, const std::string& final_json) {
+  bluefoot::lcmt_node_report m;
+  m.utime = utime;
+  m.node = name;
+  m.ok = ok;
+  m.baseline_json = baseline_json;
+  m.final_json = final_json;
+  net.publish(kReportChannel, &m);
+}
+
+}  // namespace bluefoot::sim

@@ -1,0 +1,78 @@
+// The robot world in several processes (docs/simulator.md, "Multi-process"): the simulator
+// process (world, sensors, the emulated servos, the simulated ground station, metrics, log) is
+// the clock master; each lockstep node runs one processor's application. Every process builds the
+// same Simulation and controller set-up from the same scenario (so every line has the same
+// configuration, seed and faults), with only its own processors local (RunOptions::
+// processor_is_local): the master keeps proxy boards for the others, a node's world never steps.
+//
+// The master (LockstepSimMaster, a Simulation's RemoteProcessors) keeps its own memq:// bus and
+// bridges the lines that cross to the udpm:// network: bytes its senders publish go out, bytes
+// the nodes publish come in (also those between two nodes, for the log). The servos' replies
+// cross through the half-duplex gate (ServoBusEndpoint::reaches_master) at each point where the
+// in-process receiver would apply it, so only what the bus master's RX would take crosses. Board
+// signals cross as lcmt_board_io (harness/board_io.h), the servo bus's sub-steps as addressed
+// sub-step clocks (harness/lockstep.h).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "harness/lockstep.h"
+#include "run/simulation.h"
+
+namespace bluefoot::sim {
+
+/// What a node sent after the stop (lcmt_node_report).
+struct NodeReport {
+  bool received = false;
+  bool ok = false;
+  std::string baseline_json, final_json;
+};
+
+class LockstepSimMaster final : public RemoteProcessors {
+ public:
+  /// `sim` was built with the processors named in `nodes` not local (one node per processor,
+  /// named as it). Installs itself with sim.set_remote().
+  LockstepSimMaster(Simulation& sim, lcm::LCM& net, std::vector<std::string> nodes);
+  ~LockstepSimMaster() override;
+  /// Polled in every wait: true gives up (a node's process exited).
+  void set_abort(std::function<bool()> abort) { clock_.set_abort(std::move(abort)); }
+  /// Waits for every node's hello. False (message on stderr) after the timeout.
+  bool connect();
+  void step(int64_t t_us) override;
+  void exchange_servo_bus(int64_t t_us) override;
+  /// Publishes the stop clock and waits for the nodes' reports (at most the protocol timeout).
+  std::map<std::string, NodeReport> finish();
+  /// Round trips to the nodes so far (steps and sub-steps), for the summary.
+  int64_t round_trips() const { return round_trips_; }
+
+ private:
+  struct Bridge;
+  void fail(const std::string& what);
+  void take_outputs();
+  bool caught_up();
+
+  Simulation& sim_;
+  lcm::LCM& net_;
+  std::vector<std::string> nodes_;
+  LockstepClock clock_;
+  std::unique_ptr<Bridge> bridge_;
+  std::string bus_node_;  ///< the node of the servo bus master ("" if it is local)
+  int64_t round_trips_ = 0;
+  bool stopped_ = false;
+};
+
+/// Runs processor `name` of `sim` (built with only it local and RunOptions::node_lcm set) as a
+/// lockstep node until the master's stop; then publishes `report` (baseline and final summary,
+/// filled by the caller through `final_summary`). `stop` ends it early (false).
+bool run_lockstep_sim_node(Simulation& sim, const std::string& name,
+                           const std::function<bool()>& stop);
+/// A node's report after the stop.
+void publish_node_report(lcm::LCM& net, const std::string& name, bool ok, int64_t utime,
+                         const std::string& baseline_json, const std::string& final_json);
+
+}  // namespace bluefoot::sim
