@@ -87,8 +87,7 @@ constexpr int kExitUsage = 2;
 constexpr int kExitScenario = 3;
 constexpr int kExitLog = 4;
 constexpr int kExitDiverged = 5;
-// 6: a multi-process run lost its lockstep (a node did not answer or ended).
-constexpr int kExitLockstep = 6;
+// 6: a multi-process run lost its lockstep (a node did not answer or ended): kExitLockstep.
 
 int usage(const char* why) {
   std::fprintf(stderr,
@@ -207,35 +206,6 @@ nlohmann::ordered_json summary_json(const bluefoot::sim::Scenario& sc,
   j["safety_events"] = lower_brain["safety_events"];
   j["links"] = lower_brain["links"];
   return j;
-}
-
-// Through text and back, as a node's summary comes (NaN becomes null on both sides).
-nlohmann::ordered_json reparse(const nlohmann::ordered_json& j) {
-  return nlohmann::ordered_json::parse(
-      j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
-}
-
-// A lockstep node: steps its processor to the master's clock, then reports its summary before
-// and after (nothing on stdout: the summary is the master's). SIGTERM/SIGINT to the whole group
-// reach it with the master, which then ends the run at its next step: the node waits for that
-// stop (and reports) unless no stop comes within 2 s.
-int run_node(const bluefoot::sim::Scenario& sc, bluefoot::sim::Simulation& sim,
-             const bluefoot::sim::LowerBrainSil* lb, lcm::LCM& net, const std::string& name) {
-  using namespace bluefoot::sim;
-  const std::string base = reparse(summary_json(sc, RunSummary{}, sim, lb)).dump();
-  auto since = std::chrono::steady_clock::time_point::max();
-  const auto stop = [&since] {
-    if (!stop_requested()) {
-      return false;
-    }
-    const auto now = std::chrono::steady_clock::now();
-    since = std::min(since, now);
-    return now - since > std::chrono::seconds(2);
-  };
-  const bool ok = run_lockstep_sim_node(sim, name, stop);
-  const std::string fin = reparse(summary_json(sc, RunSummary{}, sim, lb)).dump();
-  publish_node_report(net, name, ok, sim.harness().now_us(), base, fin);
-  return ok ? 0 : kExitLockstep;
 }
 
 }  // namespace
@@ -384,7 +354,6 @@ int main(int argc, char** argv) {
   }
   RunSummary r;
   nlohmann::ordered_json j;
-  std::vector<pid_t> pids;
   try {
     Simulation sim(sc, opt);
     // controller type lower_brain: the lower brain application on the simulated TM4C moves the
@@ -393,54 +362,20 @@ int main(int argc, char** argv) {
     if (sc.controller_type == "lower_brain") {
       lb = std::make_unique<LowerBrainSil>(sim);
     }
+    const auto summarize = [&](const RunSummary& rs) {
+      return summary_json(sc, rs, sim, lb.get());
+    };
     if (!node_name.empty()) {
-      return run_node(sc, sim, lb.get(), *net, node_name);
+      return run_multiprocess_node(sim, *net, node_name, summarize);
     }
     if (!multiprocess) {
       r = sim.run();
-      j = summary_json(sc, r, sim, lb.get());
+      j = summarize(r);
     } else {
-      // The master: the same set-up with the nodes' processors as proxies, then the nodes.
-      LockstepSimMaster master(sim, *net, nodes);
-      pids = spawn_nodes("/proc/self/exe", node_args, nodes);
-      if (pids.empty()) {
-        return kExitLockstep;
+      const int rc = run_multiprocess_master(sim, *net, nodes, node_args, summarize, r, j);
+      if (rc != 0) {
+        return rc;
       }
-      master.set_abort([&pids] { return a_node_exited(pids); });
-      const nlohmann::ordered_json base = reparse(summary_json(sc, RunSummary{}, sim, lb.get()));
-      if (!master.connect()) {
-        reap_nodes(pids, 0);
-        return kExitLockstep;
-      }
-      try {
-        r = sim.run();
-      } catch (const SimulationError&) {
-        master.finish();
-        reap_nodes(pids, 2000);
-        throw;
-      }
-      const std::map<std::string, NodeReport> reports = master.finish();
-      reap_nodes(pids, 2000);
-      j = reparse(summary_json(sc, r, sim, lb.get()));
-      const nlohmann::ordered_json master_final = j;
-      std::vector<std::string> conflicts;
-      for (const auto& [name, rep] : reports) {
-        if (!rep.received || !rep.ok) {
-          std::fprintf(stderr, "bluefoot_sim: lockstep node %s %s\n", name.c_str(),
-                       rep.received ? "left the lockstep on an error" : "sent no report");
-          return kExitLockstep;
-        }
-        j = merge_node_summary(j, base, nlohmann::ordered_json::parse(rep.baseline_json),
-                               nlohmann::ordered_json::parse(rep.final_json), conflicts);
-      }
-      for (const std::string& c : conflicts) {
-        std::fprintf(stderr, "bluefoot_sim: summary field %s changed in two processes\n",
-                     c.c_str());
-      }
-      if (!conflicts.empty()) {
-        return kExitLockstep;
-      }
-      (void)master_final;
     }
   } catch (const ScenarioError& e) {  // refused by the world before it ran (start overlaps)
     std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());

@@ -3,10 +3,14 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <thread>
+
+#include "run/lockstep_sim.h"
+#include "support/stop_request.h"
 
 extern char** environ;
 
@@ -81,47 +85,80 @@ void reap_nodes(std::vector<pid_t>& pids, int timeout_ms) {
 
 namespace {
 
-const nlohmann::ordered_json& at_or_null(const nlohmann::ordered_json& j, const std::string& key) {
-  static const nlohmann::ordered_json null_json;
-  if (!j.is_object()) {
-    return null_json;
-  }
-  auto it = j.find(key);
-  return it != j.end() ? *it : null_json;
-}
-
-void merge_fields(nlohmann::ordered_json& out, const nlohmann::ordered_json& master_baseline,
-                  const nlohmann::ordered_json& node_baseline,
-                  const nlohmann::ordered_json& node_final, const std::string& path,
-                  std::vector<std::string>& conflicts) {
-  if (node_final.is_object() && (out.is_object() || out.is_null())) {
-    for (auto it = node_final.begin(); it != node_final.end(); ++it) {
-      nlohmann::ordered_json& o = out[it.key()];
-      merge_fields(o, at_or_null(master_baseline, it.key()), at_or_null(node_baseline, it.key()),
-                   it.value(), path + "/" + it.key(), conflicts);
-    }
-    return;
-  }
-  if (node_final == node_baseline) {
-    return;  // nothing of the node's went into it
-  }
-  if (out != master_baseline) {
-    conflicts.push_back(path);
-    return;
-  }
-  out = node_final;
+// Through text and back, as a node's summary comes (NaN becomes null on both sides).
+nlohmann::ordered_json reparse(const nlohmann::ordered_json& j) {
+  return nlohmann::ordered_json::parse(
+      j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
 }
 
 }  // namespace
 
-nlohmann::ordered_json merge_node_summary(const nlohmann::ordered_json& master_final,
-                                          const nlohmann::ordered_json& master_baseline,
-                                          const nlohmann::ordered_json& node_baseline,
-                                          const nlohmann::ordered_json& node_final,
-                                          std::vector<std::string>& conflicts) {
-  nlohmann::ordered_json out = master_final;
-  merge_fields(out, master_baseline, node_baseline, node_final, "", conflicts);
-  return out;
+int run_multiprocess_master(Simulation& sim, lcm::LCM& net, const std::vector<std::string>& nodes,
+                            const std::vector<std::string>& node_args, const Summarize& summarize,
+                            RunSummary& r, nlohmann::ordered_json& j) {
+  for (const std::string& n : nodes) {
+    const SimProcessor* p = sim.harness().processor(n);
+    if (p == nullptr) {
+      std::fprintf(stderr, "bluefoot_sim: the scenario's controller has no processor %s\n",
+                   n.c_str());
+      return kExitLockstep;
+    }
+  }
+  LockstepSimMaster master(sim, net, nodes);
+  std::vector<pid_t> pids = spawn_nodes("/proc/self/exe", node_args, nodes);
+  if (pids.empty()) {
+    return kExitLockstep;
+  }
+  master.set_abort([&pids] { return a_node_exited(pids); });
+  const nlohmann::ordered_json base = reparse(summarize(RunSummary{}));
+  if (!master.connect()) {
+    reap_nodes(pids, 0);
+    return kExitLockstep;
+  }
+  try {
+    r = sim.run();
+  } catch (...) {
+    master.finish();
+    reap_nodes(pids, 2000);
+    throw;
+  }
+  const std::map<std::string, NodeReport> reports = master.finish();
+  reap_nodes(pids, 2000);
+  j = reparse(summarize(r));
+  std::vector<std::string> conflicts;
+  for (const auto& [name, rep] : reports) {
+    if (!rep.received || !rep.ok) {
+      std::fprintf(stderr, "bluefoot_sim: lockstep node %s %s\n", name.c_str(),
+                   rep.received ? "left the lockstep on an error" : "sent no report");
+      return kExitLockstep;
+    }
+    j = merge_node_summary(j, base, nlohmann::ordered_json::parse(rep.baseline_json),
+                           nlohmann::ordered_json::parse(rep.final_json), conflicts);
+  }
+  for (const std::string& c : conflicts) {
+    std::fprintf(stderr, "bluefoot_sim: summary field %s changed in two processes\n", c.c_str());
+  }
+  return conflicts.empty() ? 0 : kExitLockstep;
+}
+
+int run_multiprocess_node(Simulation& sim, lcm::LCM& net, const std::string& name,
+                          const Summarize& summarize) {
+  const std::string base = reparse(summarize(RunSummary{})).dump();
+  // SIGTERM/SIGINT to the whole group reach the node with the master, which ends the run at its
+  // next step: the node waits for that stop (and reports) unless none comes within 2 s.
+  auto since = std::chrono::steady_clock::time_point::max();
+  const auto stop = [&since] {
+    if (!stop_requested()) {
+      return false;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    since = std::min(since, now);
+    return now - since > std::chrono::seconds(2);
+  };
+  const bool ok = run_lockstep_sim_node(sim, name, stop);
+  const std::string fin = reparse(summarize(RunSummary{})).dump();
+  publish_node_report(net, name, ok, sim.harness().now_us(), base, fin);
+  return ok ? 0 : kExitLockstep;
 }
 
 }  // namespace bluefoot::sim

@@ -3,10 +3,14 @@
 #pragma once
 
 #include <sys/types.h>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
+
+#include "run/simulation.h"
 
 namespace bluefoot::sim {
 
@@ -17,6 +21,24 @@ inline const std::vector<std::string>& multiprocess_nodes() {
   return nodes;
 }
 
+/// Exit status of a run that lost its lockstep (a node did not answer, ended or disagreed).
+inline constexpr int kExitLockstep = 6;
+
+/// The summary of a run (`sim --json`) as the program prints it.
+using Summarize = std::function<nlohmann::ordered_json(const RunSummary&)>;
+
+/// The clock master's run of `sim` (built with the nodes' processors not local): starts the nodes
+/// with `node_args`, runs, stops them and merges their summaries into `j`. Returns 0 or
+/// kExitLockstep (a message on stderr); throws what Simulation::run() throws (the nodes are
+/// stopped first).
+int run_multiprocess_master(Simulation& sim, lcm::LCM& net, const std::vector<std::string>& nodes,
+                            const std::vector<std::string>& node_args, const Summarize& summarize,
+                            RunSummary& r, nlohmann::ordered_json& j);
+/// A node: steps processor `name` of `sim` to the master's clock, then reports its summary before
+/// and after (nothing on stdout: the summary is the master's). Returns 0 or kExitLockstep.
+int run_multiprocess_node(Simulation& sim, lcm::LCM& net, const std::string& name,
+                          const Summarize& summarize);
+
 /// Starts `exe` with `args` plus `--lockstep-node NAME` for each node; their stdout goes to
 /// /dev/null (the summary is the master's), their stderr is ours. Returns the pids (empty and a
 /// message on stderr if one cannot be started; the ones started are then killed).
@@ -26,15 +48,5 @@ std::vector<pid_t> spawn_nodes(const std::string& exe, const std::vector<std::st
 bool a_node_exited(std::vector<pid_t>& pids);
 /// Waits up to `timeout_ms` for the nodes to exit, then kills what is left.
 void reap_nodes(std::vector<pid_t>& pids, int timeout_ms);
-
-/// The master's summary with every field a node's processors computed: a field is the node's
-/// where the node's summary changed it from before its first step (only its processors ran
-/// there: the world, the servos and the ground station never step on a node). A field changed on
-/// both sides cannot be one process's: its JSON pointer goes to `conflicts`.
-nlohmann::ordered_json merge_node_summary(const nlohmann::ordered_json& master_final,
-                                          const nlohmann::ordered_json& master_baseline,
-                                          const nlohmann::ordered_json& node_baseline,
-                                          const nlohmann::ordered_json& node_final,
-                                          std::vector<std::string>& conflicts);
 
 }  // namespace bluefoot::sim

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include <lcm/lcm-cpp.hpp>
+#include <nlohmann/json.hpp>
 
 #include "harness/lockstep.h"
 #include "run/simulation.h"
@@ -67,12 +68,21 @@ class LockstepSimMaster final : public RemoteProcessors {
 };
 
 /// Runs processor `name` of `sim` (built with only it local and RunOptions::node_lcm set) as a
-/// lockstep node until the master's stop; then publishes `report` (baseline and final summary,
-/// filled by the caller through `final_summary`). `stop` ends it early (false).
+/// lockstep node until the master's stop. `stop` (polled while waiting) ends it early (false).
 bool run_lockstep_sim_node(Simulation& sim, const std::string& name,
                            const std::function<bool()>& stop);
 /// A node's report after the stop.
 void publish_node_report(lcm::LCM& net, const std::string& name, bool ok, int64_t utime,
                          const std::string& baseline_json, const std::string& final_json);
+
+/// The master's summary with every field a node's processors computed: a field is the node's
+/// where the node's summary changed it from before its first step (only its processors ran
+/// there: the world, the servos and the ground station never step on a node). A field changed on
+/// both sides cannot be one process's: its JSON pointer goes to `conflicts`.
+nlohmann::ordered_json merge_node_summary(const nlohmann::ordered_json& master_final,
+                                          const nlohmann::ordered_json& master_baseline,
+                                          const nlohmann::ordered_json& node_baseline,
+                                          const nlohmann::ordered_json& node_final,
+                                          std::vector<std::string>& conflicts);
 
 }  // namespace bluefoot::sim

@@ -5,3 +5,8 @@ set_tests_properties(sim.multiprocess_lockstep PROPERTIES SKIP_RETURN_CODE 77 TI
 bluefoot_add_pytest(sim.cli ${CMAKE_CURRENT_SOURCE_DIR}/test_sim_cli.py LABELS sim)
 bluefoot_add_pytest(sim.input ${CMAKE_CURRENT_SOURCE_DIR}/test_sim_input.py LABELS sim)
 bluefoot_add_pytest(sim.stop_signals ${CMAKE_CURRENT_SOURCE_DIR}/test_sim_signals.py LABELS sim)
+# The robot world in three processes (bluefoot_sim --multiprocess) against the in-process run.
+add_test(NAME sim.multiprocess_world
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multiprocess_sim_test.sh $<TARGET_FILE:bluefoot_sim>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/../scenarios/lower_brain_stand.yaml)
+set_tests_properties(sim.multiprocess_world PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS sim)
