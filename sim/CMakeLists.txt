@@ -15,7 +15,7 @@ bluefoot_project_flags(bluefoot_sim_link)
 
 bluefoot_add_gtest(bluefoot_sim_link_test
   SOURCES link/uart_line_test.cpp link/lcm_uart_test.cpp link/half_duplex_test.cpp
-          link/table2_links_test.cpp
+          link/table2_links_test.cpp harness/board_io_test.cpp
   LIBS bluefoot_sim_link)
 
 # The ODE world: robot from the robot model, servo model, terrain, contacts, disturbances.
@@ -90,4 +90,5 @@ target_sources(bluefoot_sim_run PRIVATE scenario/faults.cpp run/lower_brain_sil.
 target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_lower_brain)
 bluefoot_add_gtest(bluefoot_sim_lower_brain_test
                    SOURCES scenario/faults_test.cpp run/lower_brain_sil_test.cpp
+                           run/lockstep_sim_test.cpp
                    LIBS bluefoot_sim_run)
