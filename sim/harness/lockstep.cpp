@@ -83,6 +83,12 @@ void LockstepClock::on_ack(const lcm::ReceiveBuffer*, const std::string&,
     p = std::max(p, a->published[static_cast<size_t>(i)]);
   }
   outputs_.insert(outputs_.end(), a->boards.begin(), a->boards.end());
+  for (const bluefoot::lcmt_link_stats& st : a->link_stats) {
+    link_stats_[st.link] = st;
+  }
+  for (int i = 0; i < a->num_rx; ++i) {
+    rx_overruns_[a->rx_channel[static_cast<size_t>(i)]] = a->rx_overruns[static_cast<size_t>(i)];
+  }
 }
 
 void LockstepClock::note_published(const std::string& channel, int64_t count) {
@@ -168,7 +174,8 @@ bool run_lockstep_node(SilHarness& harness, const std::string& name, const Locks
   lcm::LCM& lcm = harness.lcm();
   ClockListener listener;
   lcm::Subscription* sub = lcm.subscribe(kClockChannel, &ClockListener::on_clock, &listener);
-  auto ack = [&](int64_t tick, int64_t sub_us, std::vector<bluefoot::lcmt_board_io> boards) {
+  auto ack = [&](int64_t tick, int64_t sub_us, std::vector<bluefoot::lcmt_board_io> boards,
+                 bool line_stats) {
     bluefoot::lcmt_sim_ack a;
     a.utime = tick * harness.step_us();
     a.tick = tick;
@@ -181,6 +188,18 @@ bool run_lockstep_node(SilHarness& harness, const std::string& name, const Locks
     a.num_channels = static_cast<int32_t>(a.channel.size());
     a.boards = std::move(boards);
     a.num_boards = static_cast<int32_t>(a.boards.size());
+    if (line_stats) {
+      const int64_t end_us = (tick + 1) * harness.step_us();
+      for (const auto& s : harness.senders()) {
+        a.link_stats.push_back(s->stats(end_us, 0));
+      }
+      for (const auto& r : harness.receivers()) {
+        a.rx_channel.push_back(r->channel());
+        a.rx_overruns.push_back(static_cast<int64_t>(r->uart().rx_overruns()));
+      }
+    }
+    a.num_link_stats = static_cast<int32_t>(a.link_stats.size());
+    a.num_rx = static_cast<int32_t>(a.rx_channel.size());
     lcm.publish(kAckChannel, &a);
   };
   const auto fail = [&](const std::string& why) {
@@ -194,7 +213,7 @@ bool run_lockstep_node(SilHarness& harness, const std::string& name, const Locks
     if (WallClock::now() > deadline || (stop && stop())) {
       return fail("no clock");
     }
-    ack(-1, 0, {});
+    ack(-1, 0, {}, false);
     lcm.handleTimeout(100);
   }
   int64_t expected_tick = 0;
@@ -239,7 +258,8 @@ bool run_lockstep_node(SilHarness& harness, const std::string& name, const Locks
     if (!arrived) {
       return fail("line messages missing at tick " + std::to_string(c.tick));
     }
-    ack(c.tick, c.sub_us, is_sub ? hooks.substep(c) : hooks.step(c));
+    std::vector<bluefoot::lcmt_board_io> out = is_sub ? hooks.substep(c) : hooks.step(c);
+    ack(c.tick, c.sub_us, std::move(out), hooks.with_line_stats && hooks.with_line_stats(c));
     if (!is_sub) {
       harness.advance();
       ++expected_tick;

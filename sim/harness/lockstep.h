@@ -62,6 +62,10 @@ class LockstepClock {
   /// Messages published so far per channel, by the nodes (from their answers) and by this
   /// process (note_published()).
   const std::map<std::string, int64_t>& published() const { return published_; }
+  /// The newest line statistics the nodes sent (lcmt_sim_ack at run-status times), per channel.
+  const std::map<std::string, bluefoot::lcmt_link_stats>& link_stats() const { return link_stats_; }
+  /// The newest receive overruns the nodes sent, per channel.
+  const std::map<std::string, int64_t>& rx_overruns() const { return rx_overruns_; }
   /// This process published `count` messages on `channel` of `net` so far.
   void note_published(const std::string& channel, int64_t count);
   lcm::LCM& net() { return net_; }
@@ -80,6 +84,8 @@ class LockstepClock {
   std::map<std::string, std::pair<int64_t, int64_t>> acked_;  ///< node -> (tick, sub_us)
   std::map<std::string, int64_t> published_;
   std::vector<bluefoot::lcmt_board_io> outputs_;
+  std::map<std::string, bluefoot::lcmt_link_stats> link_stats_;
+  std::map<std::string, int64_t> rx_overruns_;
 };
 
 /// A node's side: what it does for each step and sub-step of the clock.
@@ -88,6 +94,8 @@ struct LockstepNodeHooks {
   std::function<std::vector<bluefoot::lcmt_board_io>(const bluefoot::lcmt_sim_clock&)> step;
   /// A sub-step addressed to this node.
   std::function<std::vector<bluefoot::lcmt_board_io>(const bluefoot::lcmt_sim_clock&)> substep;
+  /// True where the answer carries the lines' statistics (utime: the step's end).
+  std::function<bool(const bluefoot::lcmt_sim_clock&)> with_line_stats;
 };
 
 /// Runs node `name` over `harness`'s lines until the master says stop. Returns false on a timeout

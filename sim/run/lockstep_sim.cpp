@@ -53,14 +53,24 @@ struct LockstepSimMaster::Bridge {
       clock->note_published(ch, ++published);
     }
   };
-  // net -> memq: what a node publishes (for a receiver here, the servos, the log).
+  // net -> memq: what a node publishes (for a receiver here, the servos, the log). Held until
+  // flush(), which hands on every line's messages in the order of the harness's connections,
+  // the order the in-process senders publish in: the log's order never depends on the network.
   struct In {
     std::string channel;
     lcm::LCM* memq;
     int64_t received = 0;
-    void on(const lcm::ReceiveBuffer* rb, const std::string& ch) {
-      memq->publish(ch, rb->data, rb->data_size);
+    std::vector<std::vector<uint8_t>> held;
+    void on(const lcm::ReceiveBuffer* rb, const std::string&) {
+      const auto* d = static_cast<const uint8_t*>(rb->data);
+      held.emplace_back(d, d + rb->data_size);
       ++received;
+    }
+    void flush() {
+      for (const auto& m : held) {
+        memq->publish(channel, m.data(), static_cast<unsigned int>(m.size()));
+      }
+      held.clear();
     }
   };
   // The servos' replies -> net through the half-duplex gate, applied where the in-process
@@ -130,7 +140,7 @@ LockstepSimMaster::LockstepSimMaster(Simulation& sim, lcm::LCM& net, std::vector
       bridge_->subs.emplace_back(
           &memq, memq.subscribe(c.channel, &Bridge::Out::on, bridge_->out.back().get()));
     } else {
-      bridge_->in.push_back(std::make_unique<Bridge::In>(Bridge::In{c.channel, &memq, 0}));
+      bridge_->in.push_back(std::make_unique<Bridge::In>(Bridge::In{c.channel, &memq, 0, {}}));
       bridge_->subs.emplace_back(
           &net_, net_.subscribe(c.channel, &Bridge::In::on, bridge_->in.back().get()));
     }
@@ -175,6 +185,12 @@ void LockstepSimMaster::take_outputs() {
   }
 }
 
+void LockstepSimMaster::flush() {
+  for (auto& in : bridge_->in) {
+    in->flush();
+  }
+}
+
 bool LockstepSimMaster::caught_up() {
   // Every message a node published on a line that ends here has arrived (and was handed on).
   const std::map<std::string, int64_t>& pub = clock_.published();
@@ -206,6 +222,7 @@ void LockstepSimMaster::step(int64_t t_us) {
   if (!clock_.wait([this] { return caught_up(); }, "line messages from the nodes missing")) {
     fail("line messages from the nodes missing");
   }
+  flush();
 }
 
 void LockstepSimMaster::exchange_servo_bus(int64_t t_us) {
@@ -236,10 +253,51 @@ void LockstepSimMaster::exchange_servo_bus(int64_t t_us) {
     if (!clock_.wait([this] { return caught_up(); }, "servo-bus bytes from the node missing")) {
       fail("servo-bus bytes from the node missing");
     }
+    flush();
+  }
+}
+
+int64_t LockstepSimMaster::rx_overruns(const std::string& channel) {
+  if (LcmUartReceiver* r = sim_.harness().receiver(channel)) {
+    return static_cast<int64_t>(r->uart().rx_overruns());
+  }
+  auto it = clock_.rx_overruns().find(channel);
+  return it != clock_.rx_overruns().end() ? it->second : 0;
+}
+
+void LockstepSimMaster::publish_link_stats(int64_t t_us) {
+  // SilHarness::publish_link_stats() for every sender in the order the in-process harness made
+  // them (its connections' order), with the counts of the process that holds each end.
+  SilHarness& h = sim_.harness();
+  const Table2Link& bus = table2_link(hal::UartId::kServoBus);
+  for (const UartConnection& c : h.connections()) {
+    if (c.from.empty()) {
+      continue;  // a device's direction: the device publishes its own
+    }
+    bluefoot::lcmt_link_stats msg;
+    if (LcmUartSender* s = h.sender(c.channel)) {
+      msg = s->stats(t_us, rx_overruns(c.channel));
+    } else {
+      auto it = clock_.link_stats().find(c.channel);
+      if (it == clock_.link_stats().end()) {
+        continue;
+      }
+      msg = it->second;
+      msg.rx_overruns = c.to.empty() ? 0 : rx_overruns(c.channel);
+      if (c.channel == bus.a_to_b && sim_.servo_bus() != nullptr) {
+        // The direction pin's losses are counted by the wire, which is here.
+        const HalfDuplexCounters& hd = sim_.servo_bus()->wire().to_devices();
+        msg.bytes_blocked = hd.blocked;
+        msg.bytes_truncated = hd.truncated;
+        msg.collisions = hd.collisions;
+      }
+    }
+    sim_.lcm().publish("LINK_STATS", &msg);
   }
 }
 
 std::map<std::string, NodeReport> LockstepSimMaster::finish() {
+  clock_.set_abort(nullptr);  // a node that has reported may be gone already
   if (!stopped_) {
     stopped_ = true;
     clock_.stop(sim_.harness().now_us() / sim_.harness().step_us());
@@ -274,6 +332,9 @@ bool run_lockstep_sim_node(Simulation& sim, const std::string& name,
     return out;
   };
   LockstepNodeHooks hooks;
+  hooks.with_line_stats = [](const bluefoot::lcmt_sim_clock& c) {
+    return (c.utime + c.step_us) % Simulation::kRunMetricsPeriod_us == 0;
+  };
   // The phases 2 to 5 of Simulation::tick() for the processors here (the world's hooks stay with
   // the world).
   hooks.step = [&](const bluefoot::lcmt_sim_clock& c) {

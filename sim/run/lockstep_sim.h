@@ -46,6 +46,8 @@ class LockstepSimMaster final : public RemoteProcessors {
   bool connect();
   void step(int64_t t_us) override;
   void exchange_servo_bus(int64_t t_us) override;
+  void publish_link_stats(int64_t t_us) override;
+  int64_t rx_overruns(const std::string& channel) override;
   /// Publishes the stop clock and waits for the nodes' reports (at most the protocol timeout).
   std::map<std::string, NodeReport> finish();
   /// Round trips to the nodes so far (steps and sub-steps), for the summary.
@@ -56,6 +58,7 @@ class LockstepSimMaster final : public RemoteProcessors {
   void fail(const std::string& what);
   void take_outputs();
   bool caught_up();
+  void flush();
 
   Simulation& sim_;
   lcm::LCM& net_;

@@ -177,8 +177,12 @@ void Simulation::tick() {
   // 4. Every firmware processor due at t steps once: the lower brain, the motion brain, the
   //    upper brain (whatever was added with harness().add_processor()).
   step_firmware_processors();
-  // 5. The lines carry the bytes the processors started sending in [t, t + step).
+  // 5. The lines carry the bytes the processors started sending in [t, t + step). (Multi-
+  //    process: then the processors of the nodes do 4 and 5 in their processes.)
   harness_->pump_lines();
+  if (remote_ != nullptr) {
+    remote_->step(t_us);
+  }
   // 6. Physics: servo torques, disturbances, contacts, one ODE step to t + step.
   stamp_us_ = t_us + step_us_;
   step_physics();
@@ -246,9 +250,6 @@ void Simulation::write_board_inputs() {
 
 void Simulation::step_firmware_processors() {
   harness_->step_processors();
-  if (remote_ != nullptr) {
-    remote_->step(harness_->now_us());  // multi-process: the nodes step now
-  }
 }
 
 void Simulation::step_physics() {
@@ -365,12 +366,18 @@ void Simulation::publish_run_status(int64_t t_us) {
   const bluefoot::lcmt_run_metrics m =
       metrics_->message(stamp_us_, world_->time_s(), scenario_.seed);
   lcm_->publish("RUN_METRICS", &m);
-  harness_->publish_link_stats();
+  if (remote_ != nullptr) {
+    remote_->publish_link_stats(t_us);  // multi-process: also the lines the nodes send on
+  } else {
+    harness_->publish_link_stats();
+  }
   if (servo_bus_) {
-    // (A master stepped in another process: its UART's overruns are not known here.)
-    const int64_t overruns = servo_bus_master_rx_ != nullptr
-                                 ? static_cast<int64_t>(servo_bus_master_rx_->uart().rx_overruns())
-                                 : 0;
+    int64_t overruns = 0;  // of the master's receiver, wherever it is
+    if (servo_bus_master_rx_ != nullptr) {
+      overruns = static_cast<int64_t>(servo_bus_master_rx_->uart().rx_overruns());
+    } else if (remote_ != nullptr) {
+      overruns = remote_->rx_overruns(table2_link(hal::UartId::kServoBus).b_to_a);
+    }
     const bluefoot::lcmt_link_stats st = servo_bus_->stats(t_us, overruns);
     lcm_->publish("LINK_STATS", &st);
   }

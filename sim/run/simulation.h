@@ -47,10 +47,15 @@ struct RunOptions {
 class RemoteProcessors {
  public:
   virtual ~RemoteProcessors() = default;
-  /// Phase 4, after the local processors stepped: the remote ones step and pump their lines.
+  /// After phase 5 (the local processors stepped, their lines pumped): the remote ones do the
+  /// same, and what they sent is on this process's bus when it returns.
   virtual void step(int64_t t_us) = 0;
   /// Phase 10 when the servo bus master is remote: the bus over [t, t + step).
   virtual void exchange_servo_bus(int64_t t_us) = 0;
+  /// Phase 12: LINK_STATS of every line, wherever its ends are (instead of the harness's).
+  virtual void publish_link_stats(int64_t t_us) = 0;
+  /// Bytes the receiving UART of `channel` lost, wherever it is.
+  virtual int64_t rx_overruns(const std::string& channel) = 0;
 };
 
 /// Who turns the half-duplex servo bus around (the direction pin kServoBusTxEnable).

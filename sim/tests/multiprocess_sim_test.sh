@@ -3,7 +3,8 @@
 # --multiprocess (the world, the servos and the ground station; clock master) with the lower
 # brain and the RM48 end as lockstep nodes over LCM UDP multicast (ttl=0, only on this
 # namespace's lo). Its `--json` summary must equal the in-process run's, field for field, bit for
-# bit (only the wall-clock figures differ), and the fields the nodes computed must be there.
+# bit (only the wall-clock figures differ), the fields the nodes computed must be there, and the
+# two LCM logs must be the same bytes.
 #   multiprocess_sim_test.sh <bluefoot_sim> <scenario> [duration_s]   (ctest; exit 77 = skip)
 # SIGTERM, SIGINT or SIGHUP stop the programs and remove the temporary folder (exit 128 +
 # signal); the master takes its nodes along (their parent-death signal is set).
@@ -41,13 +42,17 @@ trap 'stop INT 130' INT
 trap 'stop TERM 143' TERM
 ARGS="--scenario $SCENARIO --json"
 [ -n "$DURATION" ] && ARGS="$ARGS --duration $DURATION"
-"$SIM" $ARGS --multiprocess > "$OUT/multi.json" &
+"$SIM" $ARGS --log "$OUT/multi.lcmlog" --multiprocess > "$OUT/multi.json" &
 PID=$!
 wait $PID
-"$SIM" $ARGS > "$OUT/inproc.json" &
+"$SIM" $ARGS --log "$OUT/inproc.lcmlog" > "$OUT/inproc.json" &
 PID=$!
 wait $PID
 PID=""
+if ! cmp -s "$OUT/multi.lcmlog" "$OUT/inproc.lcmlog"; then
+  echo "multiprocess_sim_test: the logs differ: $(cmp "$OUT/multi.lcmlog" "$OUT/inproc.lcmlog" 2>&1)"
+  exit 1
+fi
 python3 - "$OUT" <<'PY'
 import json, sys
 d = sys.argv[1]
@@ -73,7 +78,7 @@ assert multi["safety_events"], multi["safety_events"]
 assert links["servo_bus"]["packets"] > 0 and links["gs_tm4c"]["packets"] > 0, links
 assert links["tm4c_rm48"]["packets"] > 0 and links["rm48_tm4c"]["sent"] > 0, links
 assert multi["servo_cycle_hz"] > 100, multi["servo_cycle_hz"]
-print(f"three processes equal the in-process run in all {len(json.dumps(multi))} bytes of the "
-      f"summary: servo_cycle_hz {multi['servo_cycle_hz']}, safety events "
+print(f"three processes equal the in-process run: the log, and all {len(json.dumps(multi))} bytes "
+      f"of the summary: servo_cycle_hz {multi['servo_cycle_hz']}, safety events "
       f"{[e['cause'] for e in multi['safety_events']]}")
 PY

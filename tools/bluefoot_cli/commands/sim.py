@@ -40,6 +40,10 @@ def add_arguments(parser):
     parser.add_argument("--stepper", choices=["exact", "quickstep"], help="override the ODE stepper")
     parser.add_argument("--iterations", type=int, help="QuickStep iterations")
     parser.add_argument("--no-plots", action="store_true", help="with --out: skip the PNG plots")
+    parser.add_argument("--multiprocess", action="store_true",
+                        help="run the simulator, the lower brain and the motion brain as three "
+                        "processes in lockstep over LCM UDP in a private network namespace "
+                        "(the same summary as in one process; controller type lower_brain)")
 
 
 def _table(summary):
@@ -69,6 +73,10 @@ def run(args):
     except ValueError as e:
         sys.stderr.write(f"sim: {e}\n")
         return 2
+    if args.multiprocess and not runner.netns_available():
+        sys.stderr.write("sim: --multiprocess needs a private network namespace (unshare -n), "
+                         "which this machine refuses\n")
+        return 1
     err = runner.ensure_built()
     if err:
         sys.stderr.write(f"sim: {err}\n")
@@ -95,7 +103,8 @@ def run(args):
     try:
         with procs.deferred():
             rc, summary, err_text = runner.run_sim(scenario, log_path, extra, progress=progress,
-                                                   pass_fds=pass_fds)
+                                                   pass_fds=pass_fds,
+                                                   multiprocess=args.multiprocess)
         if procs.stop_signal() is not None:
             return _interrupted(args, scenario, summary, log_path, progress)
         if rc != 0 or summary is None:

@@ -45,6 +45,25 @@ def resolve_scenario(name_or_file):
     raise ValueError(f"no scenario '{name_or_file}': neither a file nor one of {', '.join(known)}")
 
 
+# A private network namespace for a multi-process run (docs/simulator.md): nothing but lo, up,
+# with the LCM multicast group routed to it, so the lockstep's UDP never leaves the process tree.
+NETNS_SETUP = ("ip link set lo up && ip link set lo multicast on && "
+               "ip route add 239.255.76.67/32 dev lo && exec \"$0\" \"$@\"")
+
+
+def netns_available():
+    """True if this machine lets us make a network namespace (unshare -n)."""
+    try:
+        return subprocess.run(["unshare", "-n", "true"], capture_output=True).returncode == 0
+    except OSError:
+        return False
+
+
+def in_private_netns(cmd):
+    """`cmd` started inside a new network namespace set up by NETNS_SETUP (same pid: exec)."""
+    return ["unshare", "-n", "sh", "-c", NETNS_SETUP] + list(cmd)
+
+
 def sha256_file(path):
     h = hashlib.sha256()
     with open(path, "rb") as f:
@@ -53,7 +72,8 @@ def sha256_file(path):
     return h.hexdigest()
 
 
-def run_sim(scenario_file, log_path, extra_args=(), progress=None, pass_fds=()):
+def run_sim(scenario_file, log_path, extra_args=(), progress=None, pass_fds=(),
+            multiprocess=False):
     """Runs one simulation; returns (returncode, summary dict or None, stderr text).
 
     progress(t, total) is called for each progress line when given. A run stopped by a signal
@@ -66,6 +86,8 @@ def run_sim(scenario_file, log_path, extra_args=(), progress=None, pass_fds=()):
     if progress is not None:
         cmd.append("--progress")
     cmd += list(extra_args)
+    if multiprocess:
+        cmd = in_private_netns(cmd + ["--multiprocess"])
     # errors="replace": a scenario file of binary junk is echoed in the error message.
     proc = procs.popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                        errors="replace", pass_fds=pass_fds)
