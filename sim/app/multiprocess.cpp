@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <csignal>
@@ -105,20 +106,26 @@ int run_multiprocess_master(Simulation& sim, lcm::LCM& net, const std::vector<st
     }
   }
   LockstepSimMaster master(sim, net, nodes);
-  std::vector<pid_t> pids = spawn_nodes("/proc/self/exe", node_args, nodes);
+  // This program again, by its real path (so a node's command line names it).
+  std::vector<char> self(4096, '\0');
+  const ssize_t n = readlink("/proc/self/exe", self.data(), self.size() - 1);
+  const std::string exe =
+      n > 0 ? std::string(self.data(), static_cast<size_t>(n)) : "/proc/self/exe";
+  std::vector<pid_t> pids = spawn_nodes(exe, node_args, nodes);
   if (pids.empty()) {
     return kExitLockstep;
   }
   master.set_abort([&pids] { return a_node_exited(pids); });
   const nlohmann::ordered_json base = reparse(summarize(RunSummary{}));
   if (!master.connect()) {
+    master.stop_nodes();
     reap_nodes(pids, 0);
     return kExitLockstep;
   }
   try {
     r = sim.run();
   } catch (...) {
-    master.finish();
+    master.stop_nodes();
     reap_nodes(pids, 2000);
     throw;
   }
@@ -144,12 +151,18 @@ int run_multiprocess_master(Simulation& sim, lcm::LCM& net, const std::vector<st
 int run_multiprocess_node(Simulation& sim, lcm::LCM& net, const std::string& name,
                           const Summarize& summarize) {
   const std::string base = reparse(summarize(RunSummary{})).dump();
-  // SIGTERM/SIGINT to the whole group reach the node with the master, which ends the run at its
-  // next step: the node waits for that stop (and reports) unless none comes within 2 s.
+  // SIGTERM/SIGINT to the whole tree (a terminal's ^C, tools/bluefoot's forwarding) reach the node
+  // with the master, which ends the run at its next step: the node waits for that stop (and
+  // reports) unless none comes within 2 s. SIGHUP is its parent's death (or a hang-up): no master
+  // to wait for, it ends at once.
   auto since = std::chrono::steady_clock::time_point::max();
   const auto stop = [&since] {
     if (!stop_requested()) {
       return false;
+    }
+    const std::string why = stop_reason();
+    if (why == "SIGHUP" || why == "parent exited") {
+      return true;
     }
     const auto now = std::chrono::steady_clock::now();
     since = std::min(since, now);

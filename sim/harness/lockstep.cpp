@@ -33,8 +33,10 @@ bool wait_until(lcm::LCM& lcm, int timeout_ms, const std::function<bool()>& done
 // LCM 1.3 subscribes member functions only: a small handler object.
 struct ClockListener {
   bool have_clock = false;
+  bool stopped = false;  ///< a stop clock came (whatever its tick: a master that failed mid-step)
   bluefoot::lcmt_sim_clock clock;
   void on_clock(const lcm::ReceiveBuffer*, const std::string&, const bluefoot::lcmt_sim_clock* c) {
+    stopped = stopped || c->stop;
     if (!have_clock || key_of(*c) > key_of(clock)) {
       clock = *c;
       have_clock = true;
@@ -209,7 +211,7 @@ bool run_lockstep_node(SilHarness& harness, const std::string& name, const Locks
   };
   // Hello until the first clock arrives.
   const auto deadline = WallClock::now() + std::chrono::milliseconds(timeout_ms);
-  while (!listener.have_clock) {
+  while (!listener.have_clock && !listener.stopped) {
     if (WallClock::now() > deadline || (stop && stop())) {
       return fail("no clock");
     }
@@ -219,16 +221,17 @@ bool run_lockstep_node(SilHarness& harness, const std::string& name, const Locks
   int64_t expected_tick = 0;
   Key done{-1, 0};
   for (;;) {
-    if (!wait_until(
-            lcm, timeout_ms, [&] { return listener.have_clock && key_of(listener.clock) > done; },
-            stop)) {
+    const auto next = [&] {
+      return listener.stopped || (listener.have_clock && key_of(listener.clock) > done);
+    };
+    if (!wait_until(lcm, timeout_ms, next, stop)) {
       return fail("clock stopped after tick " + std::to_string(expected_tick - 1));
+    }
+    if (listener.stopped) {
+      break;
     }
     const bluefoot::lcmt_sim_clock c = listener.clock;
     done = key_of(c);
-    if (c.stop) {
-      break;
-    }
     const bool is_sub = c.sub_us != 0;
     if (is_sub && c.target != name) {
       continue;  // another node's sub-step

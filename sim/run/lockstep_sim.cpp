@@ -296,12 +296,16 @@ void LockstepSimMaster::publish_link_stats(int64_t t_us) {
   }
 }
 
-std::map<std::string, NodeReport> LockstepSimMaster::finish() {
-  clock_.set_abort(nullptr);  // a node that has reported may be gone already
+void LockstepSimMaster::stop_nodes() {
   if (!stopped_) {
     stopped_ = true;
     clock_.stop(sim_.harness().now_us() / sim_.harness().step_us());
   }
+}
+
+std::map<std::string, NodeReport> LockstepSimMaster::finish() {
+  clock_.set_abort(nullptr);  // a node that has reported may be gone already
+  stop_nodes();
   const auto& r = bridge_->reports.reports;
   clock_.wait(
       [&r] {

@@ -50,6 +50,8 @@ class LockstepSimMaster final : public RemoteProcessors {
   int64_t rx_overruns(const std::string& channel) override;
   /// Publishes the stop clock and waits for the nodes' reports (at most the protocol timeout).
   std::map<std::string, NodeReport> finish();
+  /// Publishes the stop clock only (the run failed: no report is waited for).
+  void stop_nodes();
   /// Round trips to the nodes so far (steps and sub-steps), for the summary.
   int64_t round_trips() const { return round_trips_; }
 

@@ -10,3 +10,5 @@ add_test(NAME sim.multiprocess_world
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multiprocess_sim_test.sh $<TARGET_FILE:bluefoot_sim>
                  ${CMAKE_CURRENT_SOURCE_DIR}/../scenarios/lower_brain_stand.yaml)
 set_tests_properties(sim.multiprocess_world PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS sim)
+bluefoot_add_pytest(sim.multiprocess_signals ${CMAKE_CURRENT_SOURCE_DIR}/test_multiprocess_signals.py
+                    LABELS sim)
