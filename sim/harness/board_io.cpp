@@ -108,4 +108,15 @@ void apply_board_outputs(const bluefoot::lcmt_board_io& io, ports::host::HostBoa
   }
 }
 
+bluefoot::lcmt_board_io capture_processor_outputs(SimProcessor& p, int64_t utime) {
+  bluefoot::lcmt_board_io io = capture_board_outputs(p.name, p.board, utime);
+  io.status = p.status ? p.status() : 0;
+  return io;
+}
+
+void apply_processor_outputs(const bluefoot::lcmt_board_io& io, SimProcessor& proxy) {
+  apply_board_outputs(io, proxy.board);
+  proxy.remote_status = io.status;
+}
+
 }  // namespace bluefoot::sim

@@ -12,6 +12,7 @@
 #include <bluefoot/lcmt_board_io.hpp>
 
 #include "bluefoot/ports/host/host_board.h"
+#include "harness/sil_harness.h"
 
 namespace bluefoot::sim {
 
@@ -27,5 +28,8 @@ bluefoot::lcmt_board_io capture_board_outputs(const std::string& processor,
 /// Master: replays `io`'s outputs on the proxy (the watched pin's changes at their times, then
 /// every output's level; the safe state).
 void apply_board_outputs(const bluefoot::lcmt_board_io& io, ports::host::HostBoard& proxy);
+/// The same for a processor: its board's outputs and its application's status.
+bluefoot::lcmt_board_io capture_processor_outputs(SimProcessor& p, int64_t utime);
+void apply_processor_outputs(const bluefoot::lcmt_board_io& io, SimProcessor& proxy);
 
 }  // namespace bluefoot::sim

@@ -187,6 +187,12 @@ bool run_lockstep_node(SilHarness& harness, const std::string& name, const Locks
       a.channel.push_back(s->channel());
       a.published.push_back(s->published());
     }
+    if (hooks.more_published) {
+      for (const auto& [ch, n] : hooks.more_published()) {
+        a.channel.push_back(ch);
+        a.published.push_back(n);
+      }
+    }
     a.num_channels = static_cast<int32_t>(a.channel.size());
     a.boards = std::move(boards);
     a.num_boards = static_cast<int32_t>(a.boards.size());

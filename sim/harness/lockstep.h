@@ -94,6 +94,8 @@ struct LockstepNodeHooks {
   std::function<std::vector<bluefoot::lcmt_board_io>(const bluefoot::lcmt_sim_clock&)> step;
   /// A sub-step addressed to this node.
   std::function<std::vector<bluefoot::lcmt_board_io>(const bluefoot::lcmt_sim_clock&)> substep;
+  /// Channels this node publishes on besides its lines, with their message counts so far.
+  std::function<std::vector<std::pair<std::string, int64_t>>()> more_published;
   /// True where the answer carries the lines' statistics (utime: the step's end).
   std::function<bool(const bluefoot::lcmt_sim_clock&)> with_line_stats;
 };

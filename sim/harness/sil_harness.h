@@ -29,6 +29,10 @@ struct SimProcessor {
   /// Work the chip does on every interrupt between its steps (the lower brain's servo bus); the
   /// servo-bus phase calls it at its sub-step times when the processor is the bus master.
   std::function<void()> poll;
+  /// What the simulator reads of the application after each step (multi-process: it crosses in
+  /// lcmt_board_io, and `remote_status` holds it where the processor is not local).
+  std::function<int32_t()> status;
+  int32_t remote_status = 0;
   int64_t steps = 0;  ///< how often it has stepped
 };
 

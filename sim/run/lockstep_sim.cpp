@@ -2,6 +2,7 @@
 
 #include <deque>
 
+#include <bluefoot/lcmt_bus_message.hpp>
 #include <bluefoot/lcmt_node_report.hpp>
 #include <bluefoot/lcmt_uart_bytes.hpp>
 
@@ -14,6 +15,11 @@ namespace bluefoot::sim {
 namespace {
 
 constexpr const char* kReportChannel = "SIM_NODE_REPORT";
+
+// A node's applications' messages on the simulator's bus travel on this channel.
+std::string bus_channel(const std::string& node) {
+  return "SIM_BUS_" + node;
+}
 
 void handle_all(lcm::LCM& lcm) {
   while (lcm.handleTimeout(0) > 0) {
@@ -106,8 +112,27 @@ struct LockstepSimMaster::Bridge {
       clock->note_published(channel, seq);
     }
   };
+  // net -> memq: what a node's applications publish on the simulator's bus, handed on under
+  // its own channel right after the node's step (where the in-process step publishes it).
+  struct Bus {
+    std::string channel;
+    lcm::LCM* memq;
+    int64_t received = 0;
+    std::vector<bluefoot::lcmt_bus_message> held;
+    void on(const lcm::ReceiveBuffer*, const std::string&, const bluefoot::lcmt_bus_message* m) {
+      held.push_back(*m);
+      ++received;
+    }
+    void flush() {
+      for (const auto& m : held) {
+        memq->publish(m.channel, m.data.data(), static_cast<unsigned int>(m.data.size()));
+      }
+      held.clear();
+    }
+  };
   std::vector<std::unique_ptr<Out>> out;
   std::vector<std::unique_ptr<In>> in;
+  std::vector<std::unique_ptr<Bus>> bus;
   std::unique_ptr<Gated> gated;
   std::vector<std::pair<lcm::LCM*, lcm::Subscription*>> subs;
   ReportCollector reports;
@@ -147,6 +172,10 @@ LockstepSimMaster::LockstepSimMaster(Simulation& sim, lcm::LCM& net, std::vector
   }
   for (const auto& n : nodes_) {
     bridge_->reports.reports[n] = NodeReport{};
+    bridge_->bus.push_back(
+        std::make_unique<Bridge::Bus>(Bridge::Bus{bus_channel(n), &memq, 0, {}}));
+    bridge_->subs.emplace_back(
+        &net_, net_.subscribe(bus_channel(n), &Bridge::Bus::on, bridge_->bus.back().get()));
   }
   bridge_->subs.emplace_back(
       &net_, net_.subscribe(kReportChannel, &ReportCollector::on_report, &bridge_->reports));
@@ -180,14 +209,20 @@ void LockstepSimMaster::take_outputs() {
   for (const bluefoot::lcmt_board_io& io : clock_.outputs()) {
     SimProcessor* p = h.processor(io.processor);
     if (p != nullptr && !p->local) {
-      apply_board_outputs(io, p->board);
+      apply_processor_outputs(io, *p);
     }
   }
 }
 
-void LockstepSimMaster::flush() {
+void LockstepSimMaster::flush_lines() {
   for (auto& in : bridge_->in) {
     in->flush();
+  }
+}
+
+void LockstepSimMaster::flush_bus() {
+  for (auto& b : bridge_->bus) {
+    b->flush();
   }
 }
 
@@ -197,6 +232,12 @@ bool LockstepSimMaster::caught_up() {
   for (const auto& in : bridge_->in) {
     auto it = pub.find(in->channel);
     if (it != pub.end() && in->received < it->second) {
+      return false;
+    }
+  }
+  for (const auto& b : bridge_->bus) {
+    auto it = pub.find(b->channel);
+    if (it != pub.end() && b->received < it->second) {
       return false;
     }
   }
@@ -222,7 +263,11 @@ void LockstepSimMaster::step(int64_t t_us) {
   if (!clock_.wait([this] { return caught_up(); }, "line messages from the nodes missing")) {
     fail("line messages from the nodes missing");
   }
-  flush();
+  flush_bus();  // the lines' messages wait for lines_pumped()
+}
+
+void LockstepSimMaster::lines_pumped(int64_t) {
+  flush_lines();
 }
 
 void LockstepSimMaster::exchange_servo_bus(int64_t t_us) {
@@ -253,7 +298,8 @@ void LockstepSimMaster::exchange_servo_bus(int64_t t_us) {
     if (!clock_.wait([this] { return caught_up(); }, "servo-bus bytes from the node missing")) {
       fail("servo-bus bytes from the node missing");
     }
-    flush();
+    flush_bus();
+    flush_lines();
   }
 }
 
@@ -330,12 +376,34 @@ bool run_lockstep_sim_node(Simulation& sim, const std::string& name,
     std::vector<bluefoot::lcmt_board_io> out;
     for (const auto& p : h.processors()) {
       if (p->local) {
-        out.push_back(capture_board_outputs(p->name, p->board, utime));
+        out.push_back(capture_processor_outputs(*p, utime));
       }
     }
     return out;
   };
+  // What the node's applications publish on its own (world) bus goes to the master.
+  struct BusForward {
+    lcm::LCM* net;
+    std::string channel;
+    const SilHarness* h;
+    int64_t published = 0;
+    void on(const lcm::ReceiveBuffer* rb, const std::string& ch) {
+      bluefoot::lcmt_bus_message m;
+      m.utime = h->now_us();
+      m.channel = ch;
+      const auto* d = static_cast<const uint8_t*>(rb->data);
+      m.data.assign(d, d + rb->data_size);
+      m.num_bytes = static_cast<int32_t>(m.data.size());
+      net->publish(channel, &m);
+      ++published;
+    }
+  };
+  BusForward fwd{&h.lcm(), bus_channel(name), &h, 0};
+  lcm::Subscription* fwd_sub = sim.lcm().subscribe(".*", &BusForward::on, &fwd);
   LockstepNodeHooks hooks;
+  hooks.more_published = [&fwd] {
+    return std::vector<std::pair<std::string, int64_t>>{{fwd.channel, fwd.published}};
+  };
   hooks.with_line_stats = [](const bluefoot::lcmt_sim_clock& c) {
     return (c.utime + c.step_us) % Simulation::kRunMetricsPeriod_us == 0;
   };
@@ -350,6 +418,7 @@ bool run_lockstep_sim_node(Simulation& sim, const std::string& name,
       }
     }
     h.step_processors();
+    handle_all(sim.lcm());  // (forwarded now: published while the processors stepped)
     h.pump_lines();
     return outputs(c.utime);
   };
@@ -365,11 +434,14 @@ bool run_lockstep_sim_node(Simulation& sim, const std::string& name,
       from_servos->deliver(e * 1000);
       master->board.clock.set_now_us(static_cast<uint64_t>(e));
       master->poll();
+      handle_all(sim.lcm());
       to_servos->pump(e * 1000, end_us * 1000);
     }
     return outputs(e);
   };
-  return run_lockstep_node(h, name, hooks, stop);
+  const bool ok = run_lockstep_node(h, name, hooks, stop);
+  sim.lcm().unsubscribe(fwd_sub);
+  return ok;
 }
 
 void publish_node_report(lcm::LCM& net, const std::string& name, bool ok, int64_t utime,

@@ -45,6 +45,7 @@ class LockstepSimMaster final : public RemoteProcessors {
   /// Waits for every node's hello. False (message on stderr) after the timeout.
   bool connect();
   void step(int64_t t_us) override;
+  void lines_pumped(int64_t t_us) override;
   void exchange_servo_bus(int64_t t_us) override;
   void publish_link_stats(int64_t t_us) override;
   int64_t rx_overruns(const std::string& channel) override;
@@ -60,7 +61,8 @@ class LockstepSimMaster final : public RemoteProcessors {
   void fail(const std::string& what);
   void take_outputs();
   bool caught_up();
-  void flush();
+  void flush_lines();
+  void flush_bus();
 
   Simulation& sim_;
   lcm::LCM& net_;

@@ -177,11 +177,10 @@ void Simulation::tick() {
   // 4. Every firmware processor due at t steps once: the lower brain, the motion brain, the
   //    upper brain (whatever was added with harness().add_processor()).
   step_firmware_processors();
-  // 5. The lines carry the bytes the processors started sending in [t, t + step). (Multi-
-  //    process: then the processors of the nodes do 4 and 5 in their processes.)
+  // 5. The lines carry the bytes the processors started sending in [t, t + step).
   harness_->pump_lines();
   if (remote_ != nullptr) {
-    remote_->step(t_us);
+    remote_->lines_pumped(t_us);  // multi-process: the nodes' lines, in their place
   }
   // 6. Physics: servo torques, disturbances, contacts, one ODE step to t + step.
   stamp_us_ = t_us + step_us_;
@@ -250,6 +249,9 @@ void Simulation::write_board_inputs() {
 
 void Simulation::step_firmware_processors() {
   harness_->step_processors();
+  if (remote_ != nullptr) {
+    remote_->step(harness_->now_us());  // multi-process: the nodes step now
+  }
 }
 
 void Simulation::step_physics() {

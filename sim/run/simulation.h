@@ -47,9 +47,12 @@ struct RunOptions {
 class RemoteProcessors {
  public:
   virtual ~RemoteProcessors() = default;
-  /// After phase 5 (the local processors stepped, their lines pumped): the remote ones do the
-  /// same, and what they sent is on this process's bus when it returns.
+  /// Phase 4, after the local processors stepped: the remote ones step and pump their lines;
+  /// what their applications published is on this process's bus when it returns.
   virtual void step(int64_t t_us) = 0;
+  /// Phase 5, after the local lines were pumped: the remote lines' messages of this step go on
+  /// this process's bus (after the local ones, in the order of the in-process senders).
+  virtual void lines_pumped(int64_t t_us) = 0;
   /// Phase 10 when the servo bus master is remote: the bus over [t, t + step).
   virtual void exchange_servo_bus(int64_t t_us) = 0;
   /// Phase 12: LINK_STATS of every line, wherever its ends are (instead of the harness's).
