@@ -255,7 +255,6 @@ void LockstepSimMaster::step(int64_t t_us) {
       boards.push_back(capture_board_inputs(p->name, p->board, t_us));
     }
   }
-  ++round_trips_;
   if (!clock_.step(t_us / h.step_us(), boards)) {
     fail("no answer from every node");
   }
@@ -290,7 +289,6 @@ void LockstepSimMaster::exchange_servo_bus(int64_t t_us) {
     if (e >= end_us || master.board.safe_state.active()) {
       continue;
     }
-    ++round_trips_;
     if (!clock_.substep(t_us / step_us, e, bus_node_)) {
       fail("no answer from " + bus_node_ + " in a servo-bus sub-step");
     }

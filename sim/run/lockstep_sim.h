@@ -53,8 +53,6 @@ class LockstepSimMaster final : public RemoteProcessors {
   std::map<std::string, NodeReport> finish();
   /// Publishes the stop clock only (the run failed: no report is waited for).
   void stop_nodes();
-  /// Round trips to the nodes so far (steps and sub-steps), for the summary.
-  int64_t round_trips() const { return round_trips_; }
 
  private:
   struct Bridge;
@@ -70,7 +68,6 @@ class LockstepSimMaster final : public RemoteProcessors {
   LockstepClock clock_;
   std::unique_ptr<Bridge> bridge_;
   std::string bus_node_;  ///< the node of the servo bus master ("" if it is local)
-  int64_t round_trips_ = 0;
   bool stopped_ = false;
 };
 

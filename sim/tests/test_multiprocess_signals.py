@@ -124,3 +124,13 @@ def test_a_node_that_dies_ends_the_run_with_a_lockstep_error(tmp_path):
     assert rc == 6, (rc, err)
     assert "lockstep" in err, err
     pt.wait_for(lambda: not pt.live_tree(), 3.0, "the other node to end")
+
+
+def test_a_controller_that_writes_the_world_directly_is_refused():
+    # The default trot's TM4C stand-in sets the servo goals in the world: no node can do that.
+    r = subprocess.run(runner.in_private_netns(
+        [SIM, "--scenario", os.path.join(REPO, "sim", "scenarios", "trot_flat.yaml"),
+         "--duration", "1", "--json", "--multiprocess"]), capture_output=True, text=True)
+    assert r.returncode == 3, (r.returncode, r.stderr)
+    assert "key 'controller'" in r.stderr and "lower_brain" in r.stderr, r.stderr
+    assert r.stdout == ""
