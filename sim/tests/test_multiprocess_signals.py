@@ -44,7 +44,9 @@ def _has_socket(pid):
 
 
 def _sims():
-    return [pid for pid, c in pt.live_tree().items() if c.startswith(SIM) and _has_socket(pid)]
+    # bluefoot_sim processes (the command runs the build it chooses: match the program's name).
+    return [pid for pid, c in pt.live_tree().items()
+            if os.path.basename(c.split(" ")[0]) == "bluefoot_sim" and _has_socket(pid)]
 
 
 def _wait_for_three(log, min_bytes):
