@@ -72,8 +72,9 @@ nlohmann::ordered_json firmware_json(const FirmwareRig& rig) {
                   {"bad_header_crc", d.bad_header_crc},
                   {"seq_gaps", d.seq_gaps},
                   {"discarded_bytes", d.discarded_bytes}};
-  j["tm4c_commands_received"] = rig.tm4c().commands_received();
-  j["tm4c_scripts_sent"] = rig.tm4c().scripts_sent();
+  const auto& lb = rig.lower_brain().app().counters();
+  j["tm4c_commands_received"] = lb.rm48.accepted;
+  j["tm4c_scripts_sent"] = lb.scripts_routed;
   j["app_us_per_step"] = c.steps > 0 ? 1e6 * rig.app_wall_s() / c.steps : 0.0;
   j["app_wall_s"] = rig.app_wall_s();
   return j;
@@ -117,19 +118,20 @@ nlohmann::ordered_json ik_flags(uint8_t status) {
 // brain's accounts. Also called before the first step (a multi-process run's baseline).
 nlohmann::ordered_json summary_json(const bluefoot::sim::Scenario& sc,
                                     const bluefoot::sim::RunSummary& r,
-                                    bluefoot::sim::Simulation& sim,
-                                    const bluefoot::sim::LowerBrainSil* lb) {
+                                    bluefoot::sim::Simulation& sim) {
   using namespace bluefoot::sim;
   GaitFigures gf;
   nlohmann::ordered_json firmware;
+  nlohmann::ordered_json lower_brain = LowerBrainSil::empty_report();
   // The motion brain in SIL (scenario controller `type: firmware`).
   if (FirmwareRig* rig = sim.firmware()) {
     gf = rig->gait_figures();
     firmware = firmware_json(*rig);
+    // The lower brain on the simulated TM4C (docs/lower_brain.md): bus rate, safety, links.
+    lower_brain = rig->lower_brain().report();
   }
   const int64_t sticking_steps = sim.world().sticking_steps();
   const int64_t redone_steps = sim.world().redone_steps();
-  const nlohmann::ordered_json lower_brain = lb ? lb->report() : LowerBrainSil::empty_report();
   const auto& m = r.metrics;
   nlohmann::ordered_json j;
   j["scenario"] = sc.name;
@@ -325,11 +327,11 @@ int main(int argc, char** argv) {
   if (multi && (lcm_url.rfind("udpm://", 0) != 0 || !lcm_url_is_local(lcm_url))) {
     return usage(("--lcm-url must be udpm:// with ttl=0, got " + lcm_url).c_str());
   }
-  if (multi && sc.controller_type != "lower_brain") {
-    // The firmware rig's TM4C stand-in writes the world's goals directly: it cannot be a node.
+  if (multi && sc.controller_type == "stand") {
+    // The stand-up test controller writes the world's goals directly: there is no processor.
     std::fprintf(stderr,
-                 "bluefoot_sim: %s: key 'controller': --multiprocess runs controller type "
-                 "lower_brain (its processors talk only over lines and board signals), got %s\n",
+                 "bluefoot_sim: %s: key 'controller': --multiprocess runs the applications "
+                 "(type firmware or lower_brain), got %s\n",
                  sc.source.c_str(), sc.controller_type.c_str());
     return kExitScenario;
   }
@@ -356,15 +358,7 @@ int main(int argc, char** argv) {
   nlohmann::ordered_json j;
   try {
     Simulation sim(sc, opt);
-    // controller type lower_brain: the lower brain application on the simulated TM4C moves the
-    // servos (docs/lower_brain.md), fed by the simulated ground station and RM48.
-    std::unique_ptr<LowerBrainSil> lb;
-    if (sc.controller_type == "lower_brain") {
-      lb = std::make_unique<LowerBrainSil>(sim);
-    }
-    const auto summarize = [&](const RunSummary& rs) {
-      return summary_json(sc, rs, sim, lb.get());
-    };
+    const auto summarize = [&](const RunSummary& rs) { return summary_json(sc, rs, sim); };
     if (!node_name.empty()) {
       return run_multiprocess_node(sim, *net, node_name, summarize);
     }

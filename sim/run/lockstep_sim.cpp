@@ -262,13 +262,28 @@ void LockstepSimMaster::step(int64_t t_us) {
   if (!clock_.wait([this] { return caught_up(); }, "line messages from the nodes missing")) {
     fail("line messages from the nodes missing");
   }
-  flush_bus();  // the lines' messages wait for lines_pumped()
+  flush_bus();  // the lines' messages wait for pump_lines()
 }
 
-void LockstepSimMaster::lines_pumped(int64_t) {
-  flush_lines();
+void LockstepSimMaster::pump_lines(int64_t t_us) {
+  // SilHarness::pump_lines() over every line in the order of the in-process senders.
+  SilHarness& h = sim_.harness();
+  const int64_t now_ns = t_us * 1000;
+  for (const UartConnection& c : h.connections()) {
+    if (c.from.empty()) {
+      continue;  // a device's direction: the device publishes its own
+    }
+    if (LcmUartSender* s = h.sender(c.channel)) {
+      s->pump(now_ns, now_ns + h.step_us() * 1000);
+      continue;
+    }
+    for (auto& in : bridge_->in) {
+      if (in->channel == c.channel) {
+        in->flush();
+      }
+    }
+  }
 }
-
 void LockstepSimMaster::exchange_servo_bus(int64_t t_us) {
   ServoBusEndpoint& servos = *sim_.servo_bus();
   SimProcessor& master = *sim_.servo_bus_master();

@@ -77,9 +77,11 @@ Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
                                                          std::sin(scenario_.start_yaw_rad), 0);
   metrics_ = std::make_unique<RunMetrics>(*world_, heading,
                                           0.5 * static_cast<double>(model_.standing_height_m));
-  // Controller `type: firmware`: the motion brain in SIL (sim/firmware/firmware_rig.h) adds its
-  // processors, links and hooks; the test controller then sends nothing.
-  if (scenario_.controller_type == "firmware") {
+  // Controller `type: firmware`: the motion brain and the lower brain in SIL
+  // (sim/firmware/firmware_rig.h) add their processors, links and hooks; the test controller then
+  // sends nothing. `type: lower_brain` (the name of the lower brain's own chain before the motion
+  // brain ran there) is the same rig.
+  if (scenario_.controller_type == "firmware" || scenario_.controller_type == "lower_brain") {
     firmware_ = std::make_unique<FirmwareRig>(*this);
   }
 }
@@ -178,9 +180,10 @@ void Simulation::tick() {
   //    upper brain (whatever was added with harness().add_processor()).
   step_firmware_processors();
   // 5. The lines carry the bytes the processors started sending in [t, t + step).
-  harness_->pump_lines();
   if (remote_ != nullptr) {
-    remote_->lines_pumped(t_us);  // multi-process: the nodes' lines, in their place
+    remote_->pump_lines(t_us);  // multi-process: the nodes' lines too, in their place
+  } else {
+    harness_->pump_lines();
   }
   // 6. Physics: servo torques, disturbances, contacts, one ODE step to t + step.
   stamp_us_ = t_us + step_us_;
