@@ -43,7 +43,7 @@ def add_arguments(parser):
     parser.add_argument("--multiprocess", action="store_true",
                         help="run the simulator, the lower brain and the motion brain as three "
                         "processes in lockstep over LCM UDP in a private network namespace "
-                        "(the same summary as in one process; controller type lower_brain)")
+                        "(the same summary and log as in one process)")
 
 
 def _table(summary):
