@@ -6,6 +6,10 @@
 
 namespace bluefoot::sim {
 
+namespace {
+constexpr size_t kLogBufferBytes = size_t{1} << 20;
+}  // namespace
+
 EventLogWriter::EventLogWriter(lcm::LCM& lcm, const std::string& path, const int64_t* utime)
     : lcm_(lcm), log_(std::make_unique<lcm::LogFile>(path, "w")), utime_(utime) {
   if (!log_->good()) {
@@ -13,6 +17,9 @@ EventLogWriter::EventLogWriter(lcm::LCM& lcm, const std::string& path, const int
     log_.reset();
     return;
   }
+  // A default run logs ~10 000 events per simulated second; a 1 MiB stdio buffer (set before
+  // the first write, as setvbuf requires) makes that a few write() calls instead of thousands.
+  std::setvbuf(log_->getFilePtr(), nullptr, _IOFBF, kLogBufferBytes);
   sub_ = lcm_.subscribe(".*", &EventLogWriter::on_message, this);
 }
 
