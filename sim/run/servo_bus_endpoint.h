@@ -55,6 +55,8 @@ class ServoBusEndpoint {
   const HalfDuplexWire& wire() const { return wire_; }
   /// lcmt_link_stats of the servos -> master direction (the harness publishes the other one).
   bluefoot::lcmt_link_stats stats(int64_t utime, int64_t rx_overruns) const;
+  /// Status-byte messages published so far (lets the sub-step loop skip empty LCM polls).
+  int64_t published() const { return seq_; }
 
  private:
   void on_bytes(const lcm::ReceiveBuffer*, const std::string&, const bluefoot::lcmt_uart_bytes* m);

@@ -13,12 +13,26 @@ void exchange_servo_bus_substeps(lcm::LCM& lcm, ServoBusEndpoint& servos, LcmUar
                                  LcmUartReceiver& from_servos, SimProcessor& master, int64_t t_us,
                                  int64_t step_us, int64_t sub_us) {
   const int64_t end_us = t_us + step_us;
+  // Inside the loop only `servos` and `to_servos` publish (the master's poll and the delivery
+  // touch the HAL, never LCM), so after a drain the queue stays empty until one of them does:
+  // an LCM poll of an empty memq queue is a select() that dispatches nothing, and skipping it
+  // leaves every handler call and its order as it was (two of them per sub-step were ~10 % of a
+  // default run's time, measured with perf).
+  const auto published = [&] { return servos.published() + to_servos.published(); };
+  handle_all(lcm);  // what the harness published before this phase
+  int64_t drained_at = published();
+  const auto handle_new = [&] {
+    if (published() != drained_at) {
+      handle_all(lcm);
+      drained_at = published();
+    }
+  };
   for (int64_t s = t_us; s < end_us; s += sub_us) {
     const int64_t e = s + sub_us < end_us ? s + sub_us : end_us;
     // The servos take what the master sent and release their replies up to e.
-    handle_all(lcm);
+    handle_new();
     servos.pump(s * 1000, e * 1000);
-    handle_all(lcm);
+    handle_new();
     if (e >= end_us || !master.poll || master.board.safe_state.active()) {
       continue;  // at end_us the master's next step takes over (the harness delivers first)
     }
