@@ -21,11 +21,11 @@ void exchange_servo_bus_substeps(lcm::LCM& lcm, ServoBusEndpoint& servos, LcmUar
   const auto published = [&] { return servos.published() + to_servos.published(); };
   handle_all(lcm);  // what the harness published before this phase
   int64_t drained_at = published();
+  // Exactly the messages published since the drain: no trailing poll that finds the queue empty.
   const auto handle_new = [&] {
-    if (published() != drained_at) {
-      handle_all(lcm);
-      drained_at = published();
+    for (int64_t n = published() - drained_at; n > 0 && lcm.handleTimeout(0) > 0; --n) {
     }
+    drained_at = published();
   };
   for (int64_t s = t_us; s < end_us; s += sub_us) {
     const int64_t e = s + sub_us < end_us ? s + sub_us : end_us;
