@@ -36,11 +36,12 @@ bool HalfDuplexWire::direction_at(int64_t t_ns) const {
 }
 
 bool HalfDuplexWire::holds(int64_t a_ns, int64_t b_ns, bool tx) const {
-  if (direction_at(a_ns) != tx) {
-    return false;
-  }
+  // One search gives both the pin at a (the edge before) and the edges inside (a, b).
   auto it = std::upper_bound(edges_.begin(), edges_.end(), a_ns,
                              [](int64_t t, const Edge& e) { return t < e.t_ns; });
+  if ((it == edges_.begin() ? initial_tx_ : std::prev(it)->tx) != tx) {
+    return false;
+  }
   for (; it != edges_.end() && it->t_ns < b_ns; ++it) {
     if (it->tx != tx) {
       return false;
