@@ -38,6 +38,7 @@ bluefoot_add_gtest(bluefoot_sim_world_test
 find_package(yaml-cpp REQUIRED)
 add_library(bluefoot_sim_run STATIC
   scenario/scenario.cpp scenario/map_reader.cpp control/stand_controller.cpp run/metrics.cpp
+  scenario/free_path.cpp scenario/random_boxes.cpp
   run/simulation.cpp
   run/sim_messages.cpp
   run/servo_bus_endpoint.cpp run/attitude_metrics.cpp firmware/firmware_rig.cpp
@@ -65,6 +66,7 @@ endif()
 
 bluefoot_add_gtest(bluefoot_sim_run_test
   SOURCES scenario/scenario_test.cpp scenario/scenario_fuzz_test.cpp run/simulation_test.cpp
+          scenario/free_path_test.cpp
           run/run_failures_test.cpp
           harness/hal_demo_test.cpp
           world/sticking_contact_test.cpp run/servo_bus_endpoint_test.cpp
