@@ -2,7 +2,12 @@
 //   bluefoot_sim --scenario FILE [--duration S] [--seed N] [--log FILE] [--friction MU]
 //                [--gait walk|trot] [--speed MPS] [--turn RADPS] [--stepper quickstep|exact]
 //                [--iterations N] [--progress] [--json] [--no-sensors]
+//                [--multiprocess [--lcm-url URL]]
+// --multiprocess: the lower brain and the motion brain run as two more processes of this program
+// (--lockstep-node NAME, started by it) in lockstep over LCM UDP multicast (docs/simulator.md).
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -15,10 +20,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/multiprocess.h"
 #include "bluefoot/kinematics/types.h"
 #include "bluefoot/params/param_table.h"
 #include "firmware/firmware_rig.h"
+#include "harness/lockstep.h"
 #include "run/attitude_monitor.h"
+#include "run/lockstep_sim.h"
 #include "run/lower_brain_sil.h"
 #include "run/simulation.h"
 #include "scenario/scenario.h"
@@ -82,14 +90,15 @@ constexpr int kExitUsage = 2;
 constexpr int kExitScenario = 3;
 constexpr int kExitLog = 4;
 constexpr int kExitDiverged = 5;
+// 6: a multi-process run lost its lockstep (a node did not answer or ended): kExitLockstep.
 
 int usage(const char* why) {
-  std::fprintf(
-      stderr,
-      "bluefoot_sim: %s\nusage: bluefoot_sim --scenario FILE [--duration S] [--seed N] "
-      "[--log FILE] [--friction MU] [--gait walk|trot] [--speed MPS] [--turn RADPS] "
-      "[--stepper quickstep|exact] [--iterations N] [--progress] [--json] [--no-sensors]\n",
-      why);
+  std::fprintf(stderr,
+               "bluefoot_sim: %s\nusage: bluefoot_sim --scenario FILE [--duration S] [--seed N] "
+               "[--log FILE] [--friction MU] [--gait walk|trot] [--speed MPS] [--turn RADPS] "
+               "[--stepper quickstep|exact] [--iterations N] [--progress] [--json] [--no-sensors] "
+               "[--multiprocess [--lcm-url URL]]\n",
+               why);
   return kExitUsage;
 }
 
@@ -107,135 +116,30 @@ nlohmann::ordered_json ik_flags(uint8_t status) {
   return f;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::vector<std::pair<std::string, double>> param_overrides;
+// The summary of a run (`sim --json`): the world's metrics, the motion brain's and the lower
+// brain's accounts, the EKF's attitude against the truth (`att`, may be null). Also called
+// before the first step (a multi-process run's baseline).
+nlohmann::ordered_json summary_json(const bluefoot::sim::Scenario& sc,
+                                    const bluefoot::sim::RunSummary& r,
+                                    bluefoot::sim::Simulation& sim, const AttitudeMonitor* att) {
   using namespace bluefoot::sim;
-  // SIGTERM/SIGINT/SIGHUP or the parent's death end the run at the next step: the log is closed
-  // complete up to there and the summary says "interrupted" (issue 14, docs/running.md).
-  install_stop_handlers();
-  std::string scenario_path, log_path;
-  // The overrides are kept as typed and checked by the scenario keys' own readers.
-  ScenarioOverrides over;
-  bool progress = false, json = false, sensors = true;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const char* name) -> const char* {
-      if (i + 1 >= argc) {
-        std::exit(usage((std::string(name) + " needs a value").c_str()));
-      }
-      return argv[++i];
-    };
-    if (a == "--scenario") {
-      scenario_path = value("--scenario");
-    } else if (a == "--log") {
-      log_path = value("--log");
-    } else if (a == "--duration") {
-      over.duration_s = value("--duration");
-    } else if (a == "--seed") {
-      over.seed = value("--seed");
-    } else if (a == "--friction") {
-      over.friction = value("--friction");
-    } else if (a == "--speed") {
-      over.speed_mps = value("--speed");
-    } else if (a == "--turn") {
-      over.turn_radps = value("--turn");
-    } else if (a == "--gait") {
-      over.gait = value("--gait");
-    } else if (a == "--stepper") {
-      over.stepper = value("--stepper");
-    } else if (a == "--iterations") {
-      over.iterations = value("--iterations");
-    } else if (a == "--progress") {
-      progress = true;
-    } else if (a == "--json") {
-      json = true;
-    } else if (a == "--no-sensors") {
-      sensors = false;
-    } else if (a == "--param") {
-      // --param NAME=VALUE: a firmware parameter (docs/parameters.md), range-checked.
-      const std::string nv = value("--param");
-      const size_t eq = nv.find('=');
-      double v = 0.0;
-      std::string name = eq == std::string::npos ? nv : nv.substr(0, eq);
-      if (name.find('.') == std::string::npos)
-        name = "motion_brain." + name;
-      const bluefoot::params::ParamInfo* info = bluefoot::params::param_find(name.c_str());
-      if (eq == std::string::npos || info == nullptr ||
-          !parse_param_value(nv.c_str() + eq + 1, v) ||
-          !bluefoot::params::param_in_range(*info, static_cast<float>(v))) {
-        return usage(("--param " + nv + ": no such parameter or value out of its range").c_str());
-      }
-      param_overrides.emplace_back(name, v);
-    } else {
-      return usage(("unknown option " + a).c_str());
-    }
-  }
-  if (scenario_path.empty()) {
-    return usage("--scenario is required");
-  }
-  Scenario sc;
-  try {
-    sc = load_scenario(scenario_path);
-  } catch (const ScenarioError& e) {
-    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
-    return kExitScenario;
-  }
-  for (const auto& p : param_overrides) {
-    sc.firmware_params.push_back(p);
-  }
-  try {
-    apply_overrides(sc, over);
-  } catch (const ScenarioError& e) {  // a command-line value: the command line is wrong
-    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
-    return kExitUsage;
-  }
-  RunOptions opt;
-  opt.log_path = log_path;
-  opt.sensors = sensors;
-  opt.stop = stop_requested;
-  if (progress) {
-    opt.progress = [](double t, double total) {
-      std::fprintf(stderr, "progress %.3f %.3f\n", t, total);
-      std::fflush(stderr);
-    };
-  }
-  RunSummary r;
-  int64_t sticking_steps = 0;
-  int64_t redone_steps = 0;
   GaitFigures gf;
   double att_rms = std::nan(""), att_drift = std::nan("");  // issue 9: EKF against truth
+  if (att != nullptr) {
+    att_rms = att->metrics().attitude_rms_error_rad();
+    att_drift = att->metrics().yaw_drift_radpm();
+  }
   nlohmann::ordered_json firmware;
   nlohmann::ordered_json lower_brain = LowerBrainSil::empty_report();
-  try {
-    Simulation sim(sc, opt);
-    // The EKF's attitude as an ODROID receives it (Rm48ToOdroid bytes) against the truth.
-    std::unique_ptr<AttitudeMonitor> att;
-    if (sc.controller_type == "firmware") {
-      att = std::make_unique<AttitudeMonitor>(sim);
-    }
-    r = sim.run();
-    if (att) {
-      att_rms = att->metrics().attitude_rms_error_rad();
-      att_drift = att->metrics().yaw_drift_radpm();
-    }
-    // The motion brain in SIL (scenario controller `type: firmware`).
-    if (FirmwareRig* rig = sim.firmware()) {
-      gf = rig->gait_figures();
-      firmware = firmware_json(*rig);
-      // The lower brain on the simulated TM4C (docs/lower_brain.md): bus rate, safety, links.
-      lower_brain = rig->lower_brain().report();
-    }
-    sticking_steps = sim.world().sticking_steps();
-    redone_steps = sim.world().redone_steps();
-  } catch (const ScenarioError& e) {  // refused by the world before it ran (start overlaps)
-    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
-    return kExitScenario;
-  } catch (const SimulationError& e) {  // no summary: the run did not finish
-    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
-    return e.kind() == SimulationError::Kind::kLog ? kExitLog : kExitDiverged;
-  }  // the log is closed here
+  // The motion brain in SIL (scenario controller `type: firmware`).
+  if (FirmwareRig* rig = sim.firmware()) {
+    gf = rig->gait_figures();
+    firmware = firmware_json(*rig);
+    // The lower brain on the simulated TM4C (docs/lower_brain.md): bus rate, safety, links.
+    lower_brain = rig->lower_brain().report();
+  }
+  const int64_t sticking_steps = sim.world().sticking_steps();
+  const int64_t redone_steps = sim.world().redone_steps();
   const auto& m = r.metrics;
   nlohmann::ordered_json j;
   j["scenario"] = sc.name;
@@ -316,6 +220,187 @@ int main(int argc, char** argv) {
   j["servo_cycle_hz"] = lower_brain["servo_cycle_hz"];
   j["safety_events"] = lower_brain["safety_events"];
   j["links"] = lower_brain["links"];
+  return j;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::pair<std::string, double>> param_overrides;
+  using namespace bluefoot::sim;
+  // SIGTERM/SIGINT/SIGHUP or the parent's death end the run at the next step: the log is closed
+  // complete up to there and the summary says "interrupted" (issue 14, docs/running.md).
+  install_stop_handlers();
+  std::string scenario_path, log_path;
+  // The overrides are kept as typed and checked by the scenario keys' own readers.
+  ScenarioOverrides over;
+  bool progress = false, json = false, sensors = true, multiprocess = false;
+  std::string node_name, lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  std::vector<std::string> node_args;  // what a node is started with: the same scenario
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a != "--multiprocess" && a != "--progress" && a != "--json" && a != "--log") {
+      node_args.emplace_back(a);
+    }
+    auto value = [&](const char* name) -> const char* {
+      if (i + 1 >= argc) {
+        std::exit(usage((std::string(name) + " needs a value").c_str()));
+      }
+      ++i;
+      if (std::string(argv[i - 1]) != "--log") {
+        node_args.emplace_back(argv[i]);
+      }
+      return argv[i];
+    };
+    if (a == "--scenario") {
+      scenario_path = value("--scenario");
+    } else if (a == "--log") {
+      log_path = value("--log");
+    } else if (a == "--duration") {
+      over.duration_s = value("--duration");
+    } else if (a == "--seed") {
+      over.seed = value("--seed");
+    } else if (a == "--friction") {
+      over.friction = value("--friction");
+    } else if (a == "--speed") {
+      over.speed_mps = value("--speed");
+    } else if (a == "--turn") {
+      over.turn_radps = value("--turn");
+    } else if (a == "--gait") {
+      over.gait = value("--gait");
+    } else if (a == "--stepper") {
+      over.stepper = value("--stepper");
+    } else if (a == "--iterations") {
+      over.iterations = value("--iterations");
+    } else if (a == "--progress") {
+      progress = true;
+    } else if (a == "--json") {
+      json = true;
+    } else if (a == "--no-sensors") {
+      sensors = false;
+    } else if (a == "--multiprocess") {
+      multiprocess = true;
+    } else if (a == "--lockstep-node") {  // internal: started by --multiprocess
+      node_name = value("--lockstep-node");
+      if (std::find(multiprocess_nodes().begin(), multiprocess_nodes().end(), node_name) ==
+          multiprocess_nodes().end()) {
+        return usage(("--lockstep-node " + node_name + ": not a node processor").c_str());
+      }
+    } else if (a == "--lcm-url") {
+      lcm_url = value("--lcm-url");
+    } else if (a == "--param") {
+      // --param NAME=VALUE: a firmware parameter (docs/parameters.md), range-checked.
+      const std::string nv = value("--param");
+      const size_t eq = nv.find('=');
+      double v = 0.0;
+      std::string name = eq == std::string::npos ? nv : nv.substr(0, eq);
+      if (name.find('.') == std::string::npos)
+        name = "motion_brain." + name;
+      const bluefoot::params::ParamInfo* info = bluefoot::params::param_find(name.c_str());
+      if (eq == std::string::npos || info == nullptr ||
+          !parse_param_value(nv.c_str() + eq + 1, v) ||
+          !bluefoot::params::param_in_range(*info, static_cast<float>(v))) {
+        return usage(("--param " + nv + ": no such parameter or value out of its range").c_str());
+      }
+      param_overrides.emplace_back(name, v);
+    } else {
+      return usage(("unknown option " + a).c_str());
+    }
+  }
+  if (scenario_path.empty()) {
+    return usage("--scenario is required");
+  }
+  Scenario sc;
+  try {
+    sc = load_scenario(scenario_path);
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
+    return kExitScenario;
+  }
+  for (const auto& p : param_overrides) {
+    sc.firmware_params.push_back(p);
+  }
+  try {
+    apply_overrides(sc, over);
+  } catch (const ScenarioError& e) {  // a command-line value: the command line is wrong
+    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
+    return kExitUsage;
+  }
+  RunOptions opt;
+  opt.log_path = log_path;
+  opt.sensors = sensors;
+  opt.stop = stop_requested;
+  if (progress) {
+    opt.progress = [](double t, double total) {
+      std::fprintf(stderr, "progress %.3f %.3f\n", t, total);
+      std::fflush(stderr);
+    };
+  }
+  const bool multi = multiprocess || !node_name.empty();
+  if (multi && (lcm_url.rfind("udpm://", 0) != 0 || !lcm_url_is_local(lcm_url))) {
+    return usage(("--lcm-url must be udpm:// with ttl=0, got " + lcm_url).c_str());
+  }
+  if (multi && sc.controller_type == "stand") {
+    // The stand-up test controller writes the world's goals directly: there is no processor.
+    std::fprintf(stderr,
+                 "bluefoot_sim: %s: key 'controller': --multiprocess runs the applications "
+                 "(type firmware or lower_brain), got %s\n",
+                 sc.source.c_str(), sc.controller_type.c_str());
+    return kExitScenario;
+  }
+  std::unique_ptr<lcm::LCM> net;
+  if (multi) {
+    net = std::make_unique<lcm::LCM>(lcm_url);
+    if (!net->good()) {
+      std::fprintf(stderr, "bluefoot_sim: cannot open LCM at %s\n", lcm_url.c_str());
+      return kExitLockstep;
+    }
+  }
+  const std::vector<std::string>& nodes = multiprocess_nodes();
+  if (!node_name.empty()) {
+    opt.processor_is_local = [node_name](const std::string& p) { return p == node_name; };
+    opt.node_lcm = net.get();
+    opt.log_path.clear();
+    opt.progress = nullptr;
+  } else if (multiprocess) {
+    opt.processor_is_local = [&nodes](const std::string& p) {
+      return std::find(nodes.begin(), nodes.end(), p) == nodes.end();
+    };
+  }
+  RunSummary r;
+  nlohmann::ordered_json j;
+  try {
+    Simulation sim(sc, opt);
+    // The EKF's attitude as an ODROID receives it (Rm48ToOdroid bytes) against the truth.
+    std::unique_ptr<AttitudeMonitor> att;
+    if (sc.controller_type == "firmware" && node_name.empty()) {
+      att = std::make_unique<AttitudeMonitor>(sim);
+    }
+    const auto summarize = [&](const RunSummary& rs) {
+      return summary_json(sc, rs, sim, att.get());
+    };
+    if (!node_name.empty()) {
+      return run_multiprocess_node(sim, *net, node_name, summarize);
+    }
+    if (!multiprocess) {
+      r = sim.run();
+      j = summarize(r);
+    } else {
+      const int rc = run_multiprocess_master(sim, *net, nodes, node_args, summarize, r, j);
+      if (rc != 0) {
+        return rc;
+      }
+    }
+  } catch (const ScenarioError& e) {  // refused by the world before it ran (start overlaps)
+    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
+    return kExitScenario;
+  } catch (const SimulationError& e) {  // no summary: the run did not finish
+    std::fprintf(stderr, "bluefoot_sim: %s\n", e.what());
+    return e.kind() == SimulationError::Kind::kLog        ? kExitLog
+           : e.kind() == SimulationError::Kind::kLockstep ? kExitLockstep
+                                                          : kExitDiverged;
+  }  // the log is closed here
+  const auto& m = r.metrics;
   // The scenario is valid UTF-8 (the parser checks), so nothing here needs replacing; the
   // handler only makes sure the summary can never throw after a finished run.
   const auto replace = nlohmann::ordered_json::error_handler_t::replace;

@@ -49,6 +49,8 @@ FirmwareRig::FirmwareRig(Simulation& sim)
     app_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     publish(static_cast<int64_t>(rm48_->board.clock.now_us()));
   };
+  // What the simulator reads of the application each step (multi-process: it crosses).
+  rm48_->status = [this] { return standing() ? 1 : 0; };
   // After the physics of each tick (hooks run in the order added: the world steps first).
   h.add_post_step([this](int64_t) {
     metrics_.sample(sim_.world(), sim_.battery().state(), sim_.world().config().physics.step_s);
@@ -58,6 +60,9 @@ FirmwareRig::FirmwareRig(Simulation& sim)
 FirmwareRig::~FirmwareRig() = default;
 
 bool FirmwareRig::standing() const {
+  if (!rm48_->local) {
+    return rm48_->remote_status != 0;  // multi-process: as the node's application said
+  }
   const apps::MotionState s = app_->state();
   return s == apps::MotionState::kStand || s == apps::MotionState::kWalk;
 }

@@ -2,6 +2,7 @@
 import hashlib
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -11,8 +12,21 @@ SCENARIOS = os.path.join(paths.REPO, "sim", "scenarios")
 DEFAULT_SCENARIO = "trot_flat"
 
 
-def exe_path():
+def exe_path(scenario_file=None):
+    """bluefoot_sim, or bluefoot_nav_sim (the upper brain in the loop) for a scenario with a goal."""
+    if scenario_file and needs_upper_brain(scenario_file):
+        return os.path.join(paths.build_dir("host"), "upper_brain", "bluefoot_nav_sim")
     return os.path.join(paths.build_dir("host"), "sim", "bluefoot_sim")
+
+
+def needs_upper_brain(scenario_file):
+    """True for a scenario with a top-level `goal:` key (the nav_* family, docs/simulator.md)."""
+    try:
+        with open(scenario_file, encoding="utf-8", errors="replace") as f:
+            text = f.read(1 << 20)
+    except OSError:
+        return False
+    return re.search(r'^(goal|"goal")\s*:', text, re.M) is not None
 
 
 def lcmtypes_python_path():
@@ -22,7 +36,8 @@ def lcmtypes_python_path():
 def ensure_built(quiet=True):
     """Configures the host preset if needed and builds the simulator; returns an error or None."""
     try:
-        cmake_build.build("host", ["bluefoot_sim", "bluefoot_lcmtypes_gen"], quiet=quiet)
+        cmake_build.build("host", ["bluefoot_sim", "bluefoot_nav_sim", "bluefoot_lcmtypes_gen"],
+                          quiet=quiet)
     except cmake_build.BuildError as e:
         return str(e)
     if not os.path.exists(exe_path()):
@@ -45,6 +60,25 @@ def resolve_scenario(name_or_file):
     raise ValueError(f"no scenario '{name_or_file}': neither a file nor one of {', '.join(known)}")
 
 
+# A private network namespace for a multi-process run (docs/simulator.md): nothing but lo, up,
+# with the LCM multicast group routed to it, so the lockstep's UDP never leaves the process tree.
+NETNS_SETUP = ("ip link set lo up && ip link set lo multicast on && "
+               "ip route add 239.255.76.67/32 dev lo && exec \"$0\" \"$@\"")
+
+
+def netns_available():
+    """True if this machine lets us make a network namespace (unshare -n)."""
+    try:
+        return subprocess.run(["unshare", "-n", "true"], capture_output=True).returncode == 0
+    except OSError:
+        return False
+
+
+def in_private_netns(cmd):
+    """`cmd` started inside a new network namespace set up by NETNS_SETUP (same pid: exec)."""
+    return ["unshare", "-n", "sh", "-c", NETNS_SETUP] + list(cmd)
+
+
 def sha256_file(path):
     h = hashlib.sha256()
     with open(path, "rb") as f:
@@ -53,19 +87,22 @@ def sha256_file(path):
     return h.hexdigest()
 
 
-def run_sim(scenario_file, log_path, extra_args=(), progress=None, pass_fds=()):
+def run_sim(scenario_file, log_path, extra_args=(), progress=None, pass_fds=(),
+            multiprocess=False):
     """Runs one simulation; returns (returncode, summary dict or None, stderr text).
 
     progress(t, total) is called for each progress line when given. A run stopped by a signal
     (issue 14) returns its exit code (128 + signal) with the summary the simulator wrote, which
     has "interrupted": true. Call it inside procs.deferred() to get that summary back.
     """
-    cmd = [exe_path(), "--scenario", scenario_file, "--json"]
+    cmd = [exe_path(scenario_file), "--scenario", scenario_file, "--json"]
     if log_path:
         cmd += ["--log", log_path]
     if progress is not None:
         cmd.append("--progress")
     cmd += list(extra_args)
+    if multiprocess:
+        cmd = in_private_netns(cmd + ["--multiprocess"])
     # errors="replace": a scenario file of binary junk is echoed in the error message.
     proc = procs.popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                        errors="replace", pass_fds=pass_fds)
