@@ -25,6 +25,7 @@
 #include "bluefoot/params/param_table.h"
 #include "firmware/firmware_rig.h"
 #include "harness/lockstep.h"
+#include "run/attitude_monitor.h"
 #include "run/lockstep_sim.h"
 #include "run/lower_brain_sil.h"
 #include "run/simulation.h"
@@ -33,6 +34,7 @@
 
 namespace {
 
+using bluefoot::sim::AttitudeMonitor;
 using bluefoot::sim::FirmwareRig;
 
 // The value of --param NAME=VALUE: a whole finite decimal number, nothing after it.
@@ -115,12 +117,18 @@ nlohmann::ordered_json ik_flags(uint8_t status) {
 }
 
 // The summary of a run (`sim --json`): the world's metrics, the motion brain's and the lower
-// brain's accounts. Also called before the first step (a multi-process run's baseline).
+// brain's accounts, the EKF's attitude against the truth (`att`, may be null). Also called
+// before the first step (a multi-process run's baseline).
 nlohmann::ordered_json summary_json(const bluefoot::sim::Scenario& sc,
                                     const bluefoot::sim::RunSummary& r,
-                                    bluefoot::sim::Simulation& sim) {
+                                    bluefoot::sim::Simulation& sim, const AttitudeMonitor* att) {
   using namespace bluefoot::sim;
   GaitFigures gf;
+  double att_rms = std::nan(""), att_drift = std::nan("");  // issue 9: EKF against truth
+  if (att != nullptr) {
+    att_rms = att->metrics().attitude_rms_error_rad();
+    att_drift = att->metrics().yaw_drift_radpm();
+  }
   nlohmann::ordered_json firmware;
   nlohmann::ordered_json lower_brain = LowerBrainSil::empty_report();
   // The motion brain in SIL (scenario controller `type: firmware`).
@@ -196,6 +204,11 @@ nlohmann::ordered_json summary_json(const bluefoot::sim::Scenario& sc,
     j["forward_speed_mps"] = gf.forward_speed_mps;
     j["lateral_speed_mps"] = gf.lateral_speed_mps;
     j["path_length_m"] = gf.path_length_m;
+    const auto num_or_null = [](double v) {
+      return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+    };
+    j["attitude_rms_error_rad"] = num_or_null(att_rms);
+    j["yaw_drift_radpm"] = num_or_null(att_drift);
     j["energy_J"] = gf.energy_J;
     j["energy_total_J"] = gf.energy_total_J;
     j["cost_of_transport"] = gf.path_length_m > 0.01 ? nlohmann::ordered_json(gf.cost_of_transport)
@@ -358,7 +371,14 @@ int main(int argc, char** argv) {
   nlohmann::ordered_json j;
   try {
     Simulation sim(sc, opt);
-    const auto summarize = [&](const RunSummary& rs) { return summary_json(sc, rs, sim); };
+    // The EKF's attitude as an ODROID receives it (Rm48ToOdroid bytes) against the truth.
+    std::unique_ptr<AttitudeMonitor> att;
+    if (sc.controller_type == "firmware" && node_name.empty()) {
+      att = std::make_unique<AttitudeMonitor>(sim);
+    }
+    const auto summarize = [&](const RunSummary& rs) {
+      return summary_json(sc, rs, sim, att.get());
+    };
     if (!node_name.empty()) {
       return run_multiprocess_node(sim, *net, node_name, summarize);
     }

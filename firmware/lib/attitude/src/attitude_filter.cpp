@@ -44,6 +44,40 @@ void align_yaw(AttitudeStateT<T>& s, const Vec3T<T>& u_B) {
 }
 
 template <typename T>
+uint64_t window_us(const AttitudeModelT<T>& m) {
+  const T w = m.accel_window_s * T(1e6);
+  return w > T(0) ? static_cast<uint64_t>(w + T(0.5)) : 0U;
+}
+
+/// Empties the window; the next one spans from `stamp_us` to `stamp_us` + accel_window_s.
+/// Window ends are kept in integer microseconds so the float and double filters (and any two
+/// runs) close their windows on the same samples.
+template <typename T>
+void reset_window(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, uint64_t stamp_us) {
+  s.accel_sum_B.setZero();
+  s.accel_n = T(0);
+  s.accel_window_start_us = stamp_us;
+  s.accel_window_end_us = stamp_us + window_us(m);
+  s.accel_w_sum = T(0);
+}
+
+/// Variance [(m/s^2)^2 per axis] of a window mean from its samples' rotation into the present
+/// body frame, which does not average down with the window's length: with a gyro scale error e
+/// the rotation of a window turned by mean|w| span is wrong by up to e mean|w| span, half of
+/// that on average over its samples, so g e mean|w| span / 2 of error on the mean.
+/// Why the lever arm left after the model's correction (one accelerometer at an unknown point)
+/// is not a term here: de-weighting fast-rotation windows by r mean|w|^2 (r = 1-5 cm) made the
+/// worst hand-held tilt worse (docs/attitude.md): there the gyro's scale error tilts the
+/// estimate faster than the lever arm biases the window, and the gravity update is the only
+/// correction.
+template <typename T>
+T rotation_variance(const AttitudeModelT<T>& m, const AttitudeStateT<T>& s, T span) {
+  const T n = s.accel_n > T(0) ? s.accel_n : T(1);
+  const T turn = m.gravity * m.gyro_scale_error * (s.accel_w_sum / n) * span * T(0.5);
+  return turn * turn;
+}
+
+template <typename T>
 void start(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const AttitudeInputT<T>& in,
            const Vec3T<T>& f, bool mag_ok) {
   s.q_WB = tilt_from_accel<T>(f);
@@ -82,11 +116,17 @@ void start(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const AttitudeInput
   s.accel_lp = f;
   s.rest_s = T(0);
   s.mag_reject_s = T(0);
-  s.accel_reject_s = T(0);
+  s.rate_radps = in.gyro_radps - s.gyro_bias;
+  reset_window(m, s, in.stamp_us);
+  {
+    // A (re-)start knows nothing of the motion: the noise starts from the prior.
+    const T rho = m.accel_dynamic_density > m.accel_dynamic_floor ? m.accel_dynamic_density
+                                                                  : m.accel_dynamic_floor;
+    s.accel_noise_density2 = rho * rho > T(0) ? rho * rho : T(1e-12);
+  }
   s.since_start_s = T(0);
   s.last_stamp_us = in.stamp_us;
   s.gyro_prev = in.gyro_radps;
-  s.rate_radps = in.gyro_radps - s.gyro_bias;
   s.last_dt_s = m.max_step_s;
   s.initialized = true;
 }
@@ -97,6 +137,8 @@ void predict_interval(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Ve
   T left = dt;
   for (int k = 0; k < kMaxSubsteps && left > T(0); ++k) {
     const T h = left > m.max_step_s ? m.max_step_s : left;
+    // The window's sum follows the body: from the old body frame into the new one.
+    s.accel_sum_B = quat_exp<T>(Vec3T<T>(-(gyro - s.gyro_bias) * h)) * s.accel_sum_B;
     ekf_predict(m, s, gyro, h);
     left -= h;
   }
@@ -127,34 +169,84 @@ void rest_detect(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T
   }
 }
 
+/// Accumulates the sample's specific force; at the end of a window (accel_window_s) the window
+/// mean is fused. Why a window and not each sample: the trunk's mean acceleration over any span
+/// is the change of its velocity over that span divided by its length, so the mean of
+/// contiguous windows is unbiased whatever the motion (impacts included), while gating single
+/// samples keeps the smooth phases of a gait and drops its impacts: a biased tilt (measured:
+/// 2.7 deg of pitch while trotting). So a rejected window is not dropped but extended, until it
+/// passes or reaches accel_recover_s: then a NIS-rejected one (plausible norm) re-opens the tilt
+/// and is forced, a norm-rejected one (sustained acceleration) is dropped and counted.
+/// The noise of the window mean is adapted from the innovations (covariance matching).
 template <typename T>
-void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& f, T dt,
-                T elapsed) {
-  T nis = T(0);
-  UpdateResult r = ekf_accel_update(m, s, f, dt, false, &nis);
+void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>& f,
+                uint64_t stamp_us, uint64_t dt_us) {
+  if (static_cast<T>(dt_us) * T(1e-6) > m.max_step_s) {
+    // The samples before a gap were rotated across motion one sample cannot tell: start anew.
+    reset_window(m, s, stamp_us);
+  }
+  s.accel_sum_B += f;
+  s.accel_n += T(1);
+  s.accel_w_sum += s.rate_radps.norm();
+  s.last.accel_tried = false;
+  // The sample nearest the window's end closes it.
+  if (stamp_us + dt_us / 2U < s.accel_window_end_us) {
+    return;
+  }
+  const T span = static_cast<T>(stamp_us - s.accel_window_start_us) * T(1e-6);
+  if (!(span > T(0))) {
+    return;
+  }
+  const Vec3T<T> f_mean = s.accel_sum_B / s.accel_n;
+  const T floor2 = m.accel_dynamic_floor * m.accel_dynamic_floor;
+  const T density2 = s.accel_noise_density2 > floor2 ? s.accel_noise_density2 : floor2;
+  // The density covers the sensors' white noise too (its window variance is sigma^2 dt / span).
+  const T var_rot = rotation_variance(m, s, span);
+  const T var_f = density2 / span + var_rot;
+  AccelUpdateInfo<T> info;
+  UpdateResult r = ekf_accel_update(m, s, f_mean, var_f, false, &info);
+  if (r != UpdateResult::kRejectedGate && s.since_start_s >= m.mag_warmup_s) {
+    // (Not in the warm-up: there the innovations carry the start's error, not the noise.)
+    // Innovation covariance matching: what |y|^2 holds beyond the state's share is the
+    // measurement's (2 dof), as a density. One window may raise it by at most a factor 30 (one
+    // freak window is not the noise).
+    // The rotation's share is known and not the noise: it is not learned.
+    T sample = ((info.y2 - info.hph_trace) * T(0.5) * m.gravity * m.gravity - var_rot) * span;
+    const T cap = T(30) * density2;
+    sample = sample < cap ? sample : cap;
+    const T a = span < m.accel_adapt_tau_s ? span / m.accel_adapt_tau_s : T(1);
+    // A single sample may be negative (the state explained more than all): clamping it would
+    // bias the average up; the average itself is kept above the floor.
+    s.accel_noise_density2 += a * (sample - s.accel_noise_density2);
+    s.accel_noise_density2 = s.accel_noise_density2 > floor2 ? s.accel_noise_density2 : floor2;
+  }
+  const T limit = m.accel_recover_s;
   if (r == UpdateResult::kRejectedNis) {
     ++s.counters.accel_rejected_nis;
-    s.accel_reject_s += elapsed;
-    // During the warm-up after a start the first sample's tilt is suspect: recover ten times
-    // sooner (a start on a moving body, e.g. a robot still dropping onto its feet).
-    const T limit =
-        s.since_start_s < m.mag_warmup_s ? T(0.1) * m.accel_recover_s : m.accel_recover_s;
-    if (s.accel_reject_s >= limit) {
+    if (span + T(0.5) * m.accel_window_s < limit) {
+      s.accel_window_end_us += window_us(m);  // extended by one window
+    } else {
       // Long disagreement with a plausible gravity: the tilt is lost, not the sensor.
       open_axis(s, m.init_tilt_std * m.init_tilt_std, false);
-      r = ekf_accel_update(m, s, f, dt, true, &nis);
+      r = ekf_accel_update(m, s, f_mean, var_f, true, &info);
       ++s.counters.accel_recoveries;
-      s.accel_reject_s = T(0);
     }
   } else if (r == UpdateResult::kRejectedGate) {
     ++s.counters.accel_rejected_norm;
+    if (span + T(0.5) * m.accel_window_s < m.accel_recover_s) {
+      s.accel_window_end_us += window_us(m);
+    } else {
+      ++s.counters.accel_dropped;
+      reset_window(m, s, stamp_us);
+    }
   }
   if (r == UpdateResult::kUsed) {
     ++s.counters.accel_used;
-    s.accel_reject_s = T(0);
+    reset_window(m, s, stamp_us);
   }
   s.last.accel_used = r == UpdateResult::kUsed;
-  s.last.accel_nis = static_cast<float>(nis);
+  s.last.accel_tried = r != UpdateResult::kRejectedGate;
+  s.last.accel_nis = static_cast<float>(info.nis);
 }
 
 template <typename T>
@@ -288,7 +380,10 @@ bool attitude_update(const AttitudeModelT<T>& m, AttitudeStateT<T>& s,
     s.initialized = false;
   }
   if (!s.initialized) {
-    if (!have_f) {
+    // Only a plausible gravity starts the filter: a body in free fall (a robot dropped onto its
+    // feet, a part tossed) or shaken says nothing about the tilt.
+    if (!have_f || !(std::fabs(f.norm() - m.gravity) <= m.accel_norm_gate)) {
+      ++s.counters.start_deferred;
       return false;
     }
     start(m, s, in, f, mag_ok);
@@ -308,6 +403,7 @@ bool attitude_update(const AttitudeModelT<T>& m, AttitudeStateT<T>& s,
   } else {
     ++s.counters.repeated_time;
   }
+  const uint64_t dt_us = in.stamp_us - s.last_stamp_us;
   s.last_stamp_us = in.stamp_us;
   s.gyro_prev = in.gyro_radps;
   s.rate_radps = in.gyro_radps - s.gyro_bias;
@@ -316,8 +412,9 @@ bool attitude_update(const AttitudeModelT<T>& m, AttitudeStateT<T>& s,
   if (dt > T(0)) {
     s.last_dt_s = dt < m.max_step_s ? dt : m.max_step_s;
   }
+  s.last.accel_tried = false;
   if (have_f) {
-    accel_step(m, s, f, s.last_dt_s, dt);
+    accel_step(m, s, f, in.stamp_us, dt_us);
   }
   if (mag_ok) {
     mag_step(m, s, in.mag, dt);
