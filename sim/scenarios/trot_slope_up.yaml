@@ -7,7 +7,7 @@ terrain: {type: slope, slope_deg: 10}
 physics: {stepper: exact, friction: 0.8}
 controller:
   type: firmware
-  params: {step_height_min_m: 0.06, step_height_max_m: 0.08}
+  params: {foothold.step_height_min_m: 0.06, foothold.step_height_max_m: 0.08}
 commands:
   - {time_s: 0, gait: trot, speed_mps: 0.08}
 sensors: {imu: {enabled: true}, battery: {net2_charge: 1.0}}

@@ -17,6 +17,8 @@ float clampf(float x, float lo, float hi) {
   return x < lo ? lo : (x > hi ? hi : x);
 }
 
+constexpr float kPi = 3.14159265359f;
+
 float smooth01(float u) {
   return u * u * (3.0f - 2.0f * u);
 }
@@ -191,6 +193,22 @@ void WalkController::update_foothold(const WalkInput& in, float dt_s, WalkOutput
   fi.turn_rate_radps = twist_.wz_radps;
   foothold::foothold_schedule_from_cpg(cpg_out_, fi);
   fi.stance_time_s = phases_.duty() / freq_hz_;  // the CPG runs time-scaled (above)
+  // The servos follow their goals about servo_lead_s late (the AX-12A's time constant behind
+  // 50 Hz goals and the links): the foothold controller is given the CPG's schedule that far
+  // ahead, so the feet lift and land on the CPG's time rather than servo_lead_s after it. The
+  // lift profile stays eq. 5.9's y2 / sqrt(Gamma) (a half sine of the swing's time on the limit
+  // cycle), scaled by the oscillator's radius, which the reflex's Psi_M lowers (eq. 5.2).
+  const float swing_s = (1.0f - phases_.duty()) / freq_hz_;
+  const float amp = cpg_out_.amplitude > 0.0f ? 1.0f / cpg_out_.amplitude : 0.0f;
+  for (int i = 0; i < kLegCount; ++i) {
+    const LegPhase ahead =
+        split_phase(phases_.phase(i) + params_.servo_lead_s * freq_hz_, phases_.duty());
+    const float radius = std::hypot(cpg_out_.y1[i], cpg_out_.y2[i]) * amp;
+    fi.swing[i] = ahead.swing;
+    fi.swing_progress[i] = ahead.swing ? ahead.progress : 0.0f;
+    fi.lift[i] = ahead.swing ? radius * std::sin(kPi * ahead.progress) : 0.0f;
+    fi.time_to_touchdown_s[i] = ahead.swing ? (1.0f - ahead.progress) * swing_s : 0.0f;
+  }
   fi.contacts_valid = true;
   for (int i = 0; i < kLegCount; ++i)
     fi.contact[i] = ((in.contacts >> i) & 1u) != 0;
@@ -211,8 +229,16 @@ void WalkController::update_foothold(const WalkInput& in, float dt_s, WalkOutput
   zi.trunk = trunk;
   for (int k = 0; k < kJointCount; ++k)
     zi.q_rad[k] = in.q_rad != nullptr ? in.q_rad[k] : out.q_rad[k];
+  // The trot stands on one diagonal at a time, a line the static ZMP cannot be kept inside; both
+  // diagonals cross at the centre of the four feet, so the trot's target is that centre (all
+  // weights 1: the whole COG over it). The walk, statically stable, uses the CPG's support with
+  // its lead; between them the weights blend with the duty factor.
+  const float walkness =
+      clampf((phases_.duty() - params_.trot_duty) / (params_.walk_duty - params_.trot_duty + 1e-6f),
+             0.0f, 1.0f);
   for (int i = 0; i < kLegCount; ++i) {
-    zi.support_weight[i] = cpg::cpg_support_weight(cpg_model_, cpg_, i, params_.zmp_lead_cycles);
+    const float mu = cpg::cpg_support_weight(cpg_model_, cpg_, i, params_.zmp_lead_cycles);
+    zi.support_weight[i] = walkness * mu + (1.0f - walkness);
     zi.foot_m[i] = fo.foot_m[i];
   }
   zmp::zmp_update(zmp_model_, model_, zmp_, zi, dt_s, zmp_out_);

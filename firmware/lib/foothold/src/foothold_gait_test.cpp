@@ -120,7 +120,33 @@ TEST(FootholdGait, EveryTargetIsReachable) {
 }
 
 TEST(FootholdGait, RecentringIsInvisibleInTheBodyFrame) {
+  // The table's model (guide point on) against the same run never re-centred: the body-frame
+  // feet agree within float32 rounding of ~6 m of travel.
+  Gaiter<float> w, never;
+  never.fm.recenter_distance_m = 1e6f;
+  w.start(cpg::Gait::kTrot);
+  never.start(cpg::Gait::kTrot);
+  float apart = 0.0f;
+  for (int k = 0; k < 2000; ++k) {
+    w.step(cpg::Gait::kTrot, 0.3f, 0.0f, 0.1f);
+    never.step(cpg::Gait::kTrot, 0.3f, 0.0f, 0.1f);
+    Vec3f a[kLegs], b[kLegs];
+    w.feet_body(0.13f, a);
+    never.feet_body(0.13f, b);
+    for (int i = 0; i < kLegs; ++i) {
+      apart = std::max(apart, (a[i] - b[i]).norm());
+    }
+  }
+  EXPECT_LT(apart, 1e-3f);
+}
+
+TEST(FootholdGait, RecentringMakesNoJump) {
+  // eq. 5.8 as printed (attracted to the foothold from lift-off, omega_n = 30 rad/s), whose
+  // fastest foot motion the bound below is derived from.
   Gaiter<float> w;
+  w.fm.guide_fraction = 0.0f;
+  w.fm.attraction_per_s2 = 900.0f;
+  w.fm.damping_per_s = 60.0f;
   w.start(cpg::Gait::kTrot);
   Vec3f prev[kLegs];
   float worst = 0.0f;

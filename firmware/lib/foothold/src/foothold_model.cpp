@@ -20,6 +20,7 @@ FootholdModel foothold_model_from(const params::FootholdParams& p, const RobotMo
   foothold_set_nominal_feet(robot, p.stance_reach_m, m);
   m.attraction_per_s2 = p.attraction_per_s2;
   m.damping_per_s = p.damping_per_s;
+  m.guide_fraction = p.guide_fraction;
   m.disturbance_gain = p.disturbance_gain;
   m.stride_lead = p.stride_lead;
   m.step_height_min_m = p.step_height_min_m;

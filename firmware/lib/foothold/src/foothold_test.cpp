@@ -14,8 +14,21 @@ namespace bluefoot {
 namespace foothold {
 namespace {
 
+// Eq. 5.8-5.9 as printed, with the values the expectations below are derived from (omega_n =
+// 30 rad/s, a side step of 30 (m/s^2)/(rad/s), 1.8 cm + 0.15 s x speed steps). The table's
+// defaults (guide point, no side step, 3 cm steps: docs/gait.md) are what SIL tuned; the
+// gait-level tests (foothold_gait_test.cpp) run those.
 const FootholdModel& model() {
-  static const FootholdModel m = foothold_default_model(bluefoot_default_model());
+  static const FootholdModel m = [] {
+    FootholdModel r = foothold_default_model(bluefoot_default_model());
+    r.attraction_per_s2 = 900.0f;
+    r.damping_per_s = 60.0f;
+    r.guide_fraction = 0.0f;
+    r.disturbance_gain = 30.0f;
+    r.step_height_min_m = 0.018f;
+    r.step_height_per_speed_s = 0.15f;
+    return r;
+  }();
   return m;
 }
 

@@ -27,6 +27,7 @@ FootholdModelT<T> foothold_model_cast(const FootholdModel& m) {
   }
   r.attraction_per_s2 = static_cast<T>(m.attraction_per_s2);
   r.damping_per_s = static_cast<T>(m.damping_per_s);
+  r.guide_fraction = static_cast<T>(m.guide_fraction);
   r.disturbance_gain = static_cast<T>(m.disturbance_gain);
   r.stride_lead = static_cast<T>(m.stride_lead);
   r.step_height_min_m = static_cast<T>(m.step_height_min_m);

@@ -30,6 +30,11 @@ struct FootholdModelT {
   Vec3T<T> nominal_foot_m[kLegs];
   T attraction_per_s2;  ///< k_c / m_i of eq. 5.8 [1/s^2]
   T damping_per_s;      ///< b_c / m_i of eq. 5.8 [1/s]
+  /// The point eq. 5.8 attracts a swing foot to travels from the lift-off point to the virtual
+  /// foothold along a cycloid over this fraction of the swing, and the damping acts on the
+  /// foot's velocity relative to that point's; 0: attracted to the foothold itself from
+  /// lift-off, damping on the foot's own velocity (eq. 5.8 as printed) [1].
+  T guide_fraction;
   /// a_eps / m_i of eq. 5.8: side-step acceleration per unit tipping rate [(m/s^2)/(rad/s)].
   T disturbance_gain;
   /// How far ahead the virtual foothold is placed, as a fraction of the half stance stroke
@@ -59,6 +64,8 @@ struct FootholdStateT {
   /// Step height of the current swing, fixed at its lift-off (a speed change mid-swing would
   /// otherwise make the foot jump) [m].
   T swing_height_m[kLegs];
+  Vec3T<T> liftoff_m[kLegs];       ///< where the current swing left the ground, in W [m]
+  Vec3T<T> guide_m[kLegs];         ///< the attracting point of the last update, in W [m]
   bool swing[kLegs];               ///< in swing at the last update
   bool landed_early[kLegs];        ///< touched down before the CPG's touch-down: held until stance
   Vec3T<T> origin_m;               ///< where W's origin is now, in the first W (re-centring) [m]
@@ -76,6 +83,11 @@ struct FootholdInputT {
   T lift[kLegs] = {T(0), T(0), T(0), T(0)};            ///< max(0, y2) / sqrt(Gamma) [1]
   T swing_progress[kLegs] = {T(0), T(0), T(0), T(0)};  ///< 0 lift-off .. 1 touch-down [1]
   T stance_time_s = T(0.5);                            ///< duty factor x period [s]
+  /// Time left until each swing foot's scheduled touch-down [s]. A swing foot is attracted to
+  /// its virtual foothold as it will be then (a point fixed in W at a constant command), so it
+  /// lands on it at rest; 0 (the default) attracts it to the foothold of the moment, which a
+  /// critically damped attractor trails by 2 v / omega_n (eq. 5.8 as printed).
+  T time_to_touchdown_s[kLegs] = {T(0), T(0), T(0), T(0)};
   /// Stop stepping: no new lift-off; feet in the air finish their swing (follow the schedule
   /// until their touch-down). foothold_all_down() then says when the CPG may stop.
   bool stop_stepping = false;

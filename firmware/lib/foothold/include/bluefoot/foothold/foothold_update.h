@@ -58,6 +58,9 @@ FootholdInputT<T> sanitize_input(const FootholdModelT<T>& m, const FootholdInput
   for (int i = 0; i < kLegs; ++i) {
     c.lift[i] = clamp01(sanitize(in.lift[i], T(0), rejected));
     c.swing_progress[i] = clamp01(sanitize(in.swing_progress[i], T(0), rejected));
+    // At most a whole stride ahead; negative or non-finite: the foothold of the moment.
+    const T ttd = sanitize(in.time_to_touchdown_s[i], T(0), rejected);
+    c.time_to_touchdown_s[i] = ttd < T(0) ? T(0) : (ttd > T(2) ? T(2) : ttd);
     if (c.external_valid[i] && !finite3(in.external_foothold_m[i])) {
       ++rejected;
       c.external_valid[i] = false;
@@ -114,6 +117,8 @@ void foothold_reset(const FootholdModelT<T>& m, FootholdStateT<T>& s) {
     s.height_m[i] = T(0);
     s.ground_height_m[i] = T(0);
     s.swing_height_m[i] = foothold_step_height_m(m, T(0), T(0));
+    s.liftoff_m[i] = s.foot_m[i];
+    s.guide_m[i] = s.foot_m[i];
     s.swing[i] = false;
     s.landed_early[i] = false;
   }
@@ -144,15 +149,18 @@ void foothold_update(const FootholdModelT<T>& m, FootholdStateT<T>& s, const Foo
   s.body_m += h * v_w;
   s.yaw_rad = std::remainder(s.yaw_rad + w * h, static_cast<T>(6.283185307179586));
 
-  // The virtual foothold: the virtual foot t_l ahead (eq. 5.7 run forward by t_l), on the plane.
+  // The virtual foothold: the virtual foot t_l ahead (eq. 5.7 run forward by t_l), on the plane,
+  // as it will be at the foot's touch-down (t_r from now): eq. 5.7 run forward by t_r + t_l.
   const T t_lead = m.stride_lead * T(0.5) * in.stance_time_s;
-  const Vec3T<T> ahead = s.body_m + t_lead * detail::yaw_rotate(s.yaw_rad, v_b);
   Vec3T<T> target[kLegs];
   for (int i = 0; i < kLegs; ++i) {
+    const T t = t_lead + (in.swing[i] ? in.time_to_touchdown_s[i] : T(0));
+    // Along the arc of eq. 5.7: midpoint heading of the interval, as for the body above.
+    const Vec3T<T> ahead = s.body_m + t * detail::yaw_rotate(s.yaw_rad + T(0.5) * w * t, v_b);
     const Vec3T<T> p =
         in.external_valid[i]
             ? in.external_foothold_m[i]
-            : Vec3T<T>(ahead + detail::yaw_rotate(s.yaw_rad + w * t_lead, m.nominal_foot_m[i]));
+            : Vec3T<T>(ahead + detail::yaw_rotate(s.yaw_rad + w * t, m.nominal_foot_m[i]));
     target[i] = detail::project_point(p, s.body_m, n);
   }
 
@@ -170,6 +178,8 @@ void foothold_update(const FootholdModelT<T>& m, FootholdStateT<T>& s, const Foo
       s.swing_height_m[i] = height;
       s.foot_velocity_mps[i] = Vec3T<T>::Zero();
       s.landed_early[i] = false;
+      s.liftoff_m[i] = s.foot_m[i];
+      s.guide_m[i] = s.foot_m[i];
     }
     if (!swing) {
       // Stance: the foot is on the ground and does not move. At the scheduled touch-down it is
@@ -187,8 +197,21 @@ void foothold_update(const FootholdModelT<T>& m, FootholdStateT<T>& s, const Foo
       ++s.early_touchdowns;
       s.foot_velocity_mps[i] = Vec3T<T>::Zero();
     } else if (!s.landed_early[i]) {
-      // Implicit Euler of p'' = P(k (p* - p) + a_eps eps) - b p': stable for any dt.
-      const Vec3T<T> f = k * (target[i] - s.foot_m[i]) + m.disturbance_gain * eps_w;
+      // The attracting point: the foothold itself (eq. 5.8 as printed), or a guide point that
+      // travels there from the lift-off point along a cycloid (zero speed at both ends), the
+      // damping acting on the velocity relative to it. Pulled at full gain from lift-off, a
+      // foot still near the ground is dragged forward: measured in SIL, docs/gait.md.
+      Vec3T<T> guide = target[i];
+      Vec3T<T> guide_v = Vec3T<T>::Zero();
+      if (m.guide_fraction > T(0)) {
+        const T u = detail::clamp01(in.swing_progress[i] / m.guide_fraction);
+        const T x = u - std::sin(T(6.283185307179586) * u) / T(6.283185307179586);
+        guide = s.liftoff_m[i] + x * (target[i] - s.liftoff_m[i]);
+        guide_v = (guide - s.guide_m[i]) / h;
+      }
+      s.guide_m[i] = guide;
+      // Implicit Euler of p'' = P(k (g - p) + b (g' - p') + a_eps eps): stable for any dt.
+      const Vec3T<T> f = k * (guide - s.foot_m[i]) + b * guide_v + m.disturbance_gain * eps_w;
       const Vec3T<T> f_p = f - n.dot(f) * n;
       Vec3T<T> v = (s.foot_velocity_mps[i] + h * f_p) / (T(1) + h * b + h * h * k);
       v -= n.dot(v) * n;
@@ -210,6 +233,8 @@ void foothold_update(const FootholdModelT<T>& m, FootholdStateT<T>& s, const Foo
     s.body_m -= shift;
     for (int i = 0; i < kLegs; ++i) {
       s.foot_m[i] -= shift;
+      s.liftoff_m[i] -= shift;
+      s.guide_m[i] -= shift;
       target[i] -= shift;
     }
     s.origin_m += shift;
