@@ -193,18 +193,28 @@ void cpg_phase_offsets(const CpgStateT<T>& s, T out[kLegs]) {
   }
 }
 
+namespace detail {
+/// The oscillator states of `gait`'s locked pattern with front-left at phase `phase_fl`, on the
+/// limit cycle (no other state is touched: cpg_bound_state restarts with it without copying the
+/// state's shaping tables onto the stack).
+template <typename T>
+void locked_pattern(const CpgModelT<T>& m, Gait gait, T phase_fl, T y1[kLegs], T y2[kLegs]) {
+  const int g = static_cast<int>(gait);
+  const T r = std::sqrt(m.amplitude_sq);
+  for (int i = 0; i < kLegs; ++i) {
+    const T th = kTwoPi<T> * (phase_fl + m.phase_offset[g][i]);
+    y1[i] = r * std::cos(th);
+    y2[i] = r * std::sin(th);
+  }
+}
+}  // namespace detail
+
 /// Puts the oscillators on the limit cycle in the locked pattern of `gait`, FL at phase
 /// `phase_fl` [cycles]; clears the counters and caches. Call it on every new state before the
 /// first cpg_update() (a state may then be overwritten with any y, e.g. a random start).
 template <typename T>
 void cpg_reset(const CpgModelT<T>& m, CpgStateT<T>& s, Gait gait, T phase_fl) {
-  const int g = static_cast<int>(gait);
-  const T r = std::sqrt(m.amplitude_sq);
-  for (int i = 0; i < kLegs; ++i) {
-    const T th = detail::kTwoPi<T> * (phase_fl + m.phase_offset[g][i]);
-    s.y1[i] = r * std::cos(th);
-    s.y2[i] = r * std::sin(th);
-  }
+  detail::locked_pattern(m, gait, phase_fl, s.y1, s.y2);
   s.blend = gait == Gait::kWalk ? T(1) : T(0);
   s.time_s = T(0);
   s.shape_beta = T(-1);

@@ -184,12 +184,7 @@ void cpg_bound_state(const CpgModelT<T>& m, Gait gait, CpgStateT<T>& s) {
         near_origin && s.y1[i] * s.y1[i] + s.y2[i] * s.y2[i] < m.min_radius * m.min_radius;
   }
   if (!ok || near_origin) {
-    CpgStateT<T> fresh = s;
-    cpg_reset(m, fresh, gait, T(0));
-    for (int i = 0; i < kLegs; ++i) {
-      s.y1[i] = fresh.y1[i];
-      s.y2[i] = fresh.y2[i];
-    }
+    detail::locked_pattern(m, gait, T(0), s.y1, s.y2);
     ++s.state_resets;
   }
   for (int i = 0; i < kLegs; ++i) {
@@ -206,11 +201,13 @@ void cpg_output(const CpgModelT<T>& m, const CpgStateT<T>& s, const CpgInputT<T>
                 CpgOutputT<T>& out) {
   std::uint32_t ignored = 0;
   const CpgInputT<T> c_in = detail::sanitize_input(in, ignored);
+  // The output needs the frequency, the duty factor and the reflexes, not the shaping (which
+  // only times the integration): the state's cached shaping is passed as it is, so no table is
+  // built on the stack (the RM48 image's stack path runs through here).
   detail::StepCoefficients<T> c;
-  T f, beta, eps[2], psi[kLegs], beta_e, scale, table[kShapeCells + 1], unit[kShapeCells + 1][2];
-  cpg_pattern(m, s.blend, psi, beta);
-  detail::duty_shaping(m, beta, beta_e, scale, table, unit);
-  detail::fill_coefficients(m, c_in, s.blend, beta_e, scale, table, unit, c, f, beta, eps);
+  T f, beta, eps[2];
+  detail::fill_coefficients(m, c_in, s.blend, s.shape_beta_eff, s.shape_scale, s.shape_table,
+                            s.shape_unit, c, f, beta, eps);
   detail::fill_output(m, s, c, f, beta, eps, out);
 }
 
