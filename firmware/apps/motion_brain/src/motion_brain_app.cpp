@@ -280,6 +280,8 @@ void MotionBrainApp::targets(float q[kJointCount]) {
       in.rate_radps[1] = gyro_radps_[1];
       in.q_rad = q_sent_;
       in.contacts = contacts_;
+      for (int i = 0; i < 3; ++i)
+        in.gravity_b[i] = params_.gravity_filter_s > 0.0f ? -accel_lp_mps2_[i] : 0.0f;
       WalkOutput out;
       walk_.update(in, dt_s_, out);
       for (int k = 0; k < kJointCount; ++k)
@@ -303,6 +305,25 @@ void MotionBrainApp::step() {
   hal::ImuSample imu{};
   if (hal_.imu != nullptr) {
     if (hal_.imu->read_sample(imu)) {
+      // The gravity direction for the ZMP controller (slopes): a low-pass of the specific force,
+      // over which a gait's accelerations average out. Non-finite samples are left out.
+      const bool finite_accel = std::isfinite(imu.accel1_mps2[0]) &&
+                                std::isfinite(imu.accel1_mps2[1]) &&
+                                std::isfinite(imu.accel1_mps2[2]);
+      // Samples far from |g| carry the trunk's own acceleration (a push, an impact): left out.
+      const float a_norm = finite_accel ? std::sqrt(imu.accel1_mps2[0] * imu.accel1_mps2[0] +
+                                                    imu.accel1_mps2[1] * imu.accel1_mps2[1] +
+                                                    imu.accel1_mps2[2] * imu.accel1_mps2[2])
+                                        : 0.0f;
+      const bool near_g = std::fabs(a_norm - model_.gravity_mps2) < params_.gravity_gate_mps2;
+      if (imu.valid && finite_accel && near_g && params_.gravity_filter_s > 0.0f) {
+        // The first sample seeds the filter (no 2 s settling from a made-up value).
+        const bool first =
+            accel_lp_mps2_[0] == 0.0f && accel_lp_mps2_[1] == 0.0f && accel_lp_mps2_[2] == 0.0f;
+        const float a = first ? 1.0f : dt_s_ / (params_.gravity_filter_s + dt_s_);
+        for (int i = 0; i < 3; ++i)
+          accel_lp_mps2_[i] += a * (imu.accel1_mps2[i] - accel_lp_mps2_[i]);
+      }
       // The EKF checks the sample (NaN, time) and counts what it refuses.
       if (attitude::attitude_update(att_model_, att_, attitude::attitude_input_from(imu))) {
         const Vec3f rpy = attitude::attitude_rpy(att_);

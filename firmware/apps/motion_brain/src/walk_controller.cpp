@@ -241,6 +241,14 @@ void WalkController::update_foothold(const WalkInput& in, float dt_s, WalkOutput
     zi.support_weight[i] = walkness * mu + (1.0f - walkness);
     zi.foot_m[i] = fo.foot_m[i];
   }
+  // Gravity in W: the trunk frame turned by the trunk's heading (its pitch in W is the commanded
+  // one, small). Only its fore-aft part is used (slopes up and down the way it walks): the
+  // trunk's own roll after a sideways push reads as a side slope and moved the trunk the wrong
+  // way (SIL: a 70 N push tipped it over, 90 N without). The ZMP library replaces a zero
+  // direction by -z.
+  const float gx = in.gravity_b[0];
+  const float cy = std::cos(trunk.rpy_rad[2]), sy = std::sin(trunk.rpy_rad[2]);
+  zi.gravity_dir = Vec3f(cy * gx, sy * gx, in.gravity_b[2]);
   zmp::zmp_update(zmp_model_, model_, zmp_, zi, dt_s, zmp_out_);
   shift_m_ = Vec3f(zmp_.offset_m[0], zmp_.offset_m[1], 0.0f);
   foothold::foothold_feet_in_body(trunk, fo.foot_m, last_foot_m_);

@@ -112,6 +112,9 @@ class MotionBrainApp {
   attitude::AttitudeState att_;
   float gyro_radps_[3] = {0.0f, 0.0f, 0.0f};
   float attitude_[3] = {0.0f, 0.0f, 0.0f};
+  /// Low-passed specific force, trunk frame (gravity_filter_s): the gravity direction for the
+  /// ZMP controller on slopes, independent of the attitude estimate [m/s^2].
+  float accel_lp_mps2_[3] = {0.0f, 0.0f, 0.0f};  // zero until the first sample: -z
   // Open-loop pose from the commanded twist (Table 7 "trunk position").
   float odom_xy_m_[2] = {0.0f, 0.0f};
   float odom_yaw_rad_ = 0.0f;

@@ -28,6 +28,9 @@ struct WalkInput {
   float rate_radps[2];  ///< estimated trunk roll and pitch rate, body frame (reflexes, eq. 5.3)
   const float* q_rad;   ///< the last joint targets, leg-major (the ZMP's leg point masses)
   uint8_t contacts;     ///< foot contact bits (bit leg), for the foothold controller's resets
+  /// Gravity in the trunk frame (any length; zero: along -z of the walk frame), for the ZMP
+  /// controller: on a slope the COG projects downhill of the support [m/s^2].
+  float gravity_b[3] = {0.0f, 0.0f, 0.0f};
 };
 
 struct WalkOutput {
