@@ -6,7 +6,7 @@ add_subdirectory(sensors/lidar_wire)  # LIDAR serial emulators (no ODE), also us
 add_library(bluefoot_sim_link STATIC
   support/rng.cpp support/event_log.cpp support/stop_request.cpp
   link/uart_line.cpp link/lcm_uart.cpp link/half_duplex.cpp
-  harness/sil_harness.cpp harness/lockstep.cpp harness/hal_demo_setup.cpp)
+  harness/sil_harness.cpp harness/lockstep.cpp harness/board_io.cpp harness/hal_demo_setup.cpp)
 target_include_directories(bluefoot_sim_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(bluefoot_sim_link PUBLIC bluefoot_port_host bluefoot_lcmtypes bluefoot::lcm
@@ -15,7 +15,7 @@ bluefoot_project_flags(bluefoot_sim_link)
 
 bluefoot_add_gtest(bluefoot_sim_link_test
   SOURCES link/uart_line_test.cpp link/lcm_uart_test.cpp link/half_duplex_test.cpp
-          link/table2_links_test.cpp
+          link/table2_links_test.cpp harness/board_io_test.cpp
   LIBS bluefoot_sim_link)
 
 # The ODE world: robot from the robot model, servo model, terrain, contacts, disturbances.
@@ -38,6 +38,7 @@ bluefoot_add_gtest(bluefoot_sim_world_test
 find_package(yaml-cpp REQUIRED)
 add_library(bluefoot_sim_run STATIC
   scenario/scenario.cpp scenario/map_reader.cpp control/stand_controller.cpp run/metrics.cpp
+  scenario/free_path.cpp scenario/random_boxes.cpp
   run/simulation.cpp
   run/sim_messages.cpp
   run/servo_bus_endpoint.cpp run/attitude_metrics.cpp firmware/firmware_rig.cpp
@@ -47,7 +48,7 @@ target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_sim_world bluefoot_sim_li
                                               bluefoot_motion_brain yaml-cpp)
 bluefoot_project_flags(bluefoot_sim_run)
 
-add_executable(bluefoot_sim app/bluefoot_sim_main.cpp)
+add_executable(bluefoot_sim app/bluefoot_sim_main.cpp app/multiprocess.cpp)
 target_link_libraries(bluefoot_sim PRIVATE bluefoot_sim_run nlohmann_json::nlohmann_json)
 bluefoot_project_flags(bluefoot_sim)
 
@@ -65,6 +66,7 @@ endif()
 
 bluefoot_add_gtest(bluefoot_sim_run_test
   SOURCES scenario/scenario_test.cpp scenario/scenario_fuzz_test.cpp run/simulation_test.cpp
+          scenario/free_path_test.cpp
           run/run_failures_test.cpp
           harness/hal_demo_test.cpp
           world/sticking_contact_test.cpp run/servo_bus_endpoint_test.cpp
@@ -86,8 +88,9 @@ bluefoot_project_flags(bluefoot_sim_benchmark)
 # lower brain with its simulated peers, the bus cycles counted on the wire.
 target_sources(bluefoot_sim_run PRIVATE scenario/faults.cpp run/lower_brain_sil.cpp
                                         run/ground_station.cpp run/servo_wire_monitor.cpp
-                                        run/servo_bus_substeps.cpp)
+                                        run/servo_bus_substeps.cpp run/lockstep_sim.cpp)
 target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_lower_brain)
 bluefoot_add_gtest(bluefoot_sim_lower_brain_test
                    SOURCES scenario/faults_test.cpp run/lower_brain_sil_test.cpp
+                           run/lockstep_sim_test.cpp
                    LIBS bluefoot_sim_run)

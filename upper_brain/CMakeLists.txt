@@ -9,20 +9,23 @@ add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 
 # LIDAR drivers: parsers as byte-in state machines, the serial port behind a small interface.
 add_library(bluefoot_upper_drivers STATIC
-  drivers/scip_parser.cpp drivers/urg_driver.cpp drivers/xv11_parser.cpp drivers/time_sync.cpp
+  drivers/scip_parser.cpp drivers/urg_driver.cpp drivers/xv11_parser.cpp drivers/xv11_driver.cpp drivers/time_sync.cpp
   drivers/termios_port.cpp drivers/custom_baud.cpp)
 target_include_directories(bluefoot_upper_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 bluefoot_project_flags(bluefoot_upper_drivers)
 
 # Test support: a simulated device behind a pseudo-terminal; the fuzz harness.
-add_library(bluefoot_upper_testing STATIC drivers/testing/pty_device.cpp drivers/lidar_fuzz.cpp)
+add_library(bluefoot_upper_testing STATIC drivers/testing/pty_device.cpp drivers/testing/virtual_port.cpp
+                                          drivers/lidar_fuzz.cpp)
 target_link_libraries(bluefoot_upper_testing PUBLIC bluefoot_upper_drivers bluefoot_lidar_wire util
                                                     pthread)
 bluefoot_project_flags(bluefoot_upper_testing)
 
 bluefoot_add_gtest(upper_drivers_test
   SOURCES drivers/scip_parser_test.cpp drivers/xv11_parser_test.cpp drivers/time_sync_test.cpp
-          drivers/urg_driver_pty_test.cpp drivers/lidar_fuzz_test.cpp
+          drivers/urg_driver_pty_test.cpp drivers/urg_drift_test.cpp
+          drivers/xv11_driver_pty_test.cpp drivers/xv11_drift_test.cpp
+          drivers/lidar_fuzz_test.cpp
   LIBS bluefoot_upper_testing)
 
 add_executable(upper_lidar_fuzz drivers/lidar_fuzz_main.cpp)
@@ -47,6 +50,16 @@ bluefoot_project_flags(bluefoot_upper_terrain)
 
 bluefoot_add_gtest(upper_terrain_test SOURCES terrain/terrain_test.cpp LIBS bluefoot_upper_terrain)
 
+# Surface reconstruction on small windows (MLS normals and curvature, greedy triangulation). Apart
+# from bluefoot_upper_terrain: libpcl_surface loads VTK's shared libraries (its optional
+# dependency), which only the users of this library need.
+find_package(PCL 1.10 REQUIRED COMPONENTS surface)
+add_library(bluefoot_upper_surface STATIC terrain/surface_patch.cpp)
+target_link_libraries(bluefoot_upper_surface PUBLIC bluefoot_upper_terrain ${PCL_SURFACE_LIBRARIES})
+bluefoot_project_flags(bluefoot_upper_surface)
+bluefoot_add_gtest(upper_surface_test SOURCES terrain/surface_patch_test.cpp
+  LIBS bluefoot_upper_surface)
+
 # The RM48 link (EXI Tables 7-8). bluefoot_exi is PRIVATE: its EIGEN_NO_MALLOC stays in here.
 add_library(bluefoot_upper_link STATIC link/rm48_link.cpp)
 target_include_directories(bluefoot_upper_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -55,7 +68,7 @@ bluefoot_project_flags(bluefoot_upper_link)
 bluefoot_add_gtest(upper_link_test SOURCES link/rm48_link_test.cpp LIBS bluefoot_upper_link)
 
 # Footholds on the map and potential-field navigation.
-add_library(bluefoot_upper_nav STATIC nav/foothold_cost.cpp nav/potential_field.cpp)
+add_library(bluefoot_upper_nav STATIC nav/foothold_cost.cpp nav/potential_field.cpp nav/grid_planner.cpp)
 target_link_libraries(bluefoot_upper_nav PUBLIC bluefoot_upper_terrain)
 bluefoot_project_flags(bluefoot_upper_nav)
 bluefoot_add_gtest(upper_nav_test SOURCES nav/nav_test.cpp LIBS bluefoot_upper_nav)
@@ -72,8 +85,10 @@ bluefoot_project_flags(bluefoot_upper_vision)
 bluefoot_add_gtest(upper_vision_test SOURCES vision/vision_test.cpp LIBS bluefoot_upper_vision)
 
 # Per-call costs (tools/bluefoot bench upper).
-add_executable(upper_benchmark bench/upper_benchmark.cpp)
+add_executable(upper_benchmark bench/upper_benchmark.cpp bench/surface_benchmark.cpp
+                               bench/xv11_benchmark.cpp)
 target_link_libraries(upper_benchmark PRIVATE bluefoot_upper_nav bluefoot_upper_vision
+                                              bluefoot_upper_surface
                                               bluefoot_upper_drivers bluefoot_lidar_wire
                                               benchmark::benchmark)
 bluefoot_project_flags(upper_benchmark)
@@ -88,6 +103,31 @@ bluefoot_project_flags(bluefoot_upper_sil)
 bluefoot_add_gtest(upper_stairs_sil_test SOURCES sil/stairs_terrain_test.cpp
   LIBS bluefoot_upper_terrain bluefoot_upper_link bluefoot_upper_drivers bluefoot_lidar_wire
        bluefoot_upper_sil)
+
+# The upper brain in the walking simulation, in process (docs/upper_brain.md, "In the loop"):
+# the ODROID's devices on the simulator's side (URG emulator on a simulated line, the RM48 link),
+# kept apart from the PCL/OpenCV code by a header without simulator types.
+add_library(bluefoot_upper_sil_devices STATIC sil/odroid_devices.cpp sil/sim_serial_port.cpp)
+target_include_directories(bluefoot_upper_sil_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bluefoot_upper_sil_devices PUBLIC bluefoot::eigen bluefoot::lcm
+                      PRIVATE bluefoot_sim_run bluefoot_lidar_wire)
+bluefoot_project_flags(bluefoot_upper_sil_devices)
+add_library(bluefoot_upper_sil_node STATIC sil/odroid_sil.cpp app/upper_node.cpp)
+target_include_directories(bluefoot_upper_sil_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bluefoot_upper_sil_node PUBLIC bluefoot_upper_sil_devices
+  PRIVATE bluefoot_upper_nav bluefoot_upper_vision bluefoot_upper_link bluefoot_upper_drivers)
+bluefoot_project_flags(bluefoot_upper_sil_node)
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp)
+target_link_libraries(bluefoot_nav_sim PRIVATE bluefoot_upper_sil_node bluefoot_sim_run
+                                               nlohmann_json::nlohmann_json)
+bluefoot_project_flags(bluefoot_nav_sim)
+bluefoot_add_gtest(upper_nav_sil_test SOURCES sil/nav_sil_test.cpp sil/nav_metrics.cpp
+  LIBS bluefoot_upper_sil_node bluefoot_sim_run)
+if(TARGET upper_nav_sil_test)
+  target_compile_definitions(upper_nav_sil_test PRIVATE
+    BLUEFOOT_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sim/scenarios")
+endif()
 
 # The program (tools/bluefoot upper).
 add_executable(bluefoot_upper app/upper_main.cpp app/upper_node.cpp)

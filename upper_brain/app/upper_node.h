@@ -10,6 +10,7 @@
 
 #include "link/rm48_link.h"
 #include "nav/foothold_cost.h"
+#include "nav/grid_planner.h"
 #include "nav/potential_field.h"
 #include "terrain/terrain_mapper.h"
 #include "vision/goal_tracker.h"
@@ -22,6 +23,14 @@ struct UpperNodeConfig {
   ElevationMapConfig map;
   FootholdModel foothold;
   PotentialFieldModel nav;
+  GridPlannerModel planner;
+  bool use_planner = true;  ///< the global layer under the field (nav/grid_planner.h)
+  int plan_every_commands = 5;
+  /// No walking command before the state stream is this old: the motion brain stands up and the
+  /// EKF's attitude settles first (stand_up_s + settle_s of the motion brain, about 2.5 s).
+  double start_delay_s = 3.0;
+  /// Re-head the RM48's odometry steps with the EKF yaw (see on_state).
+  bool reheaded_odometry = true;
   GoalColour colour;
   TrackerConfig tracker;
   CameraModel camera;
@@ -29,11 +38,16 @@ struct UpperNodeConfig {
   double standing_height_m = 0.12;        ///< trunk above the ground it stands on
   double obstacle_height_m = 0.06;        ///< higher than a step the gait can take: an obstacle
   double step_period_s = 0.5;             ///< footholds are planned this far ahead
-  std::optional<Eigen::Vector2d> goal_W;  ///< a known goal (world), used when none is tracked
+  std::optional<Eigen::Vector2d> goal_W;  ///< a known goal (odometry frame), the mission
+  /// Camera sightings nearer than this correct the goal estimate (farther, the range from the
+  /// blob's size is too coarse: a 6 cm ball is a few rendered pixels across at 2 m).
+  double camera_trust_range_m = 1.3;
+  double camera_gain = 0.2;  ///< per sighting, toward the camera's goal position
 };
 
 struct NodeStats {
   uint64_t states = 0, scans = 0, frames = 0, detections = 0, commands = 0, footholds = 0;
+  uint64_t plans = 0, plans_failed = 0;
   double fuse_s = 0.0;  ///< CPU seconds in scan fusion
   double vision_s = 0.0;
 };
@@ -50,9 +64,19 @@ class UpperNode {
   const NodeStats& stats() const { return stats_; }
   const TrackState& track() const { return track_; }
   bool have_pose() const { return poses_.size() > 0; }
+  /// The last navigation command (at_goal, escaping).
+  const NavCommand& navigation() const { return nav_cmd_; }
+  const PlanResult& plan() const { return plan_; }
+  const GridPlanner& planner() const { return planner_; }
+  /// The goal in the odometry frame: the mission point, corrected by the camera's sightings.
+  const std::optional<Eigen::Vector2d>& goal_estimate() const { return goal_est_W_; }
+  /// The latest trunk estimate: x, y (odometry frame) and yaw.
+  Eigen::Vector3d pose_xy_yaw() const;
 
  private:
   std::optional<Eigen::Vector2d> goal_in_body() const;
+  std::optional<Eigen::Vector2d> camera_goal_in_body() const;
+  double yaw() const;
   std::vector<Eigen::Vector2d> obstacles_in_body() const;
 
   UpperNodeConfig config_;
@@ -64,6 +88,17 @@ class UpperNode {
   cv::Mat hsv_, mask_;
   StateSample last_state_;
   double goal_area_px_ = 0.0;
+  std::optional<Eigen::Vector2d> goal_est_W_;
+  NavCommand nav_cmd_;
+  GridPlanner planner_;
+  PlanResult plan_;
+  uint64_t plans_ = 0;
+  double first_state_s_ = -1.0;
+  // Dead reckoning: the RM48's open-loop odometry turns with the commanded yaw rate; its steps
+  // are re-headed here with the EKF's yaw (which follows the real turn).
+  bool have_odom_ = false;
+  Eigen::Vector2d last_odom_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d position_ = Eigen::Vector2d::Zero();
   NodeStats stats_;
 };
 
