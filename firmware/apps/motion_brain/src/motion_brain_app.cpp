@@ -283,6 +283,8 @@ void MotionBrainApp::targets(float q[kJointCount]) {
       in.contacts = contacts_;
       for (int i = 0; i < 3; ++i)
         in.gravity_b[i] = params_.gravity_filter_s > 0.0f ? -accel_lp_mps2_[i] : 0.0f;
+      in.accel_b_mps2[0] = accel_mps2_[0];
+      in.accel_b_mps2[1] = accel_mps2_[1];
       WalkOutput out;
       walk_.update(in, dt_s_, out);
       for (int k = 0; k < kJointCount; ++k)
@@ -317,6 +319,10 @@ void MotionBrainApp::step() {
                                                     imu.accel1_mps2[2] * imu.accel1_mps2[2])
                                         : 0.0f;
       const bool near_g = std::fabs(a_norm - model_.gravity_mps2) < params_.gravity_gate_mps2;
+      if (imu.valid && finite_accel) {
+        for (int i = 0; i < 3; ++i)
+          accel_mps2_[i] = imu.accel1_mps2[i];
+      }
       if (imu.valid && finite_accel && near_g && params_.gravity_filter_s > 0.0f) {
         // The first sample seeds the filter (no 2 s settling from a made-up value).
         const bool first =

@@ -30,7 +30,10 @@ WalkController::WalkController(const RobotModel& model, const ParamSet& params)
       params_(params.motion_brain),
       cpg_model_(cpg_model_for(model, params)),
       foothold_model_(foothold::foothold_model_from(params.foothold, model)),
-      zmp_model_(zmp::zmp_model_from(params.zmp)) {}
+      zmp_model_(zmp::zmp_model_from(params.zmp)) {
+  // The side step's gain is the push reflex's; its input is gated below (update_foothold).
+  foothold_model_.disturbance_gain = params_.push_step_gain;
+}
 
 Vec3f WalkController::nominal_foot(int leg, float height_m) const {
   const float sigma = model_.leg_angle_rad[leg];
@@ -56,6 +59,7 @@ void WalkController::start(GaitKind gait) {
   cpg_out_ = cpg::CpgOutput{};
   foothold::foothold_reset(foothold_model_, foothold_);
   zmp::zmp_reset(zmp_);
+  push_ = PushReflexState{};
   zmp_out_.offset_m[0] = zmp_out_.offset_m[1] = 0.0f;
   for (int i = 0; i < kLegCount; ++i) {
     last_foot_m_[i] = nominal_foot(i, params_.stand_height_m);
@@ -192,6 +196,16 @@ void WalkController::update_foothold(const WalkInput& in, float dt_s, WalkOutput
   fi.velocity_mps[1] = twist_.vy_mps;
   fi.turn_rate_radps = twist_.wz_radps;
   foothold::foothold_schedule_from_cpg(cpg_out_, fi);
+  // Push reflex (docs/gait.md, "Push reflex"): while the trunk's horizontal specific force says
+  // it is pushed, eq. 5.8's side step acts and the swing feet are set down (their eq. 5.9 lift
+  // scaled by push_lift_scale), so that the trot stands on four feet instead of tipping about its
+  // stance diagonal. Ungated, the side step rocks the undisturbed trot through the servos' lag.
+  const PushReflexParams pr{params_.push_accel_filter_s, params_.push_accel_threshold_mps2,
+                            params_.push_hold_s};
+  const bool pushed = push_reflex_update(pr, push_, in.accel_b_mps2, dt_s);
+  if (!pushed) {
+    fi.disturbance_xy_radps[0] = fi.disturbance_xy_radps[1] = 0.0f;
+  }
   fi.stance_time_s = phases_.duty() / freq_hz_;  // the CPG runs time-scaled (above)
   // The servos follow their goals about servo_lead_s late (the AX-12A's time constant behind
   // 50 Hz goals and the links): the foothold controller is given the CPG's schedule that far
@@ -207,6 +221,8 @@ void WalkController::update_foothold(const WalkInput& in, float dt_s, WalkOutput
     fi.swing[i] = ahead.swing;
     fi.swing_progress[i] = ahead.swing ? ahead.progress : 0.0f;
     fi.lift[i] = ahead.swing ? radius * std::sin(kPi * ahead.progress) : 0.0f;
+    if (pushed)
+      fi.lift[i] *= params_.push_lift_scale;
     fi.time_to_touchdown_s[i] = ahead.swing ? (1.0f - ahead.progress) * swing_s : 0.0f;
   }
   fi.contacts_valid = true;

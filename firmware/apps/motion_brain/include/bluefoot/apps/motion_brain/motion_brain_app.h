@@ -116,6 +116,7 @@ class MotionBrainApp {
   /// Low-passed specific force, trunk frame (gravity_filter_s): the gravity direction for the
   /// ZMP controller on slopes, independent of the attitude estimate [m/s^2].
   float accel_lp_mps2_[3] = {0.0f, 0.0f, 0.0f};  // zero until the first sample: -z
+  float accel_mps2_[3] = {0.0f, 0.0f, 0.0f};     // last finite specific force (push reflex)
   // Open-loop pose from the commanded twist (Table 7 "trunk position").
   float odom_xy_m_[2] = {0.0f, 0.0f};
   float odom_yaw_rad_ = 0.0f;

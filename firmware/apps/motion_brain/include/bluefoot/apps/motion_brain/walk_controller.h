@@ -8,6 +8,7 @@
 #include "bluefoot/apps/motion_brain/gait_pattern.h"
 #include "bluefoot/apps/motion_brain/gait_phases.h"
 #include "bluefoot/apps/motion_brain/motion_params.h"
+#include "bluefoot/apps/motion_brain/push_reflex.h"
 #include "bluefoot/cpg/cpg.h"
 #include "bluefoot/cpg/cpg_model.h"
 #include "bluefoot/foothold/foothold.h"
@@ -31,6 +32,8 @@ struct WalkInput {
   /// Gravity in the trunk frame (any length; zero: along -z of the walk frame), for the ZMP
   /// controller: on a slope the COG projects downhill of the support [m/s^2].
   float gravity_b[3] = {0.0f, 0.0f, 0.0f};
+  /// Horizontal specific force in the trunk frame (x, y), for the push reflex [m/s^2].
+  float accel_b_mps2[2] = {0.0f, 0.0f};
 };
 
 struct WalkOutput {
@@ -58,6 +61,8 @@ class WalkController {
   /// The CPG's last output (zero while the phase clock runs: motion_brain.use_cpg off).
   const cpg::CpgOutput& cpg_output() const { return cpg_out_; }
   bool uses_cpg() const { return params_.use_cpg; }
+  /// True while the push reflex (eq. 5.8's gated side step) is on (use_foothold only).
+  bool push_reflex_active() const { return push_.hold_left_s > 0.0f; }
   /// The ZMP controller's last output (use_foothold only).
   const zmp::ZmpOutput& zmp_output() const { return zmp_out_; }
   /// Neutral foot point of `leg` at trunk height `height_m`, heading frame.
@@ -76,6 +81,7 @@ class WalkController {
   zmp::ZmpModel zmp_model_;
   zmp::ZmpState zmp_{};
   zmp::ZmpOutput zmp_out_{};
+  PushReflexState push_{};
   Vec3f last_foot_m_[kLegCount];
   GaitPhases phases_;
   BodyTwist twist_{0.0f, 0.0f, 0.0f};
