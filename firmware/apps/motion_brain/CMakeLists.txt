@@ -9,7 +9,7 @@ bluefoot_firmware_library(bluefoot_motion_brain
 
 bluefoot_add_gtest(bluefoot_motion_brain_test
   SOURCES src/motion_state_test.cpp src/gait_pattern_test.cpp src/joint_guard_test.cpp
-          src/motion_brain_app_test.cpp
+          src/motion_brain_app_test.cpp src/push_reflex_test.cpp
   LIBS bluefoot_motion_brain bluefoot_port_host)
 
 # The RM48 image: the port's drivers under the motion brain, one step per 10 ms.
