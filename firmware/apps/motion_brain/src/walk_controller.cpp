@@ -17,6 +17,8 @@ float clampf(float x, float lo, float hi) {
   return x < lo ? lo : (x > hi ? hi : x);
 }
 
+constexpr float kPi = 3.14159265359f;
+
 float smooth01(float u) {
   return u * u * (3.0f - 2.0f * u);
 }
@@ -28,7 +30,10 @@ WalkController::WalkController(const RobotModel& model, const ParamSet& params)
       params_(params.motion_brain),
       cpg_model_(cpg_model_for(model, params)),
       foothold_model_(foothold::foothold_model_from(params.foothold, model)),
-      zmp_model_(zmp::zmp_model_from(params.zmp)) {}
+      zmp_model_(zmp::zmp_model_from(params.zmp)) {
+  // The side step's gain is the push reflex's; its input is gated below (update_foothold).
+  foothold_model_.disturbance_gain = params_.push_step_gain;
+}
 
 Vec3f WalkController::nominal_foot(int leg, float height_m) const {
   const float sigma = model_.leg_angle_rad[leg];
@@ -54,6 +59,7 @@ void WalkController::start(GaitKind gait) {
   cpg_out_ = cpg::CpgOutput{};
   foothold::foothold_reset(foothold_model_, foothold_);
   zmp::zmp_reset(zmp_);
+  push_ = PushReflexState{};
   zmp_out_.offset_m[0] = zmp_out_.offset_m[1] = 0.0f;
   for (int i = 0; i < kLegCount; ++i) {
     last_foot_m_[i] = nominal_foot(i, params_.stand_height_m);
@@ -190,7 +196,35 @@ void WalkController::update_foothold(const WalkInput& in, float dt_s, WalkOutput
   fi.velocity_mps[1] = twist_.vy_mps;
   fi.turn_rate_radps = twist_.wz_radps;
   foothold::foothold_schedule_from_cpg(cpg_out_, fi);
+  // Push reflex (docs/gait.md, "Push reflex"): while the trunk's horizontal specific force says
+  // it is pushed, eq. 5.8's side step acts and the swing feet are set down (their eq. 5.9 lift
+  // scaled by push_lift_scale), so that the trot stands on four feet instead of tipping about its
+  // stance diagonal. Ungated, the side step rocks the undisturbed trot through the servos' lag.
+  const PushReflexParams pr{params_.push_accel_filter_s, params_.push_accel_threshold_mps2,
+                            params_.push_hold_s};
+  const bool pushed = push_reflex_update(pr, push_, in.accel_b_mps2, dt_s);
+  if (!pushed) {
+    fi.disturbance_xy_radps[0] = fi.disturbance_xy_radps[1] = 0.0f;
+  }
   fi.stance_time_s = phases_.duty() / freq_hz_;  // the CPG runs time-scaled (above)
+  // The servos follow their goals about servo_lead_s late (the AX-12A's time constant behind
+  // 50 Hz goals and the links): the foothold controller is given the CPG's schedule that far
+  // ahead, so the feet lift and land on the CPG's time rather than servo_lead_s after it. The
+  // lift profile stays eq. 5.9's y2 / sqrt(Gamma) (a half sine of the swing's time on the limit
+  // cycle), scaled by the oscillator's radius, which the reflex's Psi_M lowers (eq. 5.2).
+  const float swing_s = (1.0f - phases_.duty()) / freq_hz_;
+  const float amp = cpg_out_.amplitude > 0.0f ? 1.0f / cpg_out_.amplitude : 0.0f;
+  for (int i = 0; i < kLegCount; ++i) {
+    const LegPhase ahead =
+        split_phase(phases_.phase(i) + params_.servo_lead_s * freq_hz_, phases_.duty());
+    const float radius = std::hypot(cpg_out_.y1[i], cpg_out_.y2[i]) * amp;
+    fi.swing[i] = ahead.swing;
+    fi.swing_progress[i] = ahead.swing ? ahead.progress : 0.0f;
+    fi.lift[i] = ahead.swing ? radius * std::sin(kPi * ahead.progress) : 0.0f;
+    if (pushed)
+      fi.lift[i] *= params_.push_lift_scale;
+    fi.time_to_touchdown_s[i] = ahead.swing ? (1.0f - ahead.progress) * swing_s : 0.0f;
+  }
   fi.contacts_valid = true;
   for (int i = 0; i < kLegCount; ++i)
     fi.contact[i] = ((in.contacts >> i) & 1u) != 0;
@@ -211,10 +245,26 @@ void WalkController::update_foothold(const WalkInput& in, float dt_s, WalkOutput
   zi.trunk = trunk;
   for (int k = 0; k < kJointCount; ++k)
     zi.q_rad[k] = in.q_rad != nullptr ? in.q_rad[k] : out.q_rad[k];
+  // The trot stands on one diagonal at a time, a line the static ZMP cannot be kept inside; both
+  // diagonals cross at the centre of the four feet, so the trot's target is that centre (all
+  // weights 1: the whole COG over it). The walk, statically stable, uses the CPG's support with
+  // its lead; between them the weights blend with the duty factor.
+  const float walkness =
+      clampf((phases_.duty() - params_.trot_duty) / (params_.walk_duty - params_.trot_duty + 1e-6f),
+             0.0f, 1.0f);
   for (int i = 0; i < kLegCount; ++i) {
-    zi.support_weight[i] = cpg::cpg_support_weight(cpg_model_, cpg_, i, params_.zmp_lead_cycles);
+    const float mu = cpg::cpg_support_weight(cpg_model_, cpg_, i, params_.zmp_lead_cycles);
+    zi.support_weight[i] = walkness * mu + (1.0f - walkness);
     zi.foot_m[i] = fo.foot_m[i];
   }
+  // Gravity in W: the trunk frame turned by the trunk's heading (its pitch in W is the commanded
+  // one, small). Only its fore-aft part is used (slopes up and down the way it walks): the
+  // trunk's own roll after a sideways push reads as a side slope and moved the trunk the wrong
+  // way (SIL: a 70 N push tipped it over, 90 N without). The ZMP library replaces a zero
+  // direction by -z.
+  const float gx = in.gravity_b[0];
+  const float cy = std::cos(trunk.rpy_rad[2]), sy = std::sin(trunk.rpy_rad[2]);
+  zi.gravity_dir = Vec3f(cy * gx, sy * gx, in.gravity_b[2]);
   zmp::zmp_update(zmp_model_, model_, zmp_, zi, dt_s, zmp_out_);
   shift_m_ = Vec3f(zmp_.offset_m[0], zmp_.offset_m[1], 0.0f);
   foothold::foothold_feet_in_body(trunk, fo.foot_m, last_foot_m_);
