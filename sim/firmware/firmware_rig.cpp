@@ -4,6 +4,7 @@
 
 #include "bluefoot/lcmt_motion_brain.hpp"
 #include "link/table2_links.h"
+#include "run/line_faults.h"
 #include "run/simulation.h"
 #include "support/rng.h"
 
@@ -28,6 +29,7 @@ FirmwareRig::FirmwareRig(Simulation& sim)
   od.baud_bps = o.baud_bps;
   od.latency_ns = o.latency_ns;
   od.seed = derive_seed(sim_.scenario().seed, o.a_to_b);
+  apply_link_faults(sim_.scenario().faults, "rm48_odroid", od);
   h.connect_device(o.a_to_b, o.b_to_a, *rm48_, o.a_uart, od);
   sim_.wire_motion_brain(*rm48_);
   // The TM4C, its ground station, the servo bus and the TM4C-RM48 link (with the faults).

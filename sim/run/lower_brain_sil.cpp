@@ -3,16 +3,13 @@
 #include <cmath>
 
 #include "link/table2_links.h"
+#include "run/line_faults.h"
 #include "support/rng.h"
 
 namespace bluefoot::sim {
 
 namespace {
 constexpr int64_t kTm4cPeriod_us = 1000;  // the application's tick
-
-int64_t ns(double s) {
-  return static_cast<int64_t>(std::llround(s * 1e9));
-}
 }  // namespace
 
 LineConfig LowerBrainSil::line(const char* channel, uint32_t baud, int64_t latency_ns,
@@ -21,20 +18,7 @@ LineConfig LowerBrainSil::line(const char* channel, uint32_t baud, int64_t laten
   c.baud_bps = baud;
   c.latency_ns = latency_ns;
   c.seed = derive_seed(sim_.scenario().seed, channel);
-  if (const LinkFaults* f = sim_.scenario().faults.link(fault_name)) {
-    c.faults.bit_error_rate = f->bit_error_rate;
-    c.faults.drop_probability = f->drop_rate;
-    for (size_t i = 0; i < f->cut_s.size(); ++i) {
-      const int64_t a = ns(f->cut_s[i].first);
-      const int64_t b = ns(f->cut_s[i].second);
-      if (i == 0) {
-        c.faults.cut_start_ns = a;
-        c.faults.cut_end_ns = b;
-      } else {
-        c.faults.more_cuts_ns.emplace_back(a, b);
-      }
-    }
-  }
+  apply_link_faults(sim_.scenario().faults, fault_name, c);
   return c;
 }
 

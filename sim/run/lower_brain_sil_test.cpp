@@ -347,5 +347,31 @@ TEST(LowerBrainSil, NoisyLinksWhileTrottingKeepTheTrotAndEveryLossIsCounted) {
   }
 }
 
+// The RM48's USB-serial line to the ODROID takes its `faults:` entry too (rm48_odroid): no fault
+// name the scenario accepts is read and then ignored.
+TEST(LowerBrainSil, Rm48ToOdroidLineTakesItsFaults) {
+  Simulation sim(scenario("faults: {links: [{link: rm48_odroid, drop_rate: 0.2, "
+                          "bit_error_rate: 0.001, cut_s: [[1.0, 1.5]]}]}\n",
+                          2.0),
+                 quiet());
+  run_until(sim, 2.0);
+  const std::string channel = table2_link(hal::UartId::kUpperBrain).a_to_b;
+  LineStats st;
+  for (const auto& snd : sim.harness().senders()) {
+    if (snd->channel() == channel) {
+      st = snd->line().stats();
+    }
+  }
+  ASSERT_GT(st.bytes_sent, 1000);
+  const double p = static_cast<double>(st.bytes_dropped) / static_cast<double>(st.bytes_sent);
+  EXPECT_NEAR(p, 0.2, 0.05);
+  EXPECT_GT(st.bytes_corrupted, 0);
+  EXPECT_GT(st.bytes_cut, 0);
+  // The TM4C's lines had no faults.
+  const LineStats& tm = line_stats(sim, "rm48_tm4c");
+  ASSERT_GT(tm.bytes_sent, 1000);
+  EXPECT_EQ(tm.bytes_dropped + tm.bytes_corrupted + tm.bytes_cut, 0);
+}
+
 }  // namespace
 }  // namespace bluefoot::sim

@@ -8,6 +8,7 @@
 #include "lidar_wire/urg_emulator.h"
 #include "link/table2_links.h"
 #include "link/uart_line.h"
+#include "run/line_faults.h"
 #include "run/simulation.h"
 #include "sensors/lidar_sensor.h"
 #include "sil/sim_serial_port.h"
@@ -122,8 +123,9 @@ OdroidDevices::OdroidDevices(sim::Simulation& s, const OdroidDevicesConfig& conf
   // Table 2: the ODROID's end of the RM48's USB-serial link (the motion brain rig made the
   // RM48's end: its sender on a_to_b, its receiver on b_to_a).
   const sim::Table2Link& o = sim::table2_link(hal::UartId::kUpperBrain);
-  const sim::LineConfig c =
+  sim::LineConfig c =
       Impl::line(o.baud_bps, o.latency_ns, sim::derive_seed(s.scenario().seed, o.b_to_a));
+  sim::apply_link_faults(s.scenario().faults, "odroid_rm48", c);
   h.connect_device(o.b_to_a, o.a_to_b, *im->odroid, hal::UartId::kUpperBrain, c);
   im->odroid->step = [im, step] {
     im->now_us = static_cast<int64_t>(im->odroid->board.clock.now_us());
