@@ -12,20 +12,8 @@ set -eu
 SIM=$1
 SCENARIO=$2
 DURATION=${3:-}
-if [ "${BLUEFOOT_IN_NETNS:-}" != 1 ]; then
-  if ! unshare -n true 2>/dev/null; then
-    echo "multiprocess_sim_test: cannot create a network namespace (unshare -n): skipped"
-    exit 77
-  fi
-  BLUEFOOT_IN_NETNS=1 exec unshare -n "$0" "$@"
-fi
-# Only inside the new namespace: lo up with a multicast route, nothing else exists here.
-ip link set lo up
-ip link set lo multicast on
-ip route add 239.255.76.67/32 dev lo
-if [ "$(ip -o link show | grep -vc ': lo:')" != 0 ]; then
-  echo "multiprocess_sim_test: unexpected interfaces in the namespace"; exit 1
-fi
+. "$(dirname "$0")/netns_lo.sh"
+netns_lo multiprocess_sim_test "$0" "$@"
 OUT=$(mktemp -d)
 PID=""
 stop() {
