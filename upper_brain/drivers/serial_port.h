@@ -36,4 +36,20 @@ class SteadyClock : public Clock {
   double now_s() const override;
 };
 
+/// The reconnect gate both LIDAR drivers use for a device that may be unplugged: opens `port` once
+/// `now_s` has reached `*next_open_s`; a failed try is counted in `*open_failures` and the next one
+/// waits `period_s`. True when the port opened in this call.
+inline bool try_reopen(SerialPort& port, double now_s, double period_s, double* next_open_s,
+                       uint64_t* open_failures) {
+  if (now_s < *next_open_s) {
+    return false;
+  }
+  if (!port.open()) {
+    ++*open_failures;
+    *next_open_s = now_s + period_s;
+    return false;
+  }
+  return true;
+}
+
 }  // namespace bluefoot::upper

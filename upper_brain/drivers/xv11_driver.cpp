@@ -125,12 +125,7 @@ bool Xv11Driver::finish_turn(double now, Xv11Scan* out) {
 bool Xv11Driver::poll(Xv11Scan* out) {
   double now = clock_.now_s();
   if (state_ == State::kClosed) {
-    if (now < next_open_s_) {
-      return false;
-    }
-    if (!port_.open()) {
-      ++counters_.open_failures;
-      next_open_s_ = now + config_.reopen_period_s;
+    if (!try_reopen(port_, now, config_.reopen_period_s, &next_open_s_, &counters_.open_failures)) {
       return false;
     }
     ++counters_.opens;
