@@ -72,6 +72,12 @@ add_library(bluefoot_upper_nav STATIC nav/foothold_cost.cpp nav/potential_field.
 target_link_libraries(bluefoot_upper_nav PUBLIC bluefoot_upper_terrain)
 bluefoot_project_flags(bluefoot_upper_nav)
 bluefoot_add_gtest(upper_nav_test SOURCES nav/nav_test.cpp LIBS bluefoot_upper_nav)
+# Footholds on the MLS surface (apart: bluefoot_upper_surface loads VTK).
+add_library(bluefoot_upper_foothold_surface STATIC nav/foothold_surface.cpp)
+target_link_libraries(bluefoot_upper_foothold_surface PUBLIC bluefoot_upper_nav bluefoot_upper_surface)
+bluefoot_project_flags(bluefoot_upper_foothold_surface)
+bluefoot_add_gtest(upper_foothold_surface_test SOURCES nav/foothold_surface_test.cpp
+  LIBS bluefoot_upper_foothold_surface)
 
 # Goal tracking (OpenCV) and the ray-cast camera renderer of the scene.
 add_library(bluefoot_upper_vision STATIC vision/scene_renderer.cpp vision/goal_tracker.cpp)
@@ -88,7 +94,7 @@ bluefoot_add_gtest(upper_vision_test SOURCES vision/vision_test.cpp LIBS bluefoo
 add_executable(upper_benchmark bench/upper_benchmark.cpp bench/surface_benchmark.cpp
                                bench/xv11_benchmark.cpp)
 target_link_libraries(upper_benchmark PRIVATE bluefoot_upper_nav bluefoot_upper_vision
-                                              bluefoot_upper_surface
+                                              bluefoot_upper_surface bluefoot_upper_foothold_surface
                                               bluefoot_upper_drivers bluefoot_lidar_wire
                                               benchmark::benchmark)
 bluefoot_project_flags(upper_benchmark)
@@ -115,7 +121,8 @@ bluefoot_project_flags(bluefoot_upper_sil_devices)
 add_library(bluefoot_upper_sil_node STATIC sil/odroid_sil.cpp app/upper_node.cpp)
 target_include_directories(bluefoot_upper_sil_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_upper_sil_node PUBLIC bluefoot_upper_sil_devices
-  PRIVATE bluefoot_upper_nav bluefoot_upper_vision bluefoot_upper_link bluefoot_upper_drivers)
+  PRIVATE bluefoot_upper_nav bluefoot_upper_foothold_surface bluefoot_upper_vision
+          bluefoot_upper_link bluefoot_upper_drivers)
 bluefoot_project_flags(bluefoot_upper_sil_node)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp)
@@ -131,7 +138,8 @@ endif()
 
 # The program (tools/bluefoot upper).
 add_executable(bluefoot_upper app/upper_main.cpp app/upper_node.cpp)
-target_link_libraries(bluefoot_upper PRIVATE bluefoot_upper_nav bluefoot_upper_vision
+target_link_libraries(bluefoot_upper PRIVATE bluefoot_upper_nav bluefoot_upper_foothold_surface
+  bluefoot_upper_vision
   bluefoot_upper_link bluefoot_upper_testing bluefoot_upper_sil opencv_videoio)
 target_include_directories(bluefoot_upper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bluefoot_project_flags(bluefoot_upper)

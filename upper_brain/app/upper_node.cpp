@@ -191,8 +191,12 @@ UpperCommand UpperNode::command(double dt) {
                               last_state_.foot_position_m[3 * leg + 1],
                               last_state_.foot_position_m[3 * leg + 2]);
     const Eigen::Vector3d f_W = T_WB * f_B;
-    const Foothold h = best_foothold(mapper_.map(), config_.foothold, f_W.x(), f_W.y(),
-                                     p.p_WB_m.z() - config_.standing_height_m);
+    const double ref_m = p.p_WB_m.z() - config_.standing_height_m;
+    const Foothold h =
+        config_.foothold_on_surface
+            ? best_foothold_on_surface(mapper_.map(), config_.foothold, config_.surface, f_W.x(),
+                                       f_W.y(), ref_m)
+            : best_foothold(mapper_.map(), config_.foothold, f_W.x(), f_W.y(), ref_m);
     if (!h.found) {
       all = false;
       break;

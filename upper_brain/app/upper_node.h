@@ -10,6 +10,7 @@
 
 #include "link/rm48_link.h"
 #include "nav/foothold_cost.h"
+#include "nav/foothold_surface.h"
 #include "nav/grid_planner.h"
 #include "nav/potential_field.h"
 #include "terrain/terrain_mapper.h"
@@ -22,6 +23,9 @@ struct UpperNodeConfig {
   ProjectionModel projection;
   ElevationMapConfig map;
   FootholdModel foothold;
+  /// Footholds on the MLS surface (nav/foothold_surface.h); false: each foot window's own plane.
+  bool foothold_on_surface = true;
+  SurfaceConfig surface;
   PotentialFieldModel nav;
   GridPlannerModel planner;
   bool use_planner = true;  ///< the global layer under the field (nav/grid_planner.h)

@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "nav/foothold_surface.h"
 #include "terrain/surface_patch.h"
 
 namespace bluefoot::upper {
@@ -57,6 +58,20 @@ void BM_SurfaceWindowMesh(benchmark::State& state) {
   surface_window(state, true);
 }
 BENCHMARK(BM_SurfaceWindowMesh)->Unit(benchmark::kMicrosecond);
+
+// A foothold query on the MLS surface: every candidate within 4 cm (49 cells) fitted in one
+// batched pass, then costed against its fitted plane (nav/foothold_surface.h). Budget 1 ms.
+void BM_BestFootholdOnSurface(benchmark::State& state) {
+  const ElevationMap& map = noisy_stairs();
+  const FootholdModel fm;
+  const SurfaceConfig sc;
+  double x = 0.25;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(best_foothold_on_surface(map, fm, sc, x, 0.0, 0.02));
+    x = x > 0.6 ? 0.25 : x + 0.013;
+  }
+}
+BENCHMARK(BM_BestFootholdOnSurface)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace bluefoot::upper

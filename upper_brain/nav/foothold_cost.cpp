@@ -41,7 +41,7 @@ void read_patch(const ElevationMap& map, int ci, int cj, int half, Patch* p) {
 }
 
 FootholdCost cost_at(const Patch& patch, double res, const FootholdModel& m, int ci, int cj,
-                     double ref) {
+                     double ref, const FootPlane* given) {
   FootholdCost c;
   const int w = std::max(1, static_cast<int>(std::lround(m.foot_radius_m / res)));
   // Least-squares plane z = a dx + b dy + h over the observed cells of the foot window. A window
@@ -63,10 +63,11 @@ FootholdCost cost_at(const Patch& patch, double res, const FootholdModel& m, int
       ++n;
     }
   }
-  if (3 * n < 2 * total || n < 3) {
+  if (3 * n < 2 * total || n < 3 || (given && !given->valid)) {
     return c;
   }
-  const Eigen::Vector3d p = A.ldlt().solve(rhs);
+  const Eigen::Vector3d p = given ? Eigen::Vector3d(given->a, given->b, given->h_m)
+                                  : Eigen::Vector3d(A.ldlt().solve(rhs));
   double ss = 0.0;
   for (int i = ci - w; i <= ci + w; ++i) {
     for (int j = cj - w; j <= cj + w; ++j) {
@@ -133,11 +134,11 @@ FootholdCost foothold_cost(const ElevationMap& map, const FootholdModel& m, doub
   }
   Patch patch;
   read_patch(map, ci, cj, reach_cells(m, map.resolution_m()), &patch);
-  return cost_at(patch, map.resolution_m(), m, ci, cj, ref);
+  return cost_at(patch, map.resolution_m(), m, ci, cj, ref, nullptr);
 }
 
 Foothold best_foothold(const ElevationMap& map, const FootholdModel& m, double x, double y,
-                       double ref) {
+                       double ref, const FootPlaneSource* planes) {
   Foothold best;
   int ci, cj;
   if (!map.index_of(x, y, &ci, &cj)) {
@@ -158,7 +159,12 @@ Foothold best_foothold(const ElevationMap& map, const FootholdModel& m, double x
       if (shift > m.search_radius_m) {
         continue;
       }
-      const FootholdCost c = cost_at(patch, res, m, ci + di, cj + dj, ref);
+      FootPlane given;
+      if (planes) {
+        given = (*planes)(ci + di, cj + dj);
+      }
+      const FootholdCost c =
+          cost_at(patch, res, m, ci + di, cj + dj, ref, planes ? &given : nullptr);
       if (!c.valid) {
         continue;
       }

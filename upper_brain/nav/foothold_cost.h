@@ -4,6 +4,8 @@
 // foot window more than a third unseen (never seen or unknown) is not valid: nothing is guessed.
 #pragma once
 
+#include <functional>
+
 #include "terrain/elevation_map.h"
 
 namespace bluefoot::upper {
@@ -39,9 +41,20 @@ struct Foothold {
   FootholdCost cost;
 };
 
+/// A ground plane z = h + a dx + b dy about the centre of map cell (i, j) (dx, dy in m from it),
+/// fitted elsewhere (nav/foothold_surface.h: the MLS surface over a wider neighbourhood). The
+/// cost then takes slope, step and edges against it and the roughness as the foot window's RMS
+/// residual from it; `valid` false refuses the cell.
+struct FootPlane {
+  bool valid = false;
+  double a = 0.0, b = 0.0, h_m = 0.0;
+};
+using FootPlaneSource = std::function<FootPlane(int i, int j)>;
+
 /// The cheapest valid foothold within search_radius of the nominal (x, y), one cell apart, with
-/// w_shift per metre of distance from the nominal point added.
+/// w_shift per metre of distance from the nominal point added. Each candidate's plane is the
+/// least-squares fit of its foot window, or what `planes` gives when it is set.
 Foothold best_foothold(const ElevationMap& map, const FootholdModel& model, double x_m, double y_m,
-                       double ref_height_m);
+                       double ref_height_m, const FootPlaneSource* planes = nullptr);
 
 }  // namespace bluefoot::upper

@@ -92,6 +92,35 @@ void triangulate(const NormalCloud::Ptr& smoothed, double radius, SurfacePatch* 
   }
 }
 
+// What a fit says at a query point: the normal of the fit's (Gaussian-weighted) plane, not of the
+// polynomial at the point (the foot rests on the neighbourhood, and the polynomial's slope
+// follows the noise of a few cells), the query projected onto the polynomial, its curvatures.
+void read_fit(const pcl::MLSResult& fit, const Eigen::Vector3d& query, int min_neighbours,
+              SurfaceFit* out) {
+  out->status = SurfaceStatus::kFitFailed;
+  if (!fit.valid) {
+    return;
+  }
+  const auto proj = fit.projectPoint(query, pcl::MLSResult::SIMPLE, min_neighbours);
+  Eigen::Vector3d n = fit.plane_normal.normalized();
+  if (!n.allFinite() || !proj.point.allFinite()) {
+    return;
+  }
+  if (n.z() < 0.0) {
+    n = -n;  // MLS normals have no side; terrain faces up
+  }
+  out->point_W_m = proj.point.cast<float>();
+  out->normal_W = n.cast<float>();
+  out->slope_rad = std::acos(std::clamp(n.z(), -1.0, 1.0));
+  out->surface_variation = static_cast<double>(fit.curvature);
+  out->curvature_1pm = 0.0;
+  if (fit.order > 1) {
+    const Eigen::Vector2f k = fit.calculatePrincipalCurvatures(proj.u, proj.v);
+    out->curvature_1pm = static_cast<double>(k.cwiseAbs().maxCoeff());
+  }
+  out->status = SurfaceStatus::kOk;
+}
+
 }  // namespace
 
 SurfacePatch reconstruct_surface(const ElevationMap& map, double x_m, double y_m,
@@ -135,31 +164,19 @@ SurfacePatch reconstruct_surface(const ElevationMap& map, double x_m, double y_m
   NormalCloud::Ptr smoothed(new NormalCloud);
   mls.process(*smoothed);
   // The fit at the query's cell, and the query itself projected onto it.
-  const pcl::MLSResult& fit = mls.getMLSResults()[static_cast<size_t>(q)];
-  if (!fit.valid) {
-    out.status = SurfaceStatus::kFitFailed;
+  SurfaceFit f;
+  read_fit(mls.getMLSResults()[static_cast<size_t>(q)],
+           Eigen::Vector3d(x_m, y_m, cloud->points[static_cast<size_t>(q)].z),
+           config.min_neighbours, &f);
+  if (!f.valid()) {
+    out.status = f.status;
     return out;
   }
-  const Eigen::Vector3d query(x_m, y_m, cloud->points[static_cast<size_t>(q)].z);
-  const auto proj = fit.projectPoint(query, pcl::MLSResult::SIMPLE, config.min_neighbours);
-  // The normal of the fit's (Gaussian-weighted) plane, not of the polynomial at the point: the
-  // foot rests on the neighbourhood, and the polynomial's slope follows the noise of a few cells.
-  Eigen::Vector3d n = fit.plane_normal.normalized();
-  if (!n.allFinite() || !proj.point.allFinite()) {
-    out.status = SurfaceStatus::kFitFailed;
-    return out;
-  }
-  if (n.z() < 0.0) {
-    n = -n;  // MLS normals have no side; terrain faces up
-  }
-  out.point_W_m = proj.point.cast<float>();
-  out.normal_W = n.cast<float>();
-  out.slope_rad = std::acos(std::clamp(n.z(), -1.0, 1.0));
-  out.surface_variation = static_cast<double>(fit.curvature);
-  if (fit.order > 1) {
-    const Eigen::Vector2f k = fit.calculatePrincipalCurvatures(proj.u, proj.v);
-    out.curvature_1pm = static_cast<double>(k.cwiseAbs().maxCoeff());
-  }
+  out.point_W_m = f.point_W_m;
+  out.normal_W = f.normal_W;
+  out.slope_rad = f.slope_rad;
+  out.surface_variation = f.surface_variation;
+  out.curvature_1pm = f.curvature_1pm;
   out.smoothed_W_m.reserve(smoothed->size());
   for (const auto& p : smoothed->points) {
     out.smoothed_W_m.push_back(p.getVector3fMap());
@@ -169,6 +186,71 @@ SurfacePatch reconstruct_surface(const ElevationMap& map, double x_m, double y_m
   }
   out.status = SurfaceStatus::kOk;
   return out;
+}
+
+void fit_surfaces(const ElevationMap& map, int ci, int cj, int half_cells, const CellIndex* queries,
+                  size_t count, const SurfaceConfig& config, SurfaceFit* out) {
+  const double res = map.resolution_m();
+  const int h = half_cells + static_cast<int>(std::ceil(config.search_radius_m / res));
+  // The cloud of the observed cells, and which point each cell of the window is (-1: none).
+  const int n = 2 * h + 1;
+  std::vector<int> point_of(static_cast<size_t>(n * n), -1);
+  Cloud::Ptr cloud(new Cloud);
+  cloud->reserve(point_of.size());
+  for (int i = std::max(0, ci - h); i <= std::min(map.cells() - 1, ci + h); ++i) {
+    for (int j = std::max(0, cj - h); j <= std::min(map.cells() - 1, cj + h); ++j) {
+      if (map.state(i, j) != CellState::kObserved) {
+        continue;
+      }
+      point_of[static_cast<size_t>((i - ci + h) * n + (j - cj + h))] =
+          static_cast<int>(cloud->size());
+      cloud->push_back(pcl::PointXYZ(static_cast<float>(map.origin_x_m() + (i + 0.5) * res),
+                                     static_cast<float>(map.origin_y_m() + (j + 0.5) * res),
+                                     map.cell(i, j).height_m));
+    }
+  }
+  const auto point_at = [&](const CellIndex& c) {
+    const int a = c.i - ci + h, b = c.j - cj + h;
+    return a < 0 || b < 0 || a >= n || b >= n ? -1 : point_of[static_cast<size_t>(a * n + b)];
+  };
+  pcl::IndicesPtr fitted(new pcl::Indices);
+  for (size_t k = 0; k < count; ++k) {
+    out[k] = SurfaceFit{};
+    const int q = point_at(queries[k]);
+    if (q >= 0) {
+      fitted->push_back(q);
+    }
+  }
+  if (fitted->empty()) {
+    return;
+  }
+  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
+  tree->setInputCloud(cloud);
+  pcl::MovingLeastSquares<pcl::PointXYZ, pcl::PointNormal> mls;
+  mls.setInputCloud(cloud);
+  mls.setIndices(fitted);
+  mls.setSearchMethod(tree);
+  mls.setPolynomialOrder(config.polynomial_order);
+  mls.setSearchRadius(config.search_radius_m);
+  mls.setComputeNormals(true);
+  mls.setCacheMLSResults(true);
+  mls.setProjectionMethod(pcl::MLSResult::SIMPLE);
+  NormalCloud smoothed;
+  mls.process(smoothed);
+  const std::vector<pcl::MLSResult>& fits = mls.getMLSResults();
+  for (size_t k = 0; k < count; ++k) {
+    const int q = point_at(queries[k]);
+    if (q < 0) {
+      continue;  // kNotSeen
+    }
+    const pcl::PointXYZ& p = cloud->points[static_cast<size_t>(q)];
+    if (fits[static_cast<size_t>(q)].num_neighbors < config.min_neighbours) {
+      out[k].status = SurfaceStatus::kTooFew;
+      continue;
+    }
+    read_fit(fits[static_cast<size_t>(q)], p.getVector3fMap().cast<double>(), config.min_neighbours,
+             &out[k]);
+  }
 }
 
 }  // namespace bluefoot::upper

@@ -61,6 +61,29 @@ struct SurfacePatch {
 SurfacePatch reconstruct_surface(const ElevationMap& map, double x_m, double y_m,
                                  const SurfaceConfig& config = SurfaceConfig{});
 
+/// The MLS fit at one map cell: its plane and the cell centre projected onto the polynomial.
+struct SurfaceFit {
+  SurfaceStatus status = SurfaceStatus::kNotSeen;
+  bool valid() const { return status == SurfaceStatus::kOk; }
+  Eigen::Vector3f point_W_m = Eigen::Vector3f::Zero();
+  Eigen::Vector3f normal_W = Eigen::Vector3f::UnitZ();  ///< unit, up
+  double slope_rad = 0.0;
+  double surface_variation = 0.0;
+  double curvature_1pm = 0.0;
+};
+
+struct CellIndex {
+  int i = 0, j = 0;
+};
+
+/// The MLS fits at `count` observed cells from one cloud of the observed cells within
+/// `half_cells` + the MLS radius of (ci, cj): one k-d tree and one MLS pass for all of them (what a
+/// foothold search over a few dozen candidates needs; nav/foothold_surface.h). A query cell that
+/// is not observed, or has fewer than min_neighbours observed cells within the radius, gets no
+/// fit. At most (2 (half_cells + radius cells) + 1)^2 points.
+void fit_surfaces(const ElevationMap& map, int ci, int cj, int half_cells, const CellIndex* queries,
+                  size_t count, const SurfaceConfig& config, SurfaceFit* out);
+
 const char* to_string(SurfaceStatus s);
 
 }  // namespace bluefoot::upper
