@@ -102,9 +102,10 @@ bluefoot_project_flags(upper_benchmark)
 # The terrain pipeline on the simulator's stairs (ray-cast URG model -> SCIP bytes -> map).
 # sil/sil_world carries the simulator's world (and with it the firmware's EIGEN_NO_MALLOC): its
 # headers expose no Eigen allocation and it is kept apart from the PCL libraries.
-add_library(bluefoot_upper_sil STATIC sil/sil_world.cpp)
+add_library(bluefoot_upper_sil STATIC sil/sil_world.cpp sil/xv11_sil_device.cpp)
 target_include_directories(bluefoot_upper_sil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bluefoot_upper_sil PUBLIC bluefoot::eigen PRIVATE bluefoot_sim_world)
+target_link_libraries(bluefoot_upper_sil PUBLIC bluefoot::eigen PRIVATE bluefoot_sim_world
+                                                                        bluefoot_lidar_wire)
 bluefoot_project_flags(bluefoot_upper_sil)
 bluefoot_add_gtest(upper_stairs_sil_test SOURCES sil/stairs_terrain_test.cpp
   LIBS bluefoot_upper_terrain bluefoot_upper_link bluefoot_upper_drivers bluefoot_lidar_wire
@@ -137,7 +138,7 @@ if(TARGET upper_nav_sil_test)
 endif()
 
 # The program (tools/bluefoot upper).
-add_executable(bluefoot_upper app/upper_main.cpp app/upper_node.cpp)
+add_executable(bluefoot_upper app/upper_main.cpp app/upper_node.cpp app/lidar_source.cpp)
 target_link_libraries(bluefoot_upper PRIVATE bluefoot_upper_nav bluefoot_upper_foothold_surface
   bluefoot_upper_vision
   bluefoot_upper_link bluefoot_upper_testing bluefoot_upper_sil opencv_videoio)

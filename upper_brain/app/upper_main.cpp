@@ -1,6 +1,7 @@
 // bluefoot_upper: the ODROID's upper brain as a Linux program (docs/upper_brain.md).
 //   --port DEV [--baud B] --urg DEV [--camera N]   on the robot: EXI to the RM48 on DEV, the URG
 //                                                  on its USB port, an OpenCV camera
+//   --lidar urg|xv11 --lidar-port DEV              the LIDAR mounted (--urg DEV: the URG's port)
 //   --sil [--terrain stairs|boxes]                 simulated devices behind pseudo-terminals: the
 //                                                  URG emulator fed by the simulator's ray-cast
 //                                                  LIDAR, an RM48 peer sending state packets, the
@@ -21,12 +22,14 @@
 
 #include <opencv2/videoio.hpp>
 
+#include "app/lidar_source.h"
 #include "app/upper_node.h"
 #include "drivers/termios_port.h"
 #include "drivers/testing/pty_device.h"
 #include "drivers/urg_driver.h"
 #include "lidar_wire/urg_emulator.h"
 #include "sil/sil_world.h"
+#include "sil/xv11_sil_device.h"
 
 namespace {
 
@@ -41,15 +44,18 @@ struct Options {
   std::string port, urg, out, lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   int baud = 223400, camera = -1;  // Table 2, errata 63 and 121
   bool sil = false, stairs = true;
+  LidarKind lidar = LidarKind::kUrg;
   double duration_s = 0.0;  // 0 = until SIGINT (robot), 12 s (SIL)
   std::optional<Eigen::Vector2d> goal;
 };
 
 void usage(FILE* f) {
   std::fprintf(f,
-               "usage: bluefoot_upper (--port DEV --urg DEV [--baud B] [--camera N] | --sil "
-               "[--terrain stairs|boxes])\n"
-               "                      [--duration S] [--out DIR] [--goal X Y] [--lcm URL]\n");
+               "usage: bluefoot_upper (--port DEV (--urg DEV | --lidar-port DEV) [--baud B] "
+               "[--camera N] | --sil [--terrain stairs|boxes])\n"
+               "                      [--lidar urg|xv11] [--duration S] [--out DIR] [--goal X Y] "
+               "[--lcm URL]\n"
+               "  --lidar urg|xv11   the LIDAR: Hokuyo URG-04LX (default) or Piccolo/XV-11\n");
 }
 
 bool parse(int argc, char** argv, Options* o) {
@@ -73,8 +79,13 @@ bool parse(int argc, char** argv, Options* o) {
       o->sil = true;
     } else if (a == "--port" && (v = next("--port"))) {
       o->port = v;
-    } else if (a == "--urg" && (v = next("--urg"))) {
+    } else if ((a == "--urg" || a == "--lidar-port") && (v = next(a.c_str()))) {
       o->urg = v;
+    } else if (a == "--lidar" && (v = next("--lidar"))) {
+      if (!parse_lidar_kind(v, &o->lidar)) {
+        std::fprintf(stderr, "bluefoot_upper: --lidar is urg or xv11, not '%s'\n", v);
+        return false;
+      }
     } else if (a == "--out" && (v = next("--out"))) {
       o->out = v;
     } else if (a == "--lcm" && (v = next("--lcm"))) {
@@ -113,15 +124,17 @@ bool parse(int argc, char** argv, Options* o) {
     }
   }
   if (o->sil == !o->port.empty() || (!o->sil && o->urg.empty())) {
-    std::fprintf(stderr, "bluefoot_upper: give either --sil or both --port and --urg\n");
+    std::fprintf(stderr,
+                 "bluefoot_upper: give either --sil or both --port and --urg (or --lidar-port)\n");
     return false;
   }
   return true;
 }
 
-// The simulated devices of --sil: the URG emulator and an RM48 peer, each behind a pty.
+// The simulated devices of --sil: the URG emulator (or the XV-11) and an RM48 peer, each behind
+// a pty.
 struct SilDevices {
-  SilDevices(bool stairs, const Eigen::Isometry3d& T_BS, double t0)
+  SilDevices(bool stairs, const Eigen::Isometry3d& T_BS, double t0, LidarKind lidar)
       : world([&] {
           SilWorldConfig c;
           c.stairs = stairs;
@@ -129,6 +142,7 @@ struct SilDevices {
           return c;
         }()),
         t0_s(t0),
+        xv11(lidar == LidarKind::kXv11 ? std::make_unique<Xv11SilDevice>(world) : nullptr),
         urg_dev([this](const std::vector<uint8_t>& in, double now, std::vector<uint8_t>* out) {
           urg_step(in, now, out);
         }),
@@ -137,8 +151,12 @@ struct SilDevices {
         }) {}
   void urg_step(const std::vector<uint8_t>& in, double now, std::vector<uint8_t>* out) {
     std::lock_guard<std::mutex> lock(mu);
-    urg.receive(in.data(), in.size());
     const double t = now - t0_s;
+    if (xv11) {
+      xv11->step(t, out);  // the PLDS only talks
+      return;
+    }
+    urg.receive(in.data(), in.size());
     // A sweep is sent when the mirror has passed its last step (682 of 1024 steps of 100 ms).
     if (t >= next_sweep + 0.067) {
       world.sweep(next_sweep, &ranges);
@@ -164,6 +182,7 @@ struct SilDevices {
   std::mutex mu;
   SilWorld world;
   double t0_s;
+  std::unique_ptr<Xv11SilDevice> xv11;
   bluefoot::lidar_wire::UrgEmulator urg;
   Rm48Peer peer;
   std::vector<UpperCommand> commands;
@@ -192,6 +211,8 @@ int main(int argc, char** argv) {
   const double t_start = clock.now_s();
   UpperNodeConfig cfg;
   cfg.goal_W = o.goal;
+  if (o.lidar == LidarKind::kXv11)
+    cfg.projection = xv11_projection(cfg.projection);
   if (o.sil) {
     cfg.start_delay_s = 0.0;  // the scripted trunk walks from t = 0: no stand-up to wait for
   }
@@ -199,21 +220,20 @@ int main(int argc, char** argv) {
   std::unique_ptr<SilDevices> sil;
   // Robot time: the steady clock, from 0 at start (the SIL devices use the same origin).
   if (o.sil) {
-    sil = std::make_unique<SilDevices>(o.stairs, cfg.projection.T_BS(), t_start);
+    sil = std::make_unique<SilDevices>(o.stairs, cfg.projection.T_BS(), t_start, o.lidar);
     o.port = sil->rm48_dev.path();
     o.urg = sil->urg_dev.path();
   }
   TermiosPort rm48(o.port, o.baud);
-  TermiosPort urg_port(o.urg, 115200);
+  TermiosPort urg_port(o.urg, lidar_baud(o.lidar));
   struct RobotClock : Clock {
     const SteadyClock& c;
     double t0;
     RobotClock(const SteadyClock& cc, double t) : c(cc), t0(t) {}
     double now_s() const override { return c.now_s() - t0; }
   } robot_clock(clock, t_start);
-  UrgDriverConfig urg_cfg;
-  urg_cfg.read_timeout_ms = 1;  // the loop also serves the RM48 link and the camera
-  UrgDriver urg(urg_port, robot_clock, urg_cfg);
+  // Read timeout 1 ms: the loop also serves the RM48 link and the camera.
+  LidarSource lidar(o.lidar, urg_port, robot_clock, 1);
   Rm48Link link;
   lcm::LCM lcm(o.lcm_url);
   cv::VideoCapture camera;
@@ -226,7 +246,7 @@ int main(int argc, char** argv) {
 
   std::vector<StateSample> states;
   std::vector<uint8_t> buf(4096), frame_bytes;
-  UrgScan scan;
+  ScanView scan;
   cv::Mat image;
   double next_cmd = 0.0, next_map = 0.0, next_frame = 0.0;
   uint64_t maps = 0, write_failures = 0, rm48_open_failures = 0;
@@ -247,9 +267,8 @@ int main(int argc, char** argv) {
       for (const StateSample& s : states)
         node.on_state(s);
     }
-    if (urg.poll(&scan)) {
-      node.on_scan(ScanView{scan.ranges_m.data(), scan.ranges_m.size(), scan.angle_min_rad,
-                            scan.angle_increment_rad, scan.t_first_beam_s, scan.time_increment_s});
+    if (lidar.poll(&scan)) {
+      node.on_scan(scan);
     }
     if (now >= next_frame) {
       next_frame += dt_cmd;
@@ -277,7 +296,7 @@ int main(int argc, char** argv) {
       ++maps;
     }
   }
-  urg.stop();
+  lidar.stop();
   const double wall = robot_clock.now_s();
   const NodeStats& st = node.stats();
   size_t peer_cmds = 0;
@@ -293,20 +312,22 @@ int main(int argc, char** argv) {
   char json[2048];
   std::snprintf(
       json, sizeof json,
-      "{\"mode\": \"%s\", \"duration_s\": %.2f, \"states\": %llu, \"scans\": %llu, "
+      "{\"mode\": \"%s\", \"lidar\": \"%s\", \"duration_s\": %.2f, \"states\": %llu, \"scans\": "
+      "%llu, "
       "\"fuse_ms_per_scan\": %.3f, \"frames\": %llu, \"detections\": %llu, "
       "\"vision_ms_per_frame\": %.3f, \"commands\": %llu, \"footholds_sent\": %llu, "
       "\"commands_received_by_peer\": %zu, \"maps_published\": %llu, \"map_hz\": %.2f, "
-      "\"observed_cells\": %d, \"urg_opens\": %llu, \"urg_parser_errors\": %llu, "
+      "\"observed_cells\": %d, \"lidar_opens\": %llu, \"lidar_parser_errors\": %llu, "
       "\"link_rejected\": %llu, \"write_failures\": %llu, \"rm48_open_failures\": %llu, "
       "\"points\": %zu, \"beams_without_pose\": %zu}\n",
-      o.sil ? "sil" : "robot", wall, (unsigned long long)st.states, (unsigned long long)st.scans,
+      o.sil ? "sil" : "robot", to_string(o.lidar), wall, (unsigned long long)st.states,
+      (unsigned long long)st.scans,
       st.scans ? 1e3 * st.fuse_s / static_cast<double>(st.scans) : 0.0,
       (unsigned long long)st.frames, (unsigned long long)st.detections,
       st.frames ? 1e3 * st.vision_s / static_cast<double>(st.frames) : 0.0,
       (unsigned long long)st.commands, (unsigned long long)st.footholds, peer_cmds,
       (unsigned long long)maps, wall > 0 ? static_cast<double>(maps) / wall : 0.0, observed,
-      (unsigned long long)urg.counters().opens, (unsigned long long)urg.parser_counters().errors(),
+      (unsigned long long)lidar.opens(), (unsigned long long)lidar.parser_errors(),
       (unsigned long long)link.counters().rejected_frames, (unsigned long long)write_failures,
       (unsigned long long)rm48_open_failures, node.mapper().stats().projection.projected,
       node.mapper().stats().projection.no_pose);

@@ -44,6 +44,11 @@ SilWorld::SilWorld(const SilWorldConfig& config) : config_(config), noise_state_
     beams_.push_back(
         std::make_unique<sim::LidarSensor>(c, config_.seed * 1000 + static_cast<uint64_t>(i)));
   }
+  sim::LidarConfig p = sim::plds_config();
+  p.beams = 1;
+  p.angle_min_rad = 0.0;
+  p.noise_std_m = config_.lidar_noise_m;
+  planar_ = std::make_unique<sim::LidarSensor>(p, config_.seed * 1000 + 999);
 }
 
 SilWorld::~SilWorld() = default;
@@ -83,6 +88,17 @@ StateSample SilWorld::state(double t) {
     s.foot_position_m[k] = feet[k];
   s.foot_contacts = 0x0F;
   return s;
+}
+
+void SilWorld::cast_planar(double t0, double dt, double angle0, double increment, size_t n,
+                           float* ranges) {
+  for (size_t k = 0; k < n; ++k) {
+    const double kd = static_cast<double>(k);
+    const Eigen::Isometry3d T_WS =
+        trunk(t0 + kd * dt) * config_.T_BS *
+        Eigen::AngleAxisd(angle0 + kd * increment, Eigen::Vector3d::UnitZ());
+    ranges[k] = planar_->scan(world_->environment_space(), T_WS)[0];
+  }
 }
 
 void SilWorld::sweep(double t0, std::vector<float>* ranges) {

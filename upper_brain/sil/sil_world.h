@@ -38,6 +38,11 @@ class SilWorld {
   StateSample state(double t_s);
   /// One URG sweep starting at t0: ranges of steps 44..725 (m, 0 = no return).
   void sweep(double t0_s, std::vector<float>* ranges);
+  /// `n` planar beams of the PLDS model (0.06..4 m) from the sensor at T_BS, beam k at
+  /// `angle0_rad + k increment_rad` about the sensor's z axis, cast at `t0_s + k dt_s` (the XV-11's
+  /// head turning while the trunk moves). Ranges in m, 0 = no return.
+  void cast_planar(double t0_s, double dt_s, double angle0_rad, double increment_rad, size_t n,
+                   float* ranges);
   /// Ground height under (x, y) (for metrics).
   double ground_height(double x_m, double y_m) const;
 
@@ -45,6 +50,7 @@ class SilWorld {
   SilWorldConfig config_;
   std::unique_ptr<sim::World> world_;
   std::vector<std::unique_ptr<sim::LidarSensor>> beams_;
+  std::unique_ptr<sim::LidarSensor> planar_;  ///< one beam, turned per cast
   uint64_t noise_state_;
 };
 

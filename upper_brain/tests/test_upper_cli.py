@@ -17,7 +17,7 @@ def _run(*args):
 def test_help_lists_the_options():
     r = _run("--help")
     assert r.returncode == 0
-    for opt in ("--port", "--sil", "--urg", "--out", "--lcm", "--duration"):
+    for opt in ("--port", "--sil", "--urg", "--out", "--lcm", "--duration", "--lidar", "xv11"):
         assert opt in r.stdout
 
 
@@ -31,6 +31,8 @@ def test_bad_options_are_refused():
     assert r.returncode == 2
     r = subprocess.run([EXE, "--goal", "1"], capture_output=True, text=True)
     assert r.returncode == 2
+    r = subprocess.run([EXE, "--sil", "--lidar", "lms200"], capture_output=True, text=True)
+    assert r.returncode == 2 and "urg or xv11" in r.stderr
 
 
 def test_missing_serial_port_is_retried_not_fatal(tmp_path):
@@ -47,7 +49,7 @@ def test_sil_run_maps_tracks_and_commands(tmp_path):
     s = json.loads(r.stdout)
     assert s["states"] >= 300                  # 100 Hz state packets over the pty
     assert s["scans"] >= 30                    # 10 Hz URG scans through SCIP 2.0
-    assert s["urg_parser_errors"] == 0 and s["link_rejected"] == 0
+    assert s["lidar_parser_errors"] == 0 and s["link_rejected"] == 0
     assert s["beams_without_pose"] == 0        # every beam found its pose
     assert s["observed_cells"] > 1000
     assert s["detections"] >= 0.95 * s["frames"] > 0
@@ -55,3 +57,20 @@ def test_sil_run_maps_tracks_and_commands(tmp_path):
     assert s["maps_published"] >= 35           # scheduled at 10 Hz of robot time
     assert (tmp_path / "elevation_map.png").stat().st_size > 1000
     assert json.loads((tmp_path / "summary.json").read_text()) == s
+
+
+def test_sil_run_maps_from_the_xv11(tmp_path):
+    """The XV-11 path of the program: the PLDS packet encoder behind a pty (5 turns a second,
+    each reading cast at its instant from the walking trunk), the real Xv11Driver over
+    TermiosPort, the tilted 360 deg line projected with the pose per beam into the map."""
+    r = _run("--sil", "--lidar", "xv11", "--terrain", "stairs", "--duration", "4",
+             "--lcm", "memq://", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert s["lidar"] == "xv11"
+    assert s["scans"] >= 12                    # 5 Hz turns (the first needs the time fit)
+    assert s["lidar_opens"] == 1 and s["lidar_parser_errors"] == 0
+    assert s["beams_without_pose"] == 0
+    assert s["points"] >= 100 * s["scans"]     # the front half of each turn meets the ground
+    assert s["observed_cells"] > 500
+    assert s["maps_published"] >= 30

@@ -1,7 +1,8 @@
 """`tools/bluefoot upper`: run the upper brain (bluefoot_upper, docs/upper_brain.md).
 
 On the robot: `--port /dev/ttyUSB0 --urg /dev/ttyACM0` (EXI to the RM48 over the FTDI link, the
-Hokuyo URG-04LX on its USB port, optionally `--camera 0`). In SIL: `--sil`, the same program with
+Hokuyo URG-04LX on its USB port, optionally `--camera 0`); `--lidar xv11 --lidar-port DEV` for the
+Piccolo/XV-11 instead. In SIL: `--sil`, the same program with
 its serial devices simulated behind pseudo-terminals (the URG emulator fed by the simulator's
 ray-cast LIDAR, an RM48 peer sending state packets) and the camera rendered by ray casting.
 Prints a JSON summary; `--out DIR` also writes the elevation map as a PNG.
@@ -21,7 +22,13 @@ def add_arguments(parser):
     mode.add_argument("--port", metavar="DEV", help="serial port of the RM48 link, e.g. /dev/ttyUSB0")
     mode.add_argument("--sil", action="store_true",
                       help="simulated URG, RM48 and camera behind pseudo-terminals")
-    parser.add_argument("--urg", metavar="DEV", help="serial port of the URG-04LX (with --port)")
+    parser.add_argument("--urg", "--lidar-port", dest="urg", metavar="DEV",
+                        help="serial port of the LIDAR (with --port): the URG-04LX's USB port, or "
+                             "the XV-11's FTDI with --lidar xv11")
+    parser.add_argument("--lidar", choices=["urg", "xv11"], default="urg",
+                        help="the LIDAR mounted: Hokuyo URG-04LX (default, monocular head) or "
+                             "Piccolo/XV-11 (stereo head; 360 deg over the trunk centre); in SIL "
+                             "the simulated one")
     parser.add_argument("--baud", type=int, default=223400,
                         help="baud rate of the RM48 link (default 223400, Table 2; set through "
                              "termios2/BOTHER, errata 121)")
@@ -52,7 +59,7 @@ def build(quiet=True):
 
 def run(args):
     if args.port and not args.urg:
-        sys.stderr.write("upper: --port needs --urg (the URG-04LX's port)\n")
+        sys.stderr.write("upper: --port needs --urg (the LIDAR's port)\n")
         return 2
     if args.sil and (args.urg or args.camera is not None):
         sys.stderr.write("upper: --urg and --camera are for the robot (--port), not --sil\n")
@@ -68,7 +75,7 @@ def run(args):
     if not build():
         sys.stderr.write("upper: building bluefoot_upper failed\n")
         return 1
-    cmd = [exe_path()]
+    cmd = [exe_path(), "--lidar", args.lidar]
     if args.sil:
         cmd += ["--sil", "--terrain", args.terrain]
     else:
