@@ -110,6 +110,9 @@ bluefoot_project_flags(bluefoot_upper_sil)
 bluefoot_add_gtest(upper_stairs_sil_test SOURCES sil/stairs_terrain_test.cpp
   LIBS bluefoot_upper_terrain bluefoot_upper_link bluefoot_upper_drivers bluefoot_lidar_wire
        bluefoot_upper_sil)
+# The program's XV-11 path (app/lidar_source) on the SIL XV-11, in virtual time.
+bluefoot_add_gtest(upper_xv11_sil_test SOURCES sil/xv11_terrain_test.cpp app/lidar_source.cpp
+  LIBS bluefoot_upper_terrain bluefoot_upper_testing bluefoot_upper_sil)
 
 # The upper brain in the walking simulation, in process (docs/upper_brain.md, "In the loop"):
 # the ODROID's devices on the simulator's side (URG emulator on a simulated line, the RM48 link),
