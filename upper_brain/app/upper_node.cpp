@@ -179,13 +179,28 @@ UpperCommand UpperNode::command(double dt) {
     c.forward_velocity_mps = static_cast<float>(n.forward_mps);
     c.turning_rate_radps = static_cast<float>(n.turn_radps);
   }
-  // Footholds: each foot's position half a step ahead, moved to the cheapest place near it.
+  // Footholds: re-planned when the map has changed (each fused scan, 10 Hz). They are world
+  // points for the coming step, so the last plan stands between map updates (a query on the MLS
+  // surface costs ~0.3 ms a foot: with every 30 Hz command it would be 3.6 % of a core).
+  if (stats_.scans != footholds_at_scans_) {
+    footholds_at_scans_ = stats_.scans;
+    have_footholds_ = plan_footholds(p, static_cast<double>(c.forward_velocity_mps), &footholds_);
+  }
+  // All four or none (zeros): the RM48's foothold controller keeps its own plan otherwise.
+  if (have_footholds_) {
+    c.foothold_m = footholds_;
+    ++stats_.footholds;
+  }
+  return c;
+}
+
+bool UpperNode::plan_footholds(const TrunkPose& p, double forward_mps,
+                               std::array<float, 12>* out) const {
+  // Each foot's position half a step ahead, moved to the cheapest place near it.
   Eigen::Isometry3d T_WB = Eigen::Isometry3d::Identity();
   T_WB.translate(p.p_WB_m);
   T_WB.rotate(p.q_WB);
-  const double ahead = static_cast<double>(c.forward_velocity_mps) * config_.step_period_s;
-  bool all = true;
-  std::array<float, 12> fh{};
+  const double ahead = forward_mps * config_.step_period_s;
   for (size_t leg = 0; leg < 4; ++leg) {
     const Eigen::Vector3d f_B(static_cast<double>(last_state_.foot_position_m[3 * leg]) + ahead,
                               last_state_.foot_position_m[3 * leg + 1],
@@ -198,19 +213,13 @@ UpperCommand UpperNode::command(double dt) {
                                        f_W.y(), ref_m)
             : best_foothold(mapper_.map(), config_.foothold, f_W.x(), f_W.y(), ref_m);
     if (!h.found) {
-      all = false;
-      break;
+      return false;
     }
-    fh[3 * leg] = static_cast<float>(h.x_m);
-    fh[3 * leg + 1] = static_cast<float>(h.y_m);
-    fh[3 * leg + 2] = static_cast<float>(h.z_m);
+    (*out)[3 * leg] = static_cast<float>(h.x_m);
+    (*out)[3 * leg + 1] = static_cast<float>(h.y_m);
+    (*out)[3 * leg + 2] = static_cast<float>(h.z_m);
   }
-  // All four or none (zeros): the RM48's foothold controller keeps its own plan otherwise.
-  if (all) {
-    c.foothold_m = fh;
-    ++stats_.footholds;
-  }
-  return c;
+  return true;
 }
 
 }  // namespace bluefoot::upper

@@ -3,6 +3,7 @@
 // footholds, Table 8). No I/O here: upper_main.cpp wires ports, LCM and files to it.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -82,6 +83,8 @@ class UpperNode {
   std::optional<Eigen::Vector2d> camera_goal_in_body() const;
   double yaw() const;
   std::vector<Eigen::Vector2d> obstacles_in_body() const;
+  /// The four footholds (Table 8 order) for the coming step; false unless all four were found.
+  bool plan_footholds(const TrunkPose& p, double forward_mps, std::array<float, 12>* out) const;
 
   UpperNodeConfig config_;
   PoseHistory poses_;
@@ -104,6 +107,9 @@ class UpperNode {
   Eigen::Vector2d last_odom_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d position_ = Eigen::Vector2d::Zero();
   NodeStats stats_;
+  std::array<float, 12> footholds_{};
+  bool have_footholds_ = false;
+  uint64_t footholds_at_scans_ = 0;  ///< stats_.scans when they were planned
 };
 
 }  // namespace bluefoot::upper
