@@ -25,6 +25,7 @@ ROWS = [  # benchmark, what, budget (us per call) or None
     ("BM_FuseUrgScan", "one URG scan fused into the map (projection, PCL outliers, fusion)", 2000.0),
     ("BM_FootholdCost", "one foothold cost", None),
     ("BM_BestFoothold", "foothold query (best within 4 cm)", 1000.0),
+    ("BM_BestFootholdOnSurface", "foothold query on the MLS surface (what the node uses)", 1000.0),
     ("BM_SurfaceWindow", "surface of one 9 x 9 cm window (MLS normal, curvature)", None),
     ("BM_SurfaceWindowMesh", "the same with its greedy projection mesh", None),
     ("BM_MapMessage", "lcmt_elevation_map built and encoded (202 kB)", None),
