@@ -72,6 +72,12 @@ add_library(bluefoot_upper_nav STATIC nav/foothold_cost.cpp nav/potential_field.
 target_link_libraries(bluefoot_upper_nav PUBLIC bluefoot_upper_terrain)
 bluefoot_project_flags(bluefoot_upper_nav)
 bluefoot_add_gtest(upper_nav_test SOURCES nav/nav_test.cpp LIBS bluefoot_upper_nav)
+# Footholds on the MLS surface (apart: bluefoot_upper_surface loads VTK).
+add_library(bluefoot_upper_foothold_surface STATIC nav/foothold_surface.cpp)
+target_link_libraries(bluefoot_upper_foothold_surface PUBLIC bluefoot_upper_nav bluefoot_upper_surface)
+bluefoot_project_flags(bluefoot_upper_foothold_surface)
+bluefoot_add_gtest(upper_foothold_surface_test SOURCES nav/foothold_surface_test.cpp
+  LIBS bluefoot_upper_foothold_surface)
 
 # Goal tracking (OpenCV) and the ray-cast camera renderer of the scene.
 add_library(bluefoot_upper_vision STATIC vision/scene_renderer.cpp vision/goal_tracker.cpp)
@@ -88,7 +94,7 @@ bluefoot_add_gtest(upper_vision_test SOURCES vision/vision_test.cpp LIBS bluefoo
 add_executable(upper_benchmark bench/upper_benchmark.cpp bench/surface_benchmark.cpp
                                bench/xv11_benchmark.cpp)
 target_link_libraries(upper_benchmark PRIVATE bluefoot_upper_nav bluefoot_upper_vision
-                                              bluefoot_upper_surface
+                                              bluefoot_upper_surface bluefoot_upper_foothold_surface
                                               bluefoot_upper_drivers bluefoot_lidar_wire
                                               benchmark::benchmark)
 bluefoot_project_flags(upper_benchmark)
@@ -96,13 +102,17 @@ bluefoot_project_flags(upper_benchmark)
 # The terrain pipeline on the simulator's stairs (ray-cast URG model -> SCIP bytes -> map).
 # sil/sil_world carries the simulator's world (and with it the firmware's EIGEN_NO_MALLOC): its
 # headers expose no Eigen allocation and it is kept apart from the PCL libraries.
-add_library(bluefoot_upper_sil STATIC sil/sil_world.cpp)
+add_library(bluefoot_upper_sil STATIC sil/sil_world.cpp sil/xv11_sil_device.cpp)
 target_include_directories(bluefoot_upper_sil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bluefoot_upper_sil PUBLIC bluefoot::eigen PRIVATE bluefoot_sim_world)
+target_link_libraries(bluefoot_upper_sil PUBLIC bluefoot::eigen PRIVATE bluefoot_sim_world
+                                                                        bluefoot_lidar_wire)
 bluefoot_project_flags(bluefoot_upper_sil)
 bluefoot_add_gtest(upper_stairs_sil_test SOURCES sil/stairs_terrain_test.cpp
   LIBS bluefoot_upper_terrain bluefoot_upper_link bluefoot_upper_drivers bluefoot_lidar_wire
        bluefoot_upper_sil)
+# The program's XV-11 path (app/lidar_source) on the SIL XV-11, in virtual time.
+bluefoot_add_gtest(upper_xv11_sil_test SOURCES sil/xv11_terrain_test.cpp app/lidar_source.cpp
+  LIBS bluefoot_upper_terrain bluefoot_upper_testing bluefoot_upper_sil)
 
 # The upper brain in the walking simulation, in process (docs/upper_brain.md, "In the loop"):
 # the ODROID's devices on the simulator's side (URG emulator on a simulated line, the RM48 link),
@@ -115,7 +125,8 @@ bluefoot_project_flags(bluefoot_upper_sil_devices)
 add_library(bluefoot_upper_sil_node STATIC sil/odroid_sil.cpp app/upper_node.cpp)
 target_include_directories(bluefoot_upper_sil_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_upper_sil_node PUBLIC bluefoot_upper_sil_devices
-  PRIVATE bluefoot_upper_nav bluefoot_upper_vision bluefoot_upper_link bluefoot_upper_drivers)
+  PRIVATE bluefoot_upper_nav bluefoot_upper_foothold_surface bluefoot_upper_vision
+          bluefoot_upper_link bluefoot_upper_drivers)
 bluefoot_project_flags(bluefoot_upper_sil_node)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp)
@@ -130,8 +141,9 @@ if(TARGET upper_nav_sil_test)
 endif()
 
 # The program (tools/bluefoot upper).
-add_executable(bluefoot_upper app/upper_main.cpp app/upper_node.cpp)
-target_link_libraries(bluefoot_upper PRIVATE bluefoot_upper_nav bluefoot_upper_vision
+add_executable(bluefoot_upper app/upper_main.cpp app/upper_node.cpp app/lidar_source.cpp)
+target_link_libraries(bluefoot_upper PRIVATE bluefoot_upper_nav bluefoot_upper_foothold_surface
+  bluefoot_upper_vision
   bluefoot_upper_link bluefoot_upper_testing bluefoot_upper_sil opencv_videoio)
 target_include_directories(bluefoot_upper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bluefoot_project_flags(bluefoot_upper)
