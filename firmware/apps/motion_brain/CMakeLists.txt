@@ -2,7 +2,7 @@
 # TM4C and the ODROID. The same sources in the RM48 image and in SIL (sim/run/firmware_rig).
 bluefoot_firmware_library(bluefoot_motion_brain
   SOURCES src/motion_brain_app.cpp src/motion_state.cpp src/walk_controller.cpp
-          src/gait_phases.cpp src/gait_pattern.cpp src/joint_guard.cpp
+          src/gait_phases.cpp src/gait_pattern.cpp src/joint_guard.cpp src/given_foothold.cpp
   PUBLIC_LIBS bluefoot_hal bluefoot_exi bluefoot_kinematics bluefoot_script bluefoot_params bluefoot_cpg bluefoot_foothold bluefoot_zmp
               bluefoot_attitude_hal
               bluefoot_common)
@@ -10,6 +10,7 @@ bluefoot_firmware_library(bluefoot_motion_brain
 bluefoot_add_gtest(bluefoot_motion_brain_test
   SOURCES src/motion_state_test.cpp src/gait_pattern_test.cpp src/joint_guard_test.cpp
           src/motion_brain_app_test.cpp src/push_reflex_test.cpp
+          src/given_foothold_test.cpp
   LIBS bluefoot_motion_brain bluefoot_port_host)
 
 # The RM48 image: the port's drivers under the motion brain, one step per 10 ms.

@@ -138,6 +138,52 @@ void MotionBrainApp::handle_odroid(const exi::Frame& f) {
     odroid_rpy_[i] = r[i];
   odroid_us_ = now_us_;
   have_odroid_ = true;
+  take_footholds(p);
+}
+
+// Table 8's footholds, in O_0, taken into the walk frame with the trunk pose of now (the packet's
+// time, to one 10 ms step); only while walking with the foothold controller, whose frame that is.
+// "None" (0, 0, 0) leaves a leg's last given foothold to its timeout.
+void MotionBrainApp::take_footholds(const exi::OdroidToRm48& p) {
+  if (state_ != MotionState::kWalk || !walk_.uses_foothold()) {
+    return;
+  }
+  const foothold::FootholdState& fs = walk_.foothold_state();
+  for (int i = 0; i < kLegCount; ++i) {
+    Vec3f p_w;
+    const GivenStatus st = given_foothold_to_walk(&p.foothold_m[3 * i], p.trunk_position_m,
+                                                  attitude_[2], fs.body_m, fs.yaw_rad, &p_w);
+    if (st == GivenStatus::kNonFinite) {
+      ++counters_.footholds_nonfinite;
+    } else if (st == GivenStatus::kPoint) {
+      ++counters_.footholds_given;
+      given_[i].valid = true;
+      given_[i].p_walk_m = p_w + fs.origin_m;
+      given_us_[i] = now_us_;
+    }
+  }
+}
+
+void MotionBrainApp::count(const FootholdVerdict verdict[kLegCount]) {
+  for (int i = 0; i < kLegCount; ++i) {
+    switch (verdict[i]) {
+      case FootholdVerdict::kAdopted:
+        ++counters_.footholds_adopted;
+        break;
+      case FootholdVerdict::kStale:
+        ++counters_.footholds_stale;
+        given_[i].valid = false;  // counted once; the next one given is judged afresh
+        break;
+      case FootholdVerdict::kFar:
+        ++counters_.footholds_far;
+        break;
+      case FootholdVerdict::kUnreachable:
+        ++counters_.footholds_unreachable;
+        break;
+      case FootholdVerdict::kNone:
+        break;
+    }
+  }
 }
 
 void MotionBrainApp::apply_script(const script::ScriptCommand& c) {
@@ -197,6 +243,8 @@ void MotionBrainApp::enter(MotionState s) {
   }
   if (s == MotionState::kWalk) {
     walk_.start(cmd_.gait);
+    for (int i = 0; i < kLegCount; ++i)
+      given_[i].valid = false;  // the walk frame starts anew
   }
   state_ = s;
   state_us_ = now_us_;
@@ -285,8 +333,13 @@ void MotionBrainApp::targets(float q[kJointCount]) {
         in.gravity_b[i] = params_.gravity_filter_s > 0.0f ? -accel_lp_mps2_[i] : 0.0f;
       in.accel_b_mps2[0] = accel_mps2_[0];
       in.accel_b_mps2[1] = accel_mps2_[1];
+      for (int i = 0; i < kLegCount; ++i) {
+        in.given[i] = given_[i];
+        in.given[i].age_s = static_cast<float>(now_us_ - given_us_[i]) * 1e-6f;
+      }
       WalkOutput out;
       walk_.update(in, dt_s_, out);
+      count(out.verdict);
       for (int k = 0; k < kJointCount; ++k)
         q[k] = out.q_rad[k];
       ik = out.ik_status;

@@ -63,6 +63,7 @@ void WalkController::start(GaitKind gait) {
   zmp_out_.offset_m[0] = zmp_out_.offset_m[1] = 0.0f;
   for (int i = 0; i < kLegCount; ++i) {
     last_foot_m_[i] = nominal_foot(i, params_.stand_height_m);
+    adopt_[i] = false;
   }
   twist_ = BodyTwist{0.0f, 0.0f, 0.0f};
   shift_m_ = Vec3f::Zero();
@@ -228,6 +229,7 @@ void WalkController::update_foothold(const WalkInput& in, float dt_s, WalkOutput
   fi.contacts_valid = true;
   for (int i = 0; i < kLegCount; ++i)
     fi.contact[i] = ((in.contacts >> i) & 1u) != 0;
+  adopt_given(in, fi, swing_s, out);
   foothold::FootholdOutput fo;
   foothold::foothold_update(foothold_model_, foothold_, fi, dt_s, fo);
   // Heights in W are measured from the foot-sphere centres.
@@ -271,6 +273,43 @@ void WalkController::update_foothold(const WalkInput& in, float dt_s, WalkOutput
   const bool still = twist_.vx_mps == 0.0f && twist_.vy_mps == 0.0f && twist_.wz_radps == 0.0f;
   zero_twist_s_ = (in.stop && still) ? zero_twist_s_ + dt_s : 0.0f;
   stopped_ = in.stop && zero_twist_s_ * freq_hz_ >= 1.0f && phases_.touched_down();
+}
+
+// A leg's given foothold is judged once, at its lift-off, against the controller's own foothold
+// for that touch-down (eq. 5.7 run forward by the swing and the lead, as foothold_update does)
+// and the trunk pose planned for the touch-down (the virtual body there, the ZMP offset of now);
+// an adopted one is the swing's target (eq. 5.8's p*_i) until the leg is down again.
+void WalkController::adopt_given(const WalkInput& in, foothold::FootholdInput& fi, float swing_s,
+                                 WalkOutput& out) {
+  const foothold::FootholdState& s = foothold_;
+  const Vec3f v_b(fi.velocity_mps[0], fi.velocity_mps[1], 0.0f);
+  const float w = fi.turn_rate_radps;
+  const float t_lead = foothold_model_.stride_lead * 0.5f * fi.stance_time_s;
+  const AdoptionLimits lim{params_.foothold_timeout_s, params_.foothold_max_offset_m,
+                           model_.gait.ankle_gamma_rad};
+  for (int i = 0; i < kLegCount; ++i) {
+    if (!fi.swing[i]) {
+      adopt_[i] = false;  // down: the next swing is judged at its lift-off
+    } else if (!s.swing[i] && in.given[i].valid) {
+      const float ttd = fi.time_to_touchdown_s[i] > 0.0f ? fi.time_to_touchdown_s[i] : swing_s;
+      const Vec3f own =
+          foothold::foothold_own_foothold(foothold_model_, s, v_b, w, t_lead + ttd, i);
+      TrunkPose td;
+      const float c = std::cos(s.yaw_rad), sn = std::sin(s.yaw_rad);
+      td.position_m = Vec3f(s.body_m.x() + ttd * (c * v_b.x() - sn * v_b.y()) + zmp_.offset_m[0],
+                            s.body_m.y() + ttd * (sn * v_b.x() + c * v_b.y()) + zmp_.offset_m[1],
+                            s.body_m.z() + in.height_m - model_.foot.radius_m);
+      td.rpy_rad = Vec3f(in.rpy_rad[0], in.rpy_rad[1], s.yaw_rad + w * ttd);
+      const Vec3f given_w = in.given[i].p_walk_m - s.origin_m;
+      out.verdict[i] = judge_given_foothold(model_, i, in.given[i], given_w, own, td, lim);
+      adopt_[i] = out.verdict[i] == FootholdVerdict::kAdopted;
+      adopt_m_[i] = in.given[i].p_walk_m;
+    }
+    fi.external_valid[i] = adopt_[i];
+    if (adopt_[i]) {
+      fi.external_foothold_m[i] = adopt_m_[i] - s.origin_m;
+    }
+  }
 }
 
 }  // namespace bluefoot::apps

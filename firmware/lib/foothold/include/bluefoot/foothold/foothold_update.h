@@ -107,6 +107,16 @@ void fill_output(const FootholdStateT<T>& s, const Vec3T<T> target[kLegs], T ste
 
 }  // namespace detail
 
+/// The controller's own virtual foothold of `leg` t seconds ahead (eq. 5.7 run forward by t from
+/// state `s` at body velocity v_b and turn rate w), before the projection onto the ground plane.
+template <typename T>
+Vec3T<T> foothold_own_foothold(const FootholdModelT<T>& m, const FootholdStateT<T>& s,
+                               const Vec3T<T>& v_b, T w, T t, int leg) {
+  // Along the arc of eq. 5.7: midpoint heading of the interval, as for the body.
+  const Vec3T<T> ahead = s.body_m + t * detail::yaw_rotate(s.yaw_rad + T(0.5) * w * t, v_b);
+  return ahead + detail::yaw_rotate(s.yaw_rad + w * t, m.nominal_foot_m[leg]);
+}
+
 template <typename T>
 void foothold_reset(const FootholdModelT<T>& m, FootholdStateT<T>& s) {
   s.body_m = Vec3T<T>::Zero();
@@ -155,12 +165,8 @@ void foothold_update(const FootholdModelT<T>& m, FootholdStateT<T>& s, const Foo
   Vec3T<T> target[kLegs];
   for (int i = 0; i < kLegs; ++i) {
     const T t = t_lead + (in.swing[i] ? in.time_to_touchdown_s[i] : T(0));
-    // Along the arc of eq. 5.7: midpoint heading of the interval, as for the body above.
-    const Vec3T<T> ahead = s.body_m + t * detail::yaw_rotate(s.yaw_rad + T(0.5) * w * t, v_b);
-    const Vec3T<T> p =
-        in.external_valid[i]
-            ? in.external_foothold_m[i]
-            : Vec3T<T>(ahead + detail::yaw_rotate(s.yaw_rad + w * t, m.nominal_foot_m[i]));
+    const Vec3T<T> p = in.external_valid[i] ? in.external_foothold_m[i]
+                                            : foothold_own_foothold(m, s, v_b, w, t, i);
     target[i] = detail::project_point(p, s.body_m, n);
   }
 

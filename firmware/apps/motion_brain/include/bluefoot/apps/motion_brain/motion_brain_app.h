@@ -17,6 +17,7 @@
 #include "bluefoot/apps/motion_brain/motion_state.h"
 #include "bluefoot/apps/motion_brain/walk_controller.h"
 #include "bluefoot/attitude/attitude_filter.h"
+#include "bluefoot/exi/packets.h"
 #include "bluefoot/exi/stream_decoder.h"
 #include "bluefoot/hal/hal.h"
 #include "bluefoot/robot_model/robot_model.h"
@@ -36,6 +37,13 @@ struct MotionCounters {
   uint32_t bytes_refused;     ///< a UART ring was full
   uint32_t faults;            ///< entries into the fault state
   uint32_t ik_limited_steps;  ///< steps in which the IK clamped a target (reach or limit)
+  // Table 8's footholds (given_foothold.h, docs/gait.md "Given footholds"), per leg:
+  uint32_t footholds_given;        ///< points taken in while walking
+  uint32_t footholds_nonfinite;    ///< NaN or infinite (or a non-finite trunk position): dropped
+  uint32_t footholds_adopted;      ///< swings sent to a given foothold
+  uint32_t footholds_stale;        ///< older than foothold_timeout_s at the lift-off
+  uint32_t footholds_far;          ///< farther than foothold_max_offset_m from the own foothold
+  uint32_t footholds_unreachable;  ///< out of the leg's IK reach for the touch-down
 };
 
 /// What the operator and the upper brain ask for (after the command limits).
@@ -77,6 +85,8 @@ class MotionBrainApp {
   static void on_script(void* ctx, const script::ScriptCommand& c);
   void handle_tm4c(const exi::Frame& f);
   void handle_odroid(const exi::Frame& f);
+  void take_footholds(const exi::OdroidToRm48& p);
+  void count(const FootholdVerdict verdict[kLegCount]);
   void apply_script(const script::ScriptCommand& c);
   void poll(hal::Uart* uart, exi::StreamDecoder& dec);
   void enter(MotionState s);
@@ -101,6 +111,8 @@ class MotionBrainApp {
   float odroid_rpy_[3] = {0.0f, 0.0f, 0.0f};
   uint64_t odroid_us_ = 0;
   bool have_odroid_ = false;
+  GivenFoothold given_[kLegCount];               ///< Table 8's footholds in the walk's first frame
+  uint64_t given_us_[kLegCount] = {0, 0, 0, 0};  ///< when each arrived
   // From the TM4C.
   float q_fb_[kJointCount] = {};
   uint8_t contacts_ = 0;

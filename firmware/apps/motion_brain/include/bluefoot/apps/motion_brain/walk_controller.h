@@ -7,6 +7,7 @@
 
 #include "bluefoot/apps/motion_brain/gait_pattern.h"
 #include "bluefoot/apps/motion_brain/gait_phases.h"
+#include "bluefoot/apps/motion_brain/given_foothold.h"
 #include "bluefoot/apps/motion_brain/motion_params.h"
 #include "bluefoot/apps/motion_brain/push_reflex.h"
 #include "bluefoot/cpg/cpg.h"
@@ -34,12 +35,18 @@ struct WalkInput {
   float gravity_b[3] = {0.0f, 0.0f, 0.0f};
   /// Horizontal specific force in the trunk frame (x, y), for the push reflex [m/s^2].
   float accel_b_mps2[2] = {0.0f, 0.0f};
+  /// Footholds given by the upper brain (given_foothold.h), judged at each leg's lift-off
+  /// (use_foothold only).
+  GivenFoothold given[kLegCount];
 };
 
 struct WalkOutput {
   float q_rad[kJointCount];  ///< IK of the foot targets, leg-major
   uint8_t ik_status;         ///< OR of the legs' IkStatus bits
   Vec3f foot_m[kLegCount];   ///< foot targets, heading frame
+  /// Per leg: what became of its given foothold if it lifted off in this step (else kNone).
+  FootholdVerdict verdict[kLegCount] = {FootholdVerdict::kNone, FootholdVerdict::kNone,
+                                        FootholdVerdict::kNone, FootholdVerdict::kNone};
 };
 
 /// The CPG model the walk runs: the table's CPG group with the motion brain's duty factors.
@@ -65,11 +72,19 @@ class WalkController {
   bool push_reflex_active() const { return push_.hold_left_s > 0.0f; }
   /// The ZMP controller's last output (use_foothold only).
   const zmp::ZmpOutput& zmp_output() const { return zmp_out_; }
+  /// The foothold controller's state (walk frame W, eq. 5.7's virtual body; use_foothold only).
+  const foothold::FootholdState& foothold_state() const { return foothold_; }
+  bool uses_foothold() const { return params_.use_cpg && params_.use_foothold; }
+  /// True while leg's swing goes to a given foothold (adopted at its lift-off).
+  bool adopting(int leg) const { return adopt_[leg]; }
   /// Neutral foot point of `leg` at trunk height `height_m`, heading frame.
   Vec3f nominal_foot(int leg, float height_m) const;
 
  private:
   void update_foothold(const WalkInput& in, float dt_s, WalkOutput& out);
+  /// The adoption rule at lift-offs (given_foothold.h); sets fi's external footholds.
+  void adopt_given(const WalkInput& in, foothold::FootholdInput& fi, float swing_s,
+                   WalkOutput& out);
 
   const RobotModel& model_;
   const MotionBrainParams& params_;
@@ -83,6 +98,8 @@ class WalkController {
   zmp::ZmpOutput zmp_out_{};
   PushReflexState push_{};
   Vec3f last_foot_m_[kLegCount];
+  bool adopt_[kLegCount] = {false, false, false, false};  ///< this swing goes to adopt_m_
+  Vec3f adopt_m_[kLegCount];  ///< the adopted footholds, in the walk's first frame [m]
   GaitPhases phases_;
   BodyTwist twist_{0.0f, 0.0f, 0.0f};
   float freq_hz_ = 0.0f;
