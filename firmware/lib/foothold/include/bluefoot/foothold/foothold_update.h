@@ -165,8 +165,14 @@ void foothold_update(const FootholdModelT<T>& m, FootholdStateT<T>& s, const Foo
   Vec3T<T> target[kLegs];
   for (int i = 0; i < kLegs; ++i) {
     const T t = t_lead + (in.swing[i] ? in.time_to_touchdown_s[i] : T(0));
-    const Vec3T<T> p = in.external_valid[i] ? in.external_foothold_m[i]
-                                            : foothold_own_foothold(m, s, v_b, w, t, i);
+    // Along the arc of eq. 5.7: midpoint heading of the interval, as for the body above. (The
+    // formula of foothold_own_foothold, kept inline: called, it changed the float32 results on
+    // the Cortex-R4F, qemu.motion_brain.vs_host.)
+    const Vec3T<T> ahead = s.body_m + t * detail::yaw_rotate(s.yaw_rad + T(0.5) * w * t, v_b);
+    const Vec3T<T> p =
+        in.external_valid[i]
+            ? in.external_foothold_m[i]
+            : Vec3T<T>(ahead + detail::yaw_rotate(s.yaw_rad + w * t, m.nominal_foot_m[i]));
     target[i] = detail::project_point(p, s.body_m, n);
   }
 
