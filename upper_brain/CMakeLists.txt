@@ -133,6 +133,9 @@ add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp)
 target_link_libraries(bluefoot_nav_sim PRIVATE bluefoot_upper_sil_node bluefoot_sim_run
                                                nlohmann_json::nlohmann_json)
 bluefoot_project_flags(bluefoot_nav_sim)
+# Table 8's footholds adopted by the real motion brain, from a scripted ODROID (docs/gait.md).
+bluefoot_add_gtest(upper_foothold_sil_test SOURCES sil/foothold_sil_test.cpp
+  LIBS bluefoot_upper_sil_devices bluefoot_upper_link bluefoot_sim_run bluefoot_exi)
 bluefoot_add_gtest(upper_nav_sil_test SOURCES sil/nav_sil_test.cpp sil/nav_metrics.cpp
   LIBS bluefoot_upper_sil_node bluefoot_sim_run)
 if(TARGET upper_nav_sil_test)

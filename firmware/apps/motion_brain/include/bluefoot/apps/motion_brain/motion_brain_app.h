@@ -69,6 +69,7 @@ class MotionBrainApp {
   const script::ScriptCounters& script_counters() const { return interp_.counters(); }
   const JointGuardCounters& guard_counters() const { return guard_.counters(); }
   const exi::DecoderCounters& tm4c_decoder() const { return dec_tm4c_.counters(); }
+  const exi::DecoderCounters& odroid_decoder() const { return dec_odroid_.counters(); }
   const WalkController& walk() const { return walk_; }
   /// The targets sent last, leg-major [rad].
   const float* joint_targets() const { return q_sent_; }
