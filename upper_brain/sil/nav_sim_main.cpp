@@ -159,7 +159,15 @@ int main(int argc, char** argv) {
       firmware = {{"state", static_cast<int>(rig->app().state())},
                   {"odroid_packets", c.odroid_packets},
                   {"odroid_rejected", c.odroid_rejected},
-                  {"faults", c.faults}};
+                  {"faults", c.faults},
+                  // Table 8's footholds (docs/gait.md, "Given footholds").
+                  {"footholds",
+                   {{"given", c.footholds_given},
+                    {"adopted", c.footholds_adopted},
+                    {"far", c.footholds_far},
+                    {"stale", c.footholds_stale},
+                    {"unreachable", c.footholds_unreachable},
+                    {"nonfinite", c.footholds_nonfinite}}}};
     }
     if (!out_dir.empty() && !odroid.write_map(out_dir + "/elevation_map.png")) {
       std::fprintf(stderr, "bluefoot_nav_sim: cannot write %s/elevation_map.png\n",
