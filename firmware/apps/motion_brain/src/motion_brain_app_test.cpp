@@ -39,10 +39,12 @@ class Peer {
     std::memcpy(p.script, s.data(), s.size());
     push(p, hal::UartId::kLowerBrain);
   }
-  void send_odroid(float v, float w) {
+  void send_odroid(float v, float w, const float* footholds = nullptr) {
     exi::OdroidToRm48 p{};
     p.forward_velocity_mps = v;
     p.turning_rate_radps = w;
+    for (int k = 0; k < 12 && footholds != nullptr; ++k)
+      p.foothold_m[k] = footholds[k];
     push(p, hal::UartId::kUpperBrain);
   }
   template <typename P>
@@ -180,6 +182,38 @@ TEST(MotionBrainApp, NonFiniteUpperBrainCommandIsRejected) {
   // The codec itself refuses NaN on encode, so only the out-of-range one reaches the app.
   EXPECT_EQ(r.app.counters().odroid_packets, 2u);
   EXPECT_EQ(r.app.counters().odroid_rejected, 1u);
+}
+
+// Table 8's footholds (given_foothold.h): taken in only while walking, zeros are none, and every
+// swing's lift-off judges what was given (here far from the own footholds: all counted far).
+TEST(MotionBrainApp, UpperBrainFootholdsAreTakenWhileWalkingAndJudgedAtLiftOff) {
+  Rig r;
+  float far[12] = {};
+  for (int i = 0; i < 4; ++i)
+    far[3 * i] = 5.0f;  // 5 m ahead of the trunk
+  const float none[12] = {};
+  r.run(0.1);
+  r.peer.send_script("stand");
+  r.run(2.9);
+  ASSERT_EQ(r.app.state(), MotionState::kStand);
+  r.peer.send_odroid(0.0f, 0.0f, far);
+  r.run(0.05);
+  EXPECT_EQ(r.app.counters().footholds_given, 0u);  // not walking: nothing to adopt them
+  r.peer.send_script("walk vx=0.1 gait=trot");
+  r.run(1.0);
+  ASSERT_EQ(r.app.state(), MotionState::kWalk);
+  for (int k = 0; k < 100; ++k) {
+    r.peer.send_odroid(0.1f, 0.0f, k % 2 == 0 ? far : none);
+    r.run(0.01);
+  }
+  const MotionCounters& c = r.app.counters();
+  EXPECT_EQ(c.footholds_given, 50u * 4u);
+  EXPECT_EQ(c.footholds_nonfinite, 0u);
+  EXPECT_EQ(c.footholds_adopted, 0u);
+  EXPECT_GE(c.footholds_far, 4u);  // a trot stride in the second: every leg lifted off
+  EXPECT_EQ(c.footholds_stale + c.footholds_unreachable, 0u);
+  for (int k = 0; k < kJointCount; ++k)
+    EXPECT_TRUE(std::isfinite(r.app.joint_targets()[k]));
 }
 
 }  // namespace
