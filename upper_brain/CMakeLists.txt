@@ -117,6 +117,17 @@ target_include_directories(bluefoot_upper_sil_node PUBLIC ${CMAKE_CURRENT_SOURCE
 target_link_libraries(bluefoot_upper_sil_node PUBLIC bluefoot_upper_sil_devices
   PRIVATE bluefoot_upper_nav bluefoot_upper_vision bluefoot_upper_link bluefoot_upper_drivers)
 bluefoot_project_flags(bluefoot_upper_sil_node)
+# Stair accuracy on the walking robot (docs/upper_brain.md "Accuracy in SIL").
+add_library(bluefoot_upper_sil_stairs STATIC sil/stairs_accuracy.cpp)
+target_link_libraries(bluefoot_upper_sil_stairs PUBLIC bluefoot_upper_sil_node
+                      PRIVATE bluefoot_upper_terrain)
+bluefoot_project_flags(bluefoot_upper_sil_stairs)
+bluefoot_add_gtest(upper_stairs_walk_sil_test SOURCES sil/stairs_walk_sil_test.cpp
+  LIBS bluefoot_upper_sil_stairs bluefoot_sim_run)
+if(TARGET upper_stairs_walk_sil_test)
+  target_compile_definitions(upper_stairs_walk_sil_test PRIVATE
+    BLUEFOOT_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sim/scenarios")
+endif()
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp)
 target_link_libraries(bluefoot_nav_sim PRIVATE bluefoot_upper_sil_node bluefoot_sim_run

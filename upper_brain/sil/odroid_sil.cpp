@@ -166,6 +166,10 @@ OdroidSilStats OdroidSil::stats() const {
   return s;
 }
 
+const ElevationMap& OdroidSil::map() const {
+  return impl_->node->mapper().map();
+}
+
 bool OdroidSil::write_map(const std::string& path) const {
   return write_map_png(impl_->node->mapper().map(), path);
 }

@@ -17,6 +17,8 @@ class Simulation;
 
 namespace bluefoot::upper {
 
+class ElevationMap;
+
 struct OdroidSilConfig {
   OdroidDevicesConfig devices;
   bool camera = true;           ///< render frames and track the goal
@@ -52,6 +54,8 @@ class OdroidSil {
   OdroidSilStats stats() const;
   /// The map as a PNG (write_map_png); false if it cannot be written.
   bool write_map(const std::string& path) const;
+  /// The upper brain's elevation map (odometry frame).
+  const ElevationMap& map() const;
 
  private:
   struct Impl;

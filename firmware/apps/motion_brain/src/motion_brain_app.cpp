@@ -103,6 +103,7 @@ void MotionBrainApp::handle_tm4c(const exi::Frame& f) {
     legs_powered_ = (p.status.power_toggles & 0x0Fu) != 0;
     feedback_us_ = now_us_;
     have_feedback_ = true;
+    fresh_feedback_ = true;
   } else if (f.type_id == static_cast<uint8_t>(exi::PacketType::kTm4cToRm48Script)) {
     exi::Tm4cToRm48Script p{};
     if (!exi::decode(f, &p)) {
@@ -387,15 +388,64 @@ void MotionBrainApp::step() {
       q_sent_[k] = safe[k];
     sending_ = true;
   }
-  // Open-loop odometry of the commanded twist (Table 7's trunk position).
-  if (state_ == MotionState::kWalk) {
-    const BodyTwist& tw = walk_.twist();
-    const float c = std::cos(odom_yaw_rad_), s = std::sin(odom_yaw_rad_);
-    odom_xy_m_[0] += (c * tw.vx_mps - s * tw.vy_mps) * dt_s_;
-    odom_xy_m_[1] += (s * tw.vx_mps + c * tw.vy_mps) * dt_s_;
-    odom_yaw_rad_ += tw.wz_radps * dt_s_;
-  }
+  update_odometry();
   send();
+}
+
+void MotionBrainApp::update_odometry() {
+  odo_dt_s_ += dt_s_;
+  float att[3];
+  for (int i = 0; i < 3; ++i) {
+    att[i] = attitude_prev_[i];
+    attitude_prev_[i] = attitude_[i];
+  }
+  // Once per joint feedback: the angles and the contacts of one instant (the attitude is this
+  // step's, a few ms newer; docs/upper_brain.md "Accuracy in SIL" gives what that costs).
+  if (!fresh_feedback_ || !legs_powered_)
+    return;  // (attitude_prev_ still follows)
+  fresh_feedback_ = false;
+  // Legs on the ground: the TM4C's contact switches, and while walking only those the gait
+  // also has in stance (a foot dragged at lift-off is not a fixed point), each for at least
+  // odometry_settle_s (the joint feedback still shows the foot coming down after touch-down).
+  uint8_t stance = 0;
+  for (int i = 0; i < kLegCount; ++i) {
+    const bool down = ((contacts_ >> i) & 1u) != 0 &&
+                      !(state_ == MotionState::kWalk && walk_.phases().leg(i).swing);
+    stance_s_[i] = down ? stance_s_[i] + odo_dt_s_ : 0.0f;
+    if (down && stance_s_[i] >= params_.odometry_settle_s)
+      stance = static_cast<uint8_t>(stance | (1u << i));
+  }
+  if (!odo_.started || (state_ != MotionState::kWalk && state_ != MotionState::kStand)) {
+    // Sitting, standing up, sitting down (the feet slide, the trunk may rest on the ground):
+    // no fixed point; x, y are held and z is the trunk over its feet on the ground they stand
+    // on (the origin's at first).
+    const float ground = odo_.started ? odo_ground_m_ : 0.0f;
+    const Vec3f held = odo_.position_m;
+    leg_odometry_start(model_, odo_, q_fb_, att, contacts_, ground, cmd_.height_m);
+    odo_.position_m.x() = held.x();
+    odo_.position_m.y() = held.y();
+  } else {
+    // Without a known stance leg: the commanded twist, turned by the estimated heading.
+    Vec3f v = Vec3f::Zero();
+    if (state_ == MotionState::kWalk) {
+      const BodyTwist& tw = walk_.twist();
+      const float c = std::cos(attitude_[2]), s = std::sin(attitude_[2]);
+      v = Vec3f(c * tw.vx_mps - s * tw.vy_mps, s * tw.vx_mps + c * tw.vy_mps, 0.0f);
+    }
+    leg_odometry_update(model_, odo_, q_fb_, att, stance, v, odo_dt_s_);
+    // The ground the stance feet stand on, for when the robot next sits down.
+    float z = 0.0f;
+    int n = 0;
+    for (int i = 0; i < kLegCount; ++i) {
+      if ((stance >> i) & 1u) {
+        z += odo_.position_m.z() + odo_.foot_m[i].z() - model_.foot.radius_m;
+        ++n;
+      }
+    }
+    if (n > 0)
+      odo_ground_m_ = z / static_cast<float>(n);
+  }
+  odo_dt_s_ = 0.0f;
 }
 
 void MotionBrainApp::send() {
@@ -433,10 +483,13 @@ void MotionBrainApp::send() {
       p.orientation_rad[i] = attitude_[i];
       p.angular_rate_radps[i] = gyro_radps_[i];
     }
-    // Yaw from the EKF (magnetometer heading); the open-loop yaw is the trunk position's.
-    p.trunk_position_m[0] = odom_xy_m_[0];
-    p.trunk_position_m[1] = odom_xy_m_[1];
-    p.trunk_position_m[2] = cmd_.height_m;
+    // Measured, not commanded: the stance legs' odometry in the EKF's axes (its yaw is the
+    // orientation's), z the trunk over the ground it was put down on. Before the first joint
+    // feedback with the legs powered: the origin at the commanded height.
+    for (int i = 0; i < 3; ++i)
+      p.trunk_position_m[i] = odo_.position_m[i];
+    if (!odo_.started)
+      p.trunk_position_m[2] = cmd_.height_m;
     // Feet from the forward kinematics of the joint feedback, body frame.
     const TrunkPose body;
     for (int i = 0; i < kLegCount; ++i) {

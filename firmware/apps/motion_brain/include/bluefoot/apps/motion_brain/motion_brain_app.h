@@ -19,6 +19,7 @@
 #include "bluefoot/attitude/attitude_filter.h"
 #include "bluefoot/exi/stream_decoder.h"
 #include "bluefoot/hal/hal.h"
+#include "bluefoot/kinematics/leg_odometry.h"
 #include "bluefoot/robot_model/robot_model.h"
 #include "bluefoot/script/script.h"
 
@@ -70,6 +71,8 @@ class MotionBrainApp {
   const attitude::AttitudeState& attitude_state() const { return att_; }
   /// Trunk orientation in use (roll, pitch, yaw) [rad].
   const float* attitude() const { return attitude_; }
+  /// Table 7's trunk position: kinematic odometry of the stance legs (leg_odometry.h).
+  const LegOdometryState& odometry() const { return odo_; }
 
  private:
   static void on_tm4c_frame(void* ctx, const exi::Frame& f);
@@ -84,6 +87,7 @@ class MotionBrainApp {
   void posture(float height_m, float foot_radius_m, const float rpy[3], float q[kJointCount],
                uint8_t* ik_status) const;
   void targets(float q[kJointCount]);
+  void update_odometry();
   void send();
 
   hal::Hal hal_;
@@ -117,9 +121,14 @@ class MotionBrainApp {
   /// ZMP controller on slopes, independent of the attitude estimate [m/s^2].
   float accel_lp_mps2_[3] = {0.0f, 0.0f, 0.0f};  // zero until the first sample: -z
   float accel_mps2_[3] = {0.0f, 0.0f, 0.0f};     // last finite specific force (push reflex)
-  // Open-loop pose from the commanded twist (Table 7 "trunk position").
-  float odom_xy_m_[2] = {0.0f, 0.0f};
-  float odom_yaw_rad_ = 0.0f;
+  // Table 7's trunk position: odometry of the stance legs from the joint feedback and the
+  // attitude; the commanded twist where no leg is known to stand.
+  LegOdometryState odo_;
+  bool fresh_feedback_ = false;  ///< a Tm4cToRm48 arrived since the last odometry update
+  float odo_dt_s_ = 0.0f;        ///< time since the last odometry update
+  float stance_s_[kLegCount] = {};
+  float odo_ground_m_ = 0.0f;  ///< z of the ground under the stance feet (odometry frame)
+  float attitude_prev_[3] = {0.0f, 0.0f, 0.0f};  ///< one period ago: the feedback's instant  ///< how long each leg has been down (switch and gait)
   // State machine and motions.
   MotionState state_ = MotionState::kOff;
   FaultReason fault_ = FaultReason::kNone;
