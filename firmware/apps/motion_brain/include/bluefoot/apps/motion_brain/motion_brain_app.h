@@ -128,7 +128,9 @@ class MotionBrainApp {
   float odo_dt_s_ = 0.0f;        ///< time since the last odometry update
   float stance_s_[kLegCount] = {};
   float odo_ground_m_ = 0.0f;  ///< z of the ground under the stance feet (odometry frame)
-  float attitude_prev_[3] = {0.0f, 0.0f, 0.0f};  ///< one period ago: the feedback's instant  ///< how long each leg has been down (switch and gait)
+  float attitude_prev_[3] = {0.0f, 0.0f,
+                             0.0f};  ///< one period ago: the feedback's instant  ///< how long each
+                                     ///< leg has been down (switch and gait)
   // State machine and motions.
   MotionState state_ = MotionState::kOff;
   FaultReason fault_ = FaultReason::kNone;
