@@ -39,7 +39,7 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common filters sample_consensus segmen
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs video)
 add_library(bluefoot_upper_terrain STATIC
   terrain/pose_history.cpp terrain/scan_projection.cpp terrain/elevation_map.cpp
-  terrain/pcl_terrain.cpp terrain/terrain_mapper.cpp)
+  terrain/pcl_terrain.cpp terrain/terrain_mapper.cpp terrain/foot_height_correction.cpp)
 target_include_directories(bluefoot_upper_terrain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(bluefoot_upper_terrain SYSTEM PUBLIC ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(bluefoot_upper_terrain PUBLIC bluefoot::eigen bluefoot_lcmtypes
@@ -49,6 +49,8 @@ target_link_libraries(bluefoot_upper_terrain PUBLIC bluefoot::eigen bluefoot_lcm
 bluefoot_project_flags(bluefoot_upper_terrain)
 
 bluefoot_add_gtest(upper_terrain_test SOURCES terrain/terrain_test.cpp LIBS bluefoot_upper_terrain)
+bluefoot_add_gtest(upper_foot_height_test SOURCES terrain/foot_height_correction_test.cpp
+                   LIBS bluefoot_upper_terrain)
 
 # Surface reconstruction on small windows (MLS normals and curvature, greedy triangulation). Apart
 # from bluefoot_upper_terrain: libpcl_surface loads VTK's shared libraries (its optional

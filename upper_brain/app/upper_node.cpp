@@ -17,6 +17,7 @@ double cpu_s() {
 UpperNode::UpperNode(const UpperNodeConfig& config)
     : config_(config),
       mapper_(config.projection, config.map),
+      foot_height_(config.foot_height),
       nav_(config.nav),
       tracker_(config.tracker),
       goal_est_W_(config.goal_W),
@@ -51,6 +52,19 @@ void UpperNode::on_state(const StateSample& in) {
     have_odom_ = true;
     s.trunk_position_m[0] = static_cast<float>(position_.x());
     s.trunk_position_m[1] = static_cast<float>(position_.y());
+  }
+  if (config_.foot_height_correction && std::isfinite(s.trunk_position_m[2])) {
+    // The odometry's height drift, measured through the stance feet on the map
+    // (terrain/foot_height_correction.h); the pose stored is the corrected one.
+    s.trunk_position_m[2] =
+        static_cast<float>(static_cast<double>(s.trunk_position_m[2]) - foot_height_.offset_m());
+    const TrunkPose T =
+        trunk_pose_from_rpy(s.orientation_rad.data(), s.trunk_position_m.data(), s.t_s);
+    Eigen::Isometry3d T_WB = Eigen::Isometry3d::Identity();
+    T_WB.translate(T.p_WB_m);
+    T_WB.rotate(T.q_WB);
+    if (T_WB.matrix().allFinite())
+      foot_height_.update(mapper_.map(), T_WB, s.foot_position_m, s.foot_contacts, s.t_s);
   }
   if (poses_.add(trunk_pose_from_rpy(s.orientation_rad.data(), s.trunk_position_m.data(), s.t_s))) {
     last_state_ = s;

@@ -12,6 +12,7 @@
 #include "nav/foothold_cost.h"
 #include "nav/grid_planner.h"
 #include "nav/potential_field.h"
+#include "terrain/foot_height_correction.h"
 #include "terrain/terrain_mapper.h"
 #include "vision/goal_tracker.h"
 #include "vision/scene_renderer.h"
@@ -31,6 +32,10 @@ struct UpperNodeConfig {
   double start_delay_s = 3.0;
   /// Re-head the RM48's odometry steps with the EKF yaw (see on_state).
   bool reheaded_odometry = true;
+  /// Hold the odometry's trunk height to the map through the stance feet
+  /// (terrain/foot_height_correction.h).
+  bool foot_height_correction = true;
+  FootHeightConfig foot_height;
   GoalColour colour;
   TrackerConfig tracker;
   CameraModel camera;
@@ -61,6 +66,7 @@ class UpperNode {
   /// The command for this control period.
   UpperCommand command(double dt_s);
   const TerrainMapper& mapper() const { return mapper_; }
+  const FootHeightCorrection& foot_height() const { return foot_height_; }
   const NodeStats& stats() const { return stats_; }
   const TrackState& track() const { return track_; }
   bool have_pose() const { return poses_.size() > 0; }
@@ -82,6 +88,7 @@ class UpperNode {
   UpperNodeConfig config_;
   PoseHistory poses_;
   TerrainMapper mapper_;
+  FootHeightCorrection foot_height_;
   PotentialField nav_;
   GoalTracker tracker_;
   TrackState track_;

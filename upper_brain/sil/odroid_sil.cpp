@@ -162,6 +162,9 @@ OdroidSilStats OdroidSil::stats() const {
     s.pose_y_m = p.y();
     s.pose_yaw_rad = p.z();
   }
+  s.foot_height_offset_m = impl_->node->foot_height().offset_m();
+  s.foot_height_feet_used = impl_->node->foot_height().stats().feet_used;
+  s.foot_height_feet_refused = impl_->node->foot_height().stats().feet_refused;
   s.devices = impl_->dev->stats();
   return s;
 }

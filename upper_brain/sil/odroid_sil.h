@@ -44,6 +44,8 @@ struct OdroidSilStats {
   int occupied_cells = 0;  ///< in the planner's obstacle memory     ///< the last command
   double goal_est_x_m = 0.0, goal_est_y_m = 0.0;  ///< its goal estimate (odometry frame)
   double pose_x_m = 0.0, pose_y_m = 0.0, pose_yaw_rad = 0.0;  ///< its trunk estimate
+  double foot_height_offset_m = 0.0;  ///< the trunk height's correction through the feet
+  uint64_t foot_height_feet_used = 0, foot_height_feet_refused = 0;
   OdroidDevicesStats devices;
 };
 

@@ -65,6 +65,10 @@ TEST(StairsWalkSil, MeasuredTrunkPositionAndTheStairsMapWhileWalking) {
   const double walked = (s.world().trunk_pose().translation() - start).x();
   std::printf("walked %.3f m; trunk position error while walking: xy %.4f m, z %.4f m\n", walked,
               worst_xy, worst_z);
+  const OdroidSilStats us = odroid.stats();
+  std::printf("height through the feet: offset %.4f m, %llu feet used, %llu refused\n",
+              us.foot_height_offset_m, static_cast<unsigned long long>(us.foot_height_feet_used),
+              static_cast<unsigned long long>(us.foot_height_feet_refused));
   StairsGeometry g;
   g.first_edge_x_m = sc.world.terrain.step_distance_m - start.x();
   g.rise_m = sc.world.terrain.stairs_rise_m;
