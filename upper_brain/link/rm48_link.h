@@ -17,7 +17,7 @@ struct StateSample {
   double t_s = 0.0;
   std::array<float, 3> orientation_rad{};  ///< roll, pitch, yaw, world frame O_0
   std::array<float, 3> angular_rate_radps{};
-  std::array<float, 3> trunk_position_m{};  ///< world frame, open-loop integration
+  std::array<float, 3> trunk_position_m{};  ///< world frame, the RM48's leg odometry
   std::array<float, 12> foot_position_m{};  ///< body frame, legs 1..4
   uint8_t foot_contacts = 0;                ///< bit (leg - 1)
 };
