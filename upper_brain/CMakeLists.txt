@@ -39,7 +39,7 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common filters sample_consensus segmen
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs video)
 add_library(bluefoot_upper_terrain STATIC
   terrain/pose_history.cpp terrain/scan_projection.cpp terrain/elevation_map.cpp
-  terrain/pcl_terrain.cpp terrain/terrain_mapper.cpp)
+  terrain/pcl_terrain.cpp terrain/terrain_mapper.cpp terrain/foot_height_correction.cpp)
 target_include_directories(bluefoot_upper_terrain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(bluefoot_upper_terrain SYSTEM PUBLIC ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(bluefoot_upper_terrain PUBLIC bluefoot::eigen bluefoot_lcmtypes
@@ -49,6 +49,8 @@ target_link_libraries(bluefoot_upper_terrain PUBLIC bluefoot::eigen bluefoot_lcm
 bluefoot_project_flags(bluefoot_upper_terrain)
 
 bluefoot_add_gtest(upper_terrain_test SOURCES terrain/terrain_test.cpp LIBS bluefoot_upper_terrain)
+bluefoot_add_gtest(upper_foot_height_test SOURCES terrain/foot_height_correction_test.cpp
+                   LIBS bluefoot_upper_terrain)
 
 # Surface reconstruction on small windows (MLS normals and curvature, greedy triangulation). Apart
 # from bluefoot_upper_terrain: libpcl_surface loads VTK's shared libraries (its optional
@@ -128,6 +130,17 @@ target_link_libraries(bluefoot_upper_sil_node PUBLIC bluefoot_upper_sil_devices
   PRIVATE bluefoot_upper_nav bluefoot_upper_foothold_surface bluefoot_upper_vision
           bluefoot_upper_link bluefoot_upper_drivers)
 bluefoot_project_flags(bluefoot_upper_sil_node)
+# Stair accuracy on the walking robot (docs/upper_brain.md "Accuracy in SIL").
+add_library(bluefoot_upper_sil_stairs STATIC sil/stairs_accuracy.cpp)
+target_link_libraries(bluefoot_upper_sil_stairs PUBLIC bluefoot_upper_sil_node
+                      PRIVATE bluefoot_upper_terrain)
+bluefoot_project_flags(bluefoot_upper_sil_stairs)
+bluefoot_add_gtest(upper_stairs_walk_sil_test SOURCES sil/stairs_walk_sil_test.cpp
+  LIBS bluefoot_upper_sil_stairs bluefoot_sim_run)
+if(TARGET upper_stairs_walk_sil_test)
+  target_compile_definitions(upper_stairs_walk_sil_test PRIVATE
+    BLUEFOOT_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sim/scenarios")
+endif()
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp)
 target_link_libraries(bluefoot_nav_sim PRIVATE bluefoot_upper_sil_node bluefoot_sim_run

@@ -2,11 +2,12 @@
 // conversion from the ODROID's world frame O_0 to the foothold controller's walk frame, and the
 // rule by which the foothold controller (eq. 5.7-5.9) adopts one for a leg's next touch-down.
 //
-// Frames. O_0 is the upper brain's: its trunk position is the RM48's odometry (Table 7) re-headed
-// along the EKF yaw, its heading the EKF yaw. The packet carries the trunk position the ODROID
-// planned from (trunk_position_m); the RM48 takes its own EKF yaw as O_0's heading of the trunk
-// and its virtual body (eq. 5.7, the point its odometry integrates) as the same trunk in the walk
-// frame W. A foothold f is then, in W:  p_W = p_body + R(yaw_W - yaw_O) (f - p_trunk)_xy.
+// Frames. O_0 is the upper brain's: its trunk position is the RM48's leg odometry of the measured
+// trunk (Table 7, in the EKF's axes), its heading the EKF yaw. The packet carries the trunk
+// position the ODROID planned from (trunk_position_m); the RM48 takes its own EKF yaw as O_0's
+// heading of the trunk and the trunk its joint targets place over the stance feet (the virtual
+// body of eq. 5.7 plus the ZMP offset) as the same trunk in the walk frame W. A foothold f is
+// then, in W:  p_W = p_trunk,W + R(yaw_W - yaw_O) (f - p_trunk,O)_xy.
 // Given footholds are kept in the walk's first frame (W plus its re-centring origin), so that a
 // re-centring between arrival and use moves nothing. Heights are not taken: the controller sets
 // feet on its ground plane and a foot that meets higher ground stops there (its touch-down reset).
@@ -41,7 +42,7 @@ enum class GivenStatus : uint8_t { kNone, kNonFinite, kPoint };
 
 /// Classifies the triple f_o (O_0) and, for a point, converts it to the walk frame W (module
 /// comment) with the packet's trunk position trunk_o (O_0), O_0's trunk heading yaw_o_rad, and
-/// the virtual body's position body_w and heading yaw_w_rad in W. p_w's z is body_w's (the plane).
+/// the same trunk's position body_w and heading yaw_w_rad in W. p_w's z is body_w's (unused).
 /// A non-finite trunk position or heading makes every point non-finite.
 GivenStatus given_foothold_to_walk(const float f_o[3], const float trunk_o[3], float yaw_o_rad,
                                    const Vec3f& body_w, float yaw_w_rad, Vec3f* p_w);
