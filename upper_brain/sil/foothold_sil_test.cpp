@@ -119,19 +119,23 @@ FootRun run(Mode mode, const FootRun* base, const Eigen::Vector2f& spread) {
     p.forward_velocity_mps = 0.10f;
     for (int a = 0; a < 3; ++a)
       p.trunk_position_m[a] = last.trunk_position_m[static_cast<size_t>(a)];
-    // The mode's footholds: the first run's next touch-down of each leg (walk frame = the
-    // RM48's odometry, both integrate the same twist from the walk's start), moved, into O_0
-    // (turned by the EKF heading the RM48 reports: O_0's convention, given_foothold.h).
+    // The mode's footholds: the first run's next touch-down of each leg (walk frame), moved,
+    // into O_0 relative to the trunk: the RM48's state packet's trunk position and EKF heading
+    // for the trunk its joint targets place (virtual body + ZMP offset, read from the
+    // application), as an upper brain places map points around its trunk estimate.
     const bool send = base != nullptr && have_state && app.state() == apps::MotionState::kWalk &&
                       (mode != Mode::kStale || std::llround(t_s * 1e3) % 1000 == 0);
-    const float yaw = last.orientation_rad[2];
+    const float yaw = last.orientation_rad[2] - app.walk().foothold_state().yaw_rad;
     const Eigen::Vector3f p_o(p.trunk_position_m[0], p.trunk_position_m[1], 0.0f);
+    const Eigen::Vector3f trunk_w = app.walk().foothold_state().body_m +
+                                    app.walk().foothold_state().origin_m +
+                                    app.walk().trunk_shift_m();
     for (int i = 0; i < kLegCount && send; ++i) {
       const size_t k = r.planned[i].size();
       if (k >= base->planned[i].size())
         continue;
       const Eigen::Vector3f f_w = base->planned[i][k] + outward(i, spread);
-      const Eigen::Vector3f d = f_w - p_o;
+      const Eigen::Vector3f d = f_w - trunk_w;
       p.foothold_m[3 * i] = p_o.x() + std::cos(yaw) * d.x() - std::sin(yaw) * d.y();
       p.foothold_m[3 * i + 1] = p_o.y() + std::sin(yaw) * d.x() + std::cos(yaw) * d.y();
       p.foothold_m[3 * i + 2] = 0.001f;  // heights are not used; not "none"
@@ -205,7 +209,7 @@ TEST(GivenFootholdsSil, TrueFeetLandOnTheGivenFootholdsRejectionsAreCountedAndCh
   RecordProperty("worst_error_mm", std::to_string(1e3 * worst_m));
   EXPECT_NEAR(sum_x / n, 0.01, 0.003);
   EXPECT_NEAR(sum_y / n, 0.015, 0.003);
-  EXPECT_LT(worst_m, 0.006);  // measured 4.5 mm
+  EXPECT_LT(worst_m, 0.006);  // measured 4.0 mm
 
   // Far (8 cm), NaN (the RM48's EXI decoder drops the frame): counted, the walk is the first
   // run's bit for bit. Stale (one packet a second): counted, and never adopted late.
