@@ -202,7 +202,8 @@ UpperCommand UpperNode::command(double dt) {
   }
   // All four or none (zeros): the RM48's foothold controller keeps its own plan otherwise.
   if (have_footholds_) {
-    c.foothold_m = footholds_;
+    if (config_.send_footholds)
+      c.foothold_m = footholds_;
     ++stats_.footholds;
   }
   return c;
@@ -215,7 +216,6 @@ bool UpperNode::plan_footholds(const TrunkPose& p, double forward_mps,
   T_WB.translate(p.p_WB_m);
   T_WB.rotate(p.q_WB);
   const double ahead = forward_mps * config_.step_period_s;
-  bool moved = false;
   for (size_t leg = 0; leg < 4; ++leg) {
     const Eigen::Vector3d f_B(static_cast<double>(last_state_.foot_position_m[3 * leg]) + ahead,
                               last_state_.foot_position_m[3 * leg + 1],
@@ -233,9 +233,8 @@ bool UpperNode::plan_footholds(const TrunkPose& p, double forward_mps,
     (*out)[3 * leg] = static_cast<float>(h.x_m);
     (*out)[3 * leg + 1] = static_cast<float>(h.y_m);
     (*out)[3 * leg + 2] = static_cast<float>(h.z_m);
-    moved = moved || std::hypot(h.x_m - f_W.x(), h.y_m - f_W.y()) > config_.foothold_send_shift_m;
   }
-  return moved;
+  return true;
 }
 
 }  // namespace bluefoot::upper

@@ -48,11 +48,11 @@ struct UpperNodeConfig {
   double standing_height_m = 0.12;  ///< trunk above the ground it stands on
   double obstacle_height_m = 0.06;  ///< higher than a step the gait can take: an obstacle
   double step_period_s = 0.5;       ///< footholds are planned this far ahead
-  /// Footholds are sent only when the search moved at least one foot farther than this from its
-  /// predicted point (the terrain asked for it): the prediction (v x step_period_s ahead of the
-  /// current foot) trails the RM48's own touch-down by ~2 cm at 0.1 m/s and ignores turning, and
-  /// adopted on open ground it cost the 10 nav seeds half their SPL (docs/upper_brain.md).
-  double foothold_send_shift_m = 0.015;
+  /// Send the planned footholds in Table 8 (the RM48 adopts them, docs/gait.md "Given
+  /// footholds"). Off: the plan (v x step_period_s ahead of the current foot) trails the RM48's
+  /// own touch-down by ~2 cm at 0.1 m/s and ignores turning; adopted, it cost nav seed 1 its goal
+  /// and the 10 seeds half their SPL (docs/upper_brain.md). Planned either way (stats, CPU).
+  bool send_footholds = false;
   std::optional<Eigen::Vector2d> goal_W;  ///< a known goal (odometry frame), the mission
   /// Camera sightings nearer than this correct the goal estimate (farther, the range from the
   /// blob's size is too coarse: a 6 cm ball is a few rendered pixels across at 2 m).
@@ -94,8 +94,7 @@ class UpperNode {
   std::optional<Eigen::Vector2d> camera_goal_in_body() const;
   double yaw() const;
   std::vector<Eigen::Vector2d> obstacles_in_body() const;
-  /// The four footholds (Table 8 order) for the coming step; false unless all four were found
-  /// and at least one moved by more than foothold_send_shift_m.
+  /// The four footholds (Table 8 order) for the coming step; false unless all four were found.
   bool plan_footholds(const TrunkPose& p, double forward_mps, std::array<float, 12>* out) const;
 
   UpperNodeConfig config_;
