@@ -122,11 +122,32 @@ add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp)
 target_link_libraries(bluefoot_nav_sim PRIVATE bluefoot_upper_sil_node bluefoot_sim_run
                                                nlohmann_json::nlohmann_json)
 bluefoot_project_flags(bluefoot_nav_sim)
-bluefoot_add_gtest(upper_nav_sil_test SOURCES sil/nav_sil_test.cpp sil/nav_metrics.cpp
-  LIBS bluefoot_upper_sil_node bluefoot_sim_run)
-if(TARGET upper_nav_sil_test)
-  target_compile_definitions(upper_nav_sil_test PRIVATE
-    BLUEFOOT_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sim/scenarios")
+add_library(bluefoot_upper_nav_testing STATIC sil/testing/nav_run.cpp
+  sil/testing/nav_seed_results.cpp sil/nav_metrics.cpp)
+target_link_libraries(bluefoot_upper_nav_testing PUBLIC bluefoot_upper_sil_node bluefoot_sim_run)
+target_include_directories(bluefoot_upper_nav_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+bluefoot_project_flags(bluefoot_upper_nav_testing)
+bluefoot_add_gtest(upper_nav_sil_test SOURCES sil/nav_sil_test.cpp LIBS bluefoot_upper_nav_testing)
+# The ten-seed goal check: one ctest entry per seed (ctest spreads them over the cores), then a
+# summary that needs all ten (the nav_seeds fixture) and asserts the rate and the mean SPL.
+if(BLUEFOOT_TARGET STREQUAL "host")
+  set(_nav_seed_dir ${CMAKE_CURRENT_BINARY_DIR}/nav_seed_results)
+  file(MAKE_DIRECTORY ${_nav_seed_dir})
+  add_executable(upper_nav_seeds_test sil/nav_seeds_test.cpp)
+  add_executable(upper_nav_seeds_summary_test sil/nav_seeds_summary_test.cpp)
+  foreach(_t upper_nav_seeds_test upper_nav_seeds_summary_test)
+    target_link_libraries(${_t} PRIVATE bluefoot_upper_nav_testing GTest::gtest_main)
+    bluefoot_project_flags(${_t})
+  endforeach()
+  foreach(_t upper_nav_sil_test upper_nav_seeds_test upper_nav_seeds_summary_test)
+    target_compile_definitions(${_t} PRIVATE
+      BLUEFOOT_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sim/scenarios"
+      BLUEFOOT_NAV_SEED_DIR="${_nav_seed_dir}")
+  endforeach()
+  gtest_discover_tests(upper_nav_seeds_test DISCOVERY_TIMEOUT 60
+    PROPERTIES FIXTURES_SETUP nav_seeds)
+  gtest_discover_tests(upper_nav_seeds_summary_test DISCOVERY_TIMEOUT 60
+    PROPERTIES FIXTURES_REQUIRED nav_seeds)
 endif()
 
 # The program (tools/bluefoot upper).
