@@ -96,7 +96,8 @@ nlohmann::ordered_json reparse(const nlohmann::ordered_json& j) {
 
 int run_multiprocess_master(Simulation& sim, lcm::LCM& net, const std::vector<std::string>& nodes,
                             const std::vector<std::string>& node_args, const Summarize& summarize,
-                            RunSummary& r, nlohmann::ordered_json& j) {
+                            RunSummary& r, nlohmann::ordered_json& j,
+                            const std::function<void(LockstepSimMaster&)>& setup) {
   for (const std::string& n : nodes) {
     const SimProcessor* p = sim.harness().processor(n);
     if (p == nullptr) {
@@ -106,6 +107,9 @@ int run_multiprocess_master(Simulation& sim, lcm::LCM& net, const std::vector<st
     }
   }
   LockstepSimMaster master(sim, net, nodes);
+  if (setup) {
+    setup(master);
+  }
   // This program again, by its real path (so a node's command line names it).
   std::vector<char> self(4096, '\0');
   const ssize_t n = readlink("/proc/self/exe", self.data(), self.size() - 1);
@@ -149,7 +153,7 @@ int run_multiprocess_master(Simulation& sim, lcm::LCM& net, const std::vector<st
 }
 
 int run_multiprocess_node(Simulation& sim, lcm::LCM& net, const std::string& name,
-                          const Summarize& summarize) {
+                          const Summarize& summarize, const NodeSideChannels& side) {
   const std::string base = reparse(summarize(RunSummary{})).dump();
   // SIGTERM/SIGINT to the whole tree (a terminal's ^C, tools/bluefoot's forwarding) reach the node
   // with the master, which ends the run at its next step: the node waits for that stop (and
@@ -168,7 +172,7 @@ int run_multiprocess_node(Simulation& sim, lcm::LCM& net, const std::string& nam
     since = std::min(since, now);
     return now - since > std::chrono::seconds(2);
   };
-  const bool ok = run_lockstep_sim_node(sim, name, stop);
+  const bool ok = run_lockstep_sim_node(sim, name, stop, side);
   const std::string fin = reparse(summarize(RunSummary{})).dump();
   publish_node_report(net, name, ok, sim.harness().now_us(), base, fin);
   return ok ? 0 : kExitLockstep;

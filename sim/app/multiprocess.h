@@ -10,6 +10,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
 
+#include "run/lockstep_sim.h"
 #include "run/simulation.h"
 
 namespace bluefoot::sim {
@@ -30,14 +31,16 @@ using Summarize = std::function<nlohmann::ordered_json(const RunSummary&)>;
 /// The clock master's run of `sim` (built with the nodes' processors not local): starts the nodes
 /// with `node_args`, runs, stops them and merges their summaries into `j`. Returns 0 or
 /// kExitLockstep (a message on stderr); throws what Simulation::run() throws (the nodes are
-/// stopped first).
+/// stopped first). `setup` (if given) sees the master before the nodes start (its side
+/// channels: LockstepSimMaster::expect()).
 int run_multiprocess_master(Simulation& sim, lcm::LCM& net, const std::vector<std::string>& nodes,
                             const std::vector<std::string>& node_args, const Summarize& summarize,
-                            RunSummary& r, nlohmann::ordered_json& j);
+                            RunSummary& r, nlohmann::ordered_json& j,
+                            const std::function<void(LockstepSimMaster&)>& setup = nullptr);
 /// A node: steps processor `name` of `sim` to the master's clock, then reports its summary before
 /// and after (nothing on stdout: the summary is the master's). Returns 0 or kExitLockstep.
 int run_multiprocess_node(Simulation& sim, lcm::LCM& net, const std::string& name,
-                          const Summarize& summarize);
+                          const Summarize& summarize, const NodeSideChannels& side = {});
 
 /// Starts `exe` with `args` plus `--lockstep-node NAME` for each node; their stdout goes to
 /// /dev/null (the summary is the master's), their stderr is ours. Returns the pids (empty and a

@@ -261,6 +261,14 @@ bool run_lockstep_node(SilHarness& harness, const std::string& name, const Locks
               return false;
             }
           }
+          if (hooks.more_received) {
+            for (const auto& [ch, n] : hooks.more_received()) {
+              auto it = need.find(ch);
+              if (it != need.end() && n < it->second) {
+                return false;
+              }
+            }
+          }
           return true;
         },
         stop);

@@ -96,6 +96,9 @@ struct LockstepNodeHooks {
   std::function<std::vector<bluefoot::lcmt_board_io>(const bluefoot::lcmt_sim_clock&)> substep;
   /// Channels this node publishes on besides its lines, with their message counts so far.
   std::function<std::vector<std::pair<std::string, int64_t>>()> more_published;
+  /// Channels this node listens to besides its lines, with the messages arrived so far: a step
+  /// waits for as many as the clock says were published, as it does for its lines.
+  std::function<std::vector<std::pair<std::string, int64_t>>()> more_received;
   /// True where the answer carries the lines' statistics (utime: the step's end).
   std::function<bool(const bluefoot::lcmt_sim_clock&)> with_line_stats;
 };

@@ -26,6 +26,29 @@ void handle_all(lcm::LCM& lcm) {
   }
 }
 
+// True if a processor (not a device) sends on `channel`. Two processors joined by two device
+// links (the RM48's and the ODROID's ends of Table 2's USB-serial line, each made with
+// connect_device()) list each channel twice: once from its sender, once as a device's direction
+// that no device drives. Only the sender's entry crosses.
+bool processor_sends(const SilHarness& h, const std::string& channel) {
+  for (const UartConnection& c : h.connections()) {
+    if (c.channel == channel && !c.from.empty()) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The processor that receives on `channel` ("" if only a device does).
+std::string receiving_processor(const SilHarness& h, const std::string& channel) {
+  for (const UartConnection& c : h.connections()) {
+    if (c.channel == channel && !c.to.empty()) {
+      return c.to;
+    }
+  }
+  return "";
+}
+
 bool is_local(SilHarness& h, const std::string& name) {
   if (name.empty()) {
     return true;  // a device of the world (the servos): always in the simulator's process
@@ -150,7 +173,7 @@ LockstepSimMaster::LockstepSimMaster(Simulation& sim, lcm::LCM& net, std::vector
   for (const UartConnection& c : h.connections()) {
     const bool from_here = is_local(h, c.from);
     const bool to_here = is_local(h, c.to);
-    if (from_here && to_here) {
+    if ((from_here && to_here) || (c.from.empty() && processor_sends(h, c.channel))) {
       continue;
     }
     if (from_here) {
@@ -241,7 +264,17 @@ bool LockstepSimMaster::caught_up() {
       return false;
     }
   }
+  for (const auto& [channel, received] : expected_) {
+    auto it = pub.find(channel);
+    if (it != pub.end() && received() < it->second) {
+      return false;
+    }
+  }
   return true;
+}
+
+void LockstepSimMaster::expect(const std::string& channel, std::function<int64_t()> received) {
+  expected_.emplace_back(channel, std::move(received));
 }
 
 void LockstepSimMaster::step(int64_t t_us) {
@@ -342,7 +375,7 @@ void LockstepSimMaster::publish_link_stats(int64_t t_us) {
         continue;
       }
       msg = it->second;
-      msg.rx_overruns = c.to.empty() ? 0 : rx_overruns(c.channel);
+      msg.rx_overruns = receiving_processor(h, c.channel).empty() ? 0 : rx_overruns(c.channel);
       if (c.channel == bus.a_to_b && sim_.servo_bus() != nullptr) {
         // The direction pin's losses are counted by the wire, which is here.
         const HalfDuplexCounters& hd = sim_.servo_bus()->wire().to_devices();
@@ -382,7 +415,7 @@ std::map<std::string, NodeReport> LockstepSimMaster::finish() {
 // --- node ---
 
 bool run_lockstep_sim_node(Simulation& sim, const std::string& name,
-                           const std::function<bool()>& stop) {
+                           const std::function<bool()>& stop, const NodeSideChannels& side) {
   SilHarness& h = sim.harness();
   const Table2Link& bus = table2_link(hal::UartId::kServoBus);
   const auto outputs = [&h](int64_t utime) {
@@ -414,9 +447,16 @@ bool run_lockstep_sim_node(Simulation& sim, const std::string& name,
   BusForward fwd{&h.lcm(), bus_channel(name), &h, 0};
   lcm::Subscription* fwd_sub = sim.lcm().subscribe(".*", &BusForward::on, &fwd);
   LockstepNodeHooks hooks;
-  hooks.more_published = [&fwd] {
-    return std::vector<std::pair<std::string, int64_t>>{{fwd.channel, fwd.published}};
+  hooks.more_published = [&fwd, &side] {
+    std::vector<std::pair<std::string, int64_t>> p{{fwd.channel, fwd.published}};
+    if (side.published) {
+      for (auto& kv : side.published()) {
+        p.push_back(std::move(kv));
+      }
+    }
+    return p;
   };
+  hooks.more_received = side.received;
   hooks.with_line_stats = [](const bluefoot::lcmt_sim_clock& c) {
     return (c.utime + c.step_us) % Simulation::kRunMetricsPeriod_us == 0;
   };

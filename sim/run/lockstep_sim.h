@@ -49,6 +49,15 @@ class LockstepSimMaster final : public RemoteProcessors {
   void exchange_servo_bus(int64_t t_us) override;
   void publish_link_stats(int64_t t_us) override;
   int64_t rx_overruns(const std::string& channel) override;
+  /// Side channels (messages on `net` that are not the harness's UART lines, e.g. the ODROID's
+  /// URG line and camera in upper_brain/sil): this process published `count` on `channel` so
+  /// far. The next clock carries it; a node that listens waits for them before its step.
+  void note_published(const std::string& channel, int64_t count) {
+    clock_.note_published(channel, count);
+  }
+  /// A side channel a node publishes on `net` for this process: every step and sub-step waits
+  /// until `received()` is as many as the node said it had published.
+  void expect(const std::string& channel, std::function<int64_t()> received);
   /// Publishes the stop clock and waits for the nodes' reports (at most the protocol timeout).
   std::map<std::string, NodeReport> finish();
   /// Publishes the stop clock only (the run failed: no report is waited for).
@@ -67,14 +76,21 @@ class LockstepSimMaster final : public RemoteProcessors {
   std::vector<std::string> nodes_;
   LockstepClock clock_;
   std::unique_ptr<Bridge> bridge_;
+  std::vector<std::pair<std::string, std::function<int64_t()>>> expected_;  ///< expect()
   std::string bus_node_;  ///< the node of the servo bus master ("" if it is local)
   bool stopped_ = false;
+};
+
+/// A node's side channels (LockstepSimMaster::expect(), note_published()): what it publishes
+/// and what it listens to on `net` besides its lines, with the message counts so far.
+struct NodeSideChannels {
+  std::function<std::vector<std::pair<std::string, int64_t>>()> published, received;
 };
 
 /// Runs processor `name` of `sim` (built with only it local and RunOptions::node_lcm set) as a
 /// lockstep node until the master's stop. `stop` (polled while waiting) ends it early (false).
 bool run_lockstep_sim_node(Simulation& sim, const std::string& name,
-                           const std::function<bool()>& stop);
+                           const std::function<bool()>& stop, const NodeSideChannels& side = {});
 /// A node's report after the stop.
 void publish_node_report(lcm::LCM& net, const std::string& name, bool ok, int64_t utime,
                          const std::string& baseline_json, const std::string& final_json);

@@ -2,23 +2,33 @@
 // the scenario's motion brain run (sim/run/simulation.h, controller `type: firmware`) with the
 // ODROID running UpperNode (sil/odroid_sil.h). tools/bluefoot sim picks this program for a
 // scenario with a `goal:` key. The run ends when the goal is reached (or at its duration); the
-// summary adds the navigation figures (sil/nav_metrics.h) to the run's.
+// summary adds the navigation figures (sil/nav_summary.h) to the run's.
 //   --scenario FILE [--seed N] [--duration S] [--log FILE] [--out DIR] [--no-camera]
-//   [--progress] [--json]
-// Exit codes as bluefoot_sim's (docs/running.md): 2 usage, 3 scenario refused, 4 log, 5 diverged.
+//   [--trace FILE] [--progress] [--json] [--multiprocess [--lcm-url URL]]
+// --multiprocess: the lower brain, the motion brain and the upper brain run as three more
+// processes of this program (--lockstep-node NAME, started by it) in lockstep over LCM UDP
+// multicast, as bluefoot_sim's (sim/app/multiprocess.h); the ODROID's URG line and camera
+// exposures cross as sil/odroid_crossing.h says.
+// Exit codes as bluefoot_sim's (docs/running.md): 2 usage, 3 scenario refused, 4 log, 5 diverged,
+// 6 lockstep lost.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "firmware/firmware_rig.h"
+#include "app/multiprocess.h"
+#include "harness/lockstep.h"
 #include "run/simulation.h"
 #include "scenario/scenario.h"
 #include "sil/nav_metrics.h"
+#include "sil/nav_summary.h"
+#include "sil/odroid_crossing.h"
 #include "sil/odroid_sil.h"
 #include "support/stop_request.h"
 
@@ -29,13 +39,47 @@ constexpr int kExitUsage = 2, kExitScenario = 3, kExitLog = 4, kExitDiverged = 5
 int usage(const char* why) {
   std::fprintf(stderr,
                "bluefoot_nav_sim: %s\nusage: bluefoot_nav_sim --scenario FILE [--seed N] "
-               "[--duration S] [--log FILE] [--out DIR] [--no-camera] [--progress] [--json]\n",
+               "[--duration S] [--log FILE] [--out DIR] [--no-camera] [--trace FILE] [--progress] "
+               "[--json] [--multiprocess [--lcm-url URL]]\n",
                why);
   return kExitUsage;
 }
 
-nlohmann::ordered_json or_null(bool valid, double v) {
-  return valid ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+// The processors of a multi-process navigation run's nodes, in the order they are added (so the
+// messages their steps publish reach the log in the in-process order).
+const std::vector<std::string>& nav_nodes() {
+  static const std::vector<std::string> nodes{"tm4c", "rm48", "odroid"};
+  return nodes;
+}
+
+int64_t count_of(const bluefoot::upper::ChannelCounts& counts, const std::string& channel) {
+  for (const auto& [ch, n] : counts) {
+    if (ch == channel) {
+      return n;
+    }
+  }
+  return 0;
+}
+
+// --trace FILE: 5 Hz CSV of the true and the estimated trunk and the navigator's command.
+void add_trace(bluefoot::sim::Simulation& s, const bluefoot::upper::OdroidSil& odroid,
+               std::FILE* f) {
+  std::fprintf(f,
+               "t_s,x_m,y_m,yaw_rad,est_x_m,est_y_m,est_yaw_rad,goal_x_m,"
+               "goal_y_m,forward_mps,turn_radps,escaping,carrot_x_m,carrot_y_m,plan,occupied\n");
+  s.harness().add_post_step([&s, &odroid, f](int64_t t_us) {
+    if ((t_us + 1000) % 200000 != 0) {
+      return;
+    }
+    const Eigen::Isometry3d T = s.world().trunk_pose();
+    const double yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
+    const bluefoot::upper::OdroidSilStats st = odroid.stats();
+    std::fprintf(f, "%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.3f,%.3f,%d,%d\n",
+                 s.world().time_s(), T.translation().x(), T.translation().y(), yaw, st.pose_x_m,
+                 st.pose_y_m, st.pose_yaw_rad, st.goal_est_x_m, st.goal_est_y_m, st.forward_mps,
+                 st.turn_radps, st.escaping ? 1 : 0, st.carrot_x_m, st.carrot_y_m,
+                 st.plan_found ? 1 : 0, st.occupied_cells);
+  });
 }
 
 }  // namespace
@@ -43,16 +87,27 @@ nlohmann::ordered_json or_null(bool valid, double v) {
 int main(int argc, char** argv) {
   using namespace bluefoot;
   sim::install_stop_handlers();
-  std::string scenario_path, log_path, out_dir, trace_path;
+  std::string scenario_path, log_path, out_dir, trace_path, node_name;
+  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   sim::ScenarioOverrides over;
-  bool json = false, progress = false, camera = true;
+  bool json = false, progress = false, camera = true, multiprocess = false;
+  std::vector<std::string> node_args;  // what a node is started with: the same run
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    const bool not_for_nodes = a == "--multiprocess" || a == "--progress" || a == "--json" ||
+                               a == "--log" || a == "--trace";
+    if (!not_for_nodes) {
+      node_args.emplace_back(a);
+    }
     const auto value = [&](const char* name) -> const char* {
       if (i + 1 >= argc) {
         std::exit(usage((std::string(name) + " needs a value").c_str()));
       }
-      return argv[++i];
+      ++i;
+      if (!not_for_nodes) {
+        node_args.emplace_back(argv[i]);
+      }
+      return argv[i];
     };
     if (a == "--scenario") {
       scenario_path = value("--scenario");
@@ -72,6 +127,15 @@ int main(int argc, char** argv) {
       progress = true;
     } else if (a == "--json") {
       json = true;
+    } else if (a == "--multiprocess") {
+      multiprocess = true;
+    } else if (a == "--lockstep-node") {  // internal: started by --multiprocess
+      node_name = value("--lockstep-node");
+      if (std::find(nav_nodes().begin(), nav_nodes().end(), node_name) == nav_nodes().end()) {
+        return usage(("--lockstep-node " + node_name + ": not a node processor").c_str());
+      }
+    } else if (a == "--lcm-url") {
+      lcm_url = value("--lcm-url");
     } else if (a == "--help" || a == "-h") {
       usage("help");
       return 0;
@@ -81,6 +145,13 @@ int main(int argc, char** argv) {
   }
   if (scenario_path.empty()) {
     return usage("--scenario is required");
+  }
+  const bool multi = multiprocess || !node_name.empty();
+  if (multi && (lcm_url.rfind("udpm://", 0) != 0 || !sim::lcm_url_is_local(lcm_url))) {
+    return usage(("--lcm-url must be udpm:// with ttl=0, got " + lcm_url).c_str());
+  }
+  if (multi && !trace_path.empty()) {
+    return usage("--trace reads the upper brain's estimates: not with --multiprocess");
   }
   sim::Scenario sc;
   try {
@@ -105,6 +176,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bluefoot_nav_sim: %s\n", e.what());
     return kExitUsage;
   }
+  std::unique_ptr<lcm::LCM> net;
+  if (multi) {
+    net = std::make_unique<lcm::LCM>(lcm_url);
+    if (!net->good()) {
+      std::fprintf(stderr, "bluefoot_nav_sim: cannot open LCM at %s\n", lcm_url.c_str());
+      return sim::kExitLockstep;
+    }
+  }
   sim::RunOptions opt;
   opt.log_path = log_path;
   bool reached = false;
@@ -115,11 +194,19 @@ int main(int argc, char** argv) {
       std::fflush(stderr);
     };
   }
+  if (!node_name.empty()) {
+    opt.processor_is_local = [node_name](const std::string& p) { return p == node_name; };
+    opt.node_lcm = net.get();
+    opt.log_path.clear();
+    opt.progress = nullptr;
+  } else if (multiprocess) {
+    opt.processor_is_local = [](const std::string& p) {
+      return std::find(nav_nodes().begin(), nav_nodes().end(), p) == nav_nodes().end();
+    };
+  }
   sim::RunSummary r;
-  upper::NavFigures nav;
-  upper::OdroidSilStats up;
-  nlohmann::ordered_json firmware;
-  size_t obstacles = 0;
+  nlohmann::ordered_json j;
+  const bool upper_here = node_name.empty() ? !multiprocess : node_name == "odroid";
   try {
     sim::Simulation s(sc, opt);
     upper::OdroidSilConfig oc;
@@ -127,101 +214,54 @@ int main(int argc, char** argv) {
     upper::OdroidSil odroid(s, oc);
     upper::NavMetrics metrics(s);
     s.harness().add_post_step([&](int64_t) { reached = metrics.reached(); });
-    // --trace FILE: 5 Hz CSV of the true and the estimated trunk and the navigator's command.
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace(
         trace_path.empty() ? nullptr : std::fopen(trace_path.c_str(), "w"), &std::fclose);
     if (trace) {
-      std::fprintf(
-          trace.get(),
-          "t_s,x_m,y_m,yaw_rad,est_x_m,est_y_m,est_yaw_rad,goal_x_m,"
-          "goal_y_m,forward_mps,turn_radps,escaping,carrot_x_m,carrot_y_m,plan,occupied\n");
-      s.harness().add_post_step([&](int64_t t_us) {
-        if ((t_us + 1000) % 200000 != 0) {
-          return;
-        }
-        const Eigen::Isometry3d T = s.world().trunk_pose();
-        const double yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
-        const upper::OdroidSilStats st = odroid.stats();
-        std::fprintf(trace.get(),
-                     "%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.3f,%.3f,%d,%d\n",
-                     s.world().time_s(), T.translation().x(), T.translation().y(), yaw, st.pose_x_m,
-                     st.pose_y_m, st.pose_yaw_rad, st.goal_est_x_m, st.goal_est_y_m, st.forward_mps,
-                     st.turn_radps, st.escaping ? 1 : 0, st.carrot_x_m, st.carrot_y_m,
-                     st.plan_found ? 1 : 0, st.occupied_cells);
-      });
+      add_trace(s, odroid, trace.get());
     }
-    r = s.run();
-    nav = metrics.figures();
-    up = odroid.stats();
-    obstacles = s.scenario().world.obstacles.size();
-    if (const sim::FirmwareRig* rig = s.firmware()) {
-      const auto& c = rig->app().counters();
-      firmware = {{"state", static_cast<int>(rig->app().state())},
-                  {"odroid_packets", c.odroid_packets},
-                  {"odroid_rejected", c.odroid_rejected},
-                  {"faults", c.faults}};
+    const auto summarize = [&](const sim::RunSummary& rs) {
+      return upper::nav_summary_json(sc, rs, metrics.figures(), odroid.stats(), s,
+                                     1e-6 * static_cast<double>(s.harness().now_us()));
+    };
+    int rc = 0;
+    if (!multi) {
+      r = s.run();
+      j = summarize(r);
+    } else if (!node_name.empty()) {
+      sim::NodeSideChannels side;
+      if (upper_here) {
+        upper::OdroidCrossing& x = odroid.devices().cross(*net, false);
+        side.published = [&x] { return x.published(); };
+        side.received = [&x] { return x.received(); };
+      }
+      rc = sim::run_multiprocess_node(s, *net, node_name, summarize, side);
+    } else {
+      upper::OdroidCrossing& x = odroid.devices().cross(*net, true);
+      const auto setup = [&x](sim::LockstepSimMaster& m) {
+        x.set_note([&m](const std::string& ch, int64_t n) { m.note_published(ch, n); });
+        m.expect(upper::kOdroidToUrgChannel,
+                 [&x] { return count_of(x.received(), upper::kOdroidToUrgChannel); });
+      };
+      rc = sim::run_multiprocess_master(s, *net, nav_nodes(), node_args, summarize, r, j, setup);
     }
-    if (!out_dir.empty() && !odroid.write_map(out_dir + "/elevation_map.png")) {
+    if (upper_here && !out_dir.empty() && !odroid.write_map(out_dir + "/elevation_map.png")) {
       std::fprintf(stderr, "bluefoot_nav_sim: cannot write %s/elevation_map.png\n",
                    out_dir.c_str());
+    }
+    if (rc != 0 || !node_name.empty()) {
+      return rc;  // a node prints nothing: the summary is the master's
     }
   } catch (const sim::ScenarioError& e) {
     std::fprintf(stderr, "bluefoot_nav_sim: %s\n", e.what());
     return kExitScenario;
   } catch (const sim::SimulationError& e) {
     std::fprintf(stderr, "bluefoot_nav_sim: %s\n", e.what());
-    return e.kind() == sim::SimulationError::Kind::kLog ? kExitLog : kExitDiverged;
+    return e.kind() == sim::SimulationError::Kind::kLog        ? kExitLog
+           : e.kind() == sim::SimulationError::Kind::kLockstep ? sim::kExitLockstep
+                                                               : kExitDiverged;
   }
-  const auto& m = r.metrics;
-  const bool user_stop = r.interrupted && !nav.goal_reached;
-  nlohmann::ordered_json j;
-  j["scenario"] = sc.name;
-  j["seed"] = sc.seed;
-  j["interrupted"] = user_stop;
-  j["sim_time_s"] = m.sim_time_s;
-  j["wall_time_s"] = r.wall_time_s;
-  j["real_time_factor"] = r.wall_time_s > 0 ? m.sim_time_s / r.wall_time_s : 0.0;
-  j["falls"] = m.falls;
-  j["distance_m"] = m.distance_m;
-  j["controller"] = sc.controller_type;
-  j["obstacles"] = obstacles;
-  j["goal_position_m"] = {sc.goal_xy_m->x(), sc.goal_xy_m->y()};
-  j["goal_reached"] = nav.goal_reached;
-  j["time_to_goal_s"] = or_null(nav.goal_reached, nav.time_to_goal_s);
-  j["path_length_m"] = nav.path_length_m;
-  j["shortest_path_m"] = or_null(nav.have_shortest, nav.shortest_path_m);
-  j["spl"] = nav.spl;
-  j["final_distance_m"] = nav.final_distance_m;
-  j["min_distance_m"] = nav.min_distance_m;
-  const double walked_s = m.sim_time_s > 0 ? m.sim_time_s : 1.0;
-  j["upper"] = {
-      {"cpu_s", up.cpu_s},
-      {"cpu_share_one_core", up.cpu_s / walked_s},  // CPU per simulated second
-      {"fuse_ms_per_scan", up.scans ? 1e3 * up.fuse_s / static_cast<double>(up.scans) : 0.0},
-      {"vision_ms_per_frame", up.frames ? 1e3 * up.vision_s / static_cast<double>(up.frames) : 0.0},
-      {"render_cpu_s", up.render_s},
-      {"states", up.states},
-      {"scans", up.scans},
-      {"frames", up.frames},
-      {"detections", up.detections},
-      {"commands", up.commands},
-      {"footholds", up.footholds},
-      {"maps_published", up.maps},
-      {"escapes", up.escapes},
-      {"at_goal", up.at_goal},
-      {"goal_estimate_m", {up.goal_est_x_m, up.goal_est_y_m}},
-      {"pose_estimate", {up.pose_x_m, up.pose_y_m, up.pose_yaw_rad}},
-      {"urg_opens", up.urg_opens},
-      {"urg_scans", up.urg_scans},
-      {"urg_parser_errors", up.urg_parser_errors},
-      {"urg_timeouts", up.urg_timeouts},
-      {"urg_sweeps", up.devices.sweeps},
-      {"urg_bytes", up.devices.urg_bytes_out},
-      {"link_states", up.link_states},
-      {"link_rejected", up.link_rejected},
-      {"commands_sent", up.commands_sent},
-      {"rm48_bytes_refused", up.devices.rm48_refused}};
-  j["firmware"] = firmware;
-  std::cout << (json ? j.dump() : j.dump(2)) << std::endl;
-  return user_stop ? 1 : 0;
+  const auto replace = nlohmann::ordered_json::error_handler_t::replace;
+  std::cout << (json ? j.dump(-1, ' ', false, replace) : j.dump(2, ' ', false, replace))
+            << std::endl;
+  return j["interrupted"].get<bool>() ? 1 : 0;
 }

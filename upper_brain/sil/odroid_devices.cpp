@@ -11,6 +11,7 @@
 #include "run/line_faults.h"
 #include "run/simulation.h"
 #include "sensors/lidar_sensor.h"
+#include "sil/odroid_crossing.h"
 #include "sil/sim_serial_port.h"
 #include "support/rng.h"
 
@@ -36,6 +37,7 @@ struct OdroidDevices::Impl {
   int64_t sweep = 1;  ///< the sweep being measured starts at sweep * 100 ms
   size_t next_beam = 0;
   OdroidDevicesStats stats;
+  std::unique_ptr<OdroidCrossing> crossing;  ///< multi-process only
 
   static sim::LineConfig line(uint32_t bps, int64_t latency_ns, uint64_t seed) {
     sim::LineConfig c;
@@ -110,7 +112,11 @@ struct OdroidDevices::Impl {
       from_urg.send_at(b, n, now_ns, arrived);
       stats.urg_bytes_out += n;
     }
-    port.arrive(arrived);
+    if (crossing) {
+      crossing->send_urg(arrived, t_end_us);  // to the odroid node
+    } else {
+      port.arrive(arrived);
+    }
   }
 };
 
@@ -131,6 +137,9 @@ OdroidDevices::OdroidDevices(sim::Simulation& s, const OdroidDevicesConfig& conf
     im->now_us = static_cast<int64_t>(im->odroid->board.clock.now_us());
     im->now_ns = im->now_us * 1000;
     step(1e-6 * static_cast<double>(im->now_us));
+    if (im->crossing) {
+      im->crossing->send_commands(im->now_us);  // the odroid node: the URG driver's bytes
+    }
   };
   // After the physics (hooks run in the order added: the world has stepped), the URG measures.
   h.add_post_step([im](int64_t t_us) { im->urg_tick(t_us + im->sim.harness().step_us()); });
@@ -160,7 +169,26 @@ bool OdroidDevices::write_rm48(const uint8_t* data, size_t n) {
 }
 
 Eigen::Isometry3d OdroidDevices::true_trunk() const {
+  Eigen::Isometry3d T;
+  if (impl_->crossing && !impl_->crossing->simulator() && impl_->crossing->exposure(&T)) {
+    return T;  // the odroid node: its world never steps; the simulator sent the pose
+  }
   return impl_->sim.world().trunk_pose();
+}
+
+OdroidCrossing& OdroidDevices::cross(lcm::LCM& net, bool simulator) {
+  Impl* im = impl_.get();
+  im->crossing = std::make_unique<OdroidCrossing>(net, simulator, im->port);
+  if (simulator) {
+    // The exposure of each upper brain step, before the step (as the in-process camera reads
+    // the world's pose inside it: the world has not moved since the last physics step).
+    im->sim.harness().add_pre_step([im](int64_t t_us) {
+      if (t_us % im->odroid->period_us == 0) {
+        im->crossing->send_exposure(t_us, im->sim.world().trunk_pose());
+      }
+    });
+  }
+  return *im->crossing;
 }
 
 std::vector<SceneObstacle> OdroidDevices::obstacles() const {

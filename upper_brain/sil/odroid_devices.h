@@ -47,6 +47,8 @@ struct OdroidDevicesStats {
   uint64_t rm48_refused = 0;    ///< bytes the UART's transmit ring could not take
 };
 
+class OdroidCrossing;
+
 struct SceneObstacle {
   Eigen::Vector3d centre_m, size_m;
 };
@@ -78,6 +80,10 @@ class OdroidDevices {
   const OdroidDevicesStats& stats() const;
   /// The run's LCM (memq://: its messages go into the run's log).
   lcm::LCM& lcm();
+  /// Multi-process (odroid_crossing.h): from now on the URG's line and the camera's exposures
+  /// cross on `net`. `simulator`: this process runs the world and the URG (the odroid processor
+  /// is a node's); otherwise it is the odroid node. Call once, before the run.
+  OdroidCrossing& cross(lcm::LCM& net, bool simulator);
 
  private:
   struct Impl;

@@ -166,6 +166,10 @@ OdroidSilStats OdroidSil::stats() const {
   return s;
 }
 
+OdroidDevices& OdroidSil::devices() {
+  return *impl_->dev;
+}
+
 bool OdroidSil::write_map(const std::string& path) const {
   return write_map_png(impl_->node->mapper().map(), path);
 }

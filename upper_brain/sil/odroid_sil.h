@@ -50,6 +50,8 @@ class OdroidSil {
   OdroidSil(sim::Simulation& sim, const OdroidSilConfig& config);
   ~OdroidSil();
   OdroidSilStats stats() const;
+  /// The simulated devices (multi-process: OdroidDevices::cross()).
+  OdroidDevices& devices();
   /// The map as a PNG (write_map_png); false if it cannot be written.
   bool write_map(const std::string& path) const;
 
