@@ -129,6 +129,13 @@ if(TARGET upper_nav_sil_test)
     BLUEFOOT_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sim/scenarios")
 endif()
 
+# The upper brain as its own lockstep process (a fourth, beside the simulator, the lower and the
+# motion brain) against the in-process run: the same summary and log (docs/upper_brain.md).
+add_test(NAME upper.multiprocess_nav
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/multiprocess_nav_test.sh
+                 $<TARGET_FILE:bluefoot_nav_sim> ${CMAKE_CURRENT_SOURCE_DIR}/tests/nav_short.yaml)
+set_tests_properties(upper.multiprocess_nav PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS sim)
+
 # The program (tools/bluefoot upper).
 add_executable(bluefoot_upper app/upper_main.cpp app/upper_node.cpp)
 target_link_libraries(bluefoot_upper PRIVATE bluefoot_upper_nav bluefoot_upper_vision

@@ -88,7 +88,10 @@ int main(int argc, char** argv) {
   using namespace bluefoot;
   sim::install_stop_handlers();
   std::string scenario_path, log_path, out_dir, trace_path, node_name;
-  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  // The upper brain's elevation map (202 kB) crosses as 4 UDP fragments of 64 kB: more than the
+  // default socket buffer (208 kB) holds while a reader waits for a core. 4 MB (net.core.rmem_max
+  // caps it) keeps every fragment.
+  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304";
   sim::ScenarioOverrides over;
   bool json = false, progress = false, camera = true, multiprocess = false;
   std::vector<std::string> node_args;  // what a node is started with: the same run
