@@ -93,7 +93,8 @@ bluefoot_project_flags(bluefoot_sim_benchmark)
 target_sources(bluefoot_sim_run PRIVATE scenario/faults.cpp run/lower_brain_sil.cpp
                                         run/ground_station.cpp run/servo_wire_monitor.cpp
                                         run/line_faults.cpp
-                                        run/servo_bus_substeps.cpp run/lockstep_sim.cpp)
+                                        run/servo_bus_substeps.cpp run/lockstep_sim.cpp
+                                        run/summary_merge.cpp)
 target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_lower_brain)
 bluefoot_add_gtest(bluefoot_sim_lower_brain_test
                    SOURCES scenario/faults_test.cpp run/lower_brain_sil_test.cpp

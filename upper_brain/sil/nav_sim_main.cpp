@@ -82,6 +82,22 @@ void add_trace(bluefoot::sim::Simulation& s, const bluefoot::upper::OdroidSil& o
   });
 }
 
+// The kernel caps recv_buf_size at net.core.rmem_max: say so where that is below one map's
+// fragments (lost fragments lose the lockstep, which then ends the run with exit 6).
+void warn_small_receive_buffer() {
+  std::FILE* f = std::fopen("/proc/sys/net/core/rmem_max", "r");
+  long max = 0;
+  if (f != nullptr && std::fscanf(f, "%ld", &max) == 1 && max < 1048576) {
+    std::fprintf(stderr,
+                 "bluefoot_nav_sim: net.core.rmem_max is %ld bytes: the elevation map's UDP "
+                 "fragments may be lost (raise it to 4194304 if the lockstep times out)\n",
+                 max);
+  }
+  if (f != nullptr) {
+    std::fclose(f);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -180,6 +196,9 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
   std::unique_ptr<lcm::LCM> net;
+  if (multiprocess) {
+    warn_small_receive_buffer();
+  }
   if (multi) {
     net = std::make_unique<lcm::LCM>(lcm_url);
     if (!net->good()) {

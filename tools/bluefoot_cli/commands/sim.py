@@ -41,9 +41,10 @@ def add_arguments(parser):
     parser.add_argument("--iterations", type=int, help="QuickStep iterations")
     parser.add_argument("--no-plots", action="store_true", help="with --out: skip the PNG plots")
     parser.add_argument("--multiprocess", action="store_true",
-                        help="run the simulator, the lower brain and the motion brain as three "
-                        "processes in lockstep over LCM UDP in a private network namespace "
-                        "(the same summary and log as in one process)")
+                        help="run the simulator, the lower brain and the motion brain (and, for "
+                        "a scenario with goal:, the upper brain) as processes in lockstep over "
+                        "LCM UDP in a private network namespace (the same summary and log as in "
+                        "one process)")
 
 
 def _table(summary):
