@@ -113,6 +113,8 @@ target_include_directories(bluefoot_upper_sil_devices PUBLIC ${CMAKE_CURRENT_SOU
 target_link_libraries(bluefoot_upper_sil_devices PUBLIC bluefoot::eigen bluefoot::lcm
                       PRIVATE bluefoot_sim_run bluefoot_lidar_wire)
 bluefoot_project_flags(bluefoot_upper_sil_devices)
+bluefoot_add_gtest(upper_crossing_test SOURCES sil/odroid_crossing_test.cpp
+  LIBS bluefoot_upper_sil_devices bluefoot_sim_run)
 add_library(bluefoot_upper_sil_node STATIC sil/odroid_sil.cpp app/upper_node.cpp)
 target_include_directories(bluefoot_upper_sil_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_upper_sil_node PUBLIC bluefoot_upper_sil_devices
