@@ -1,7 +1,10 @@
-// The multi-process summary takes each field from the process whose parts computed it.
+// The multi-process summary takes each field from the process whose parts computed it; the
+// master's bridge crosses each line once.
 #include "run/lockstep_sim.h"
 
 #include <gtest/gtest.h>
+
+#include "link/table2_links.h"
 
 namespace bluefoot::sim {
 namespace {
@@ -46,6 +49,47 @@ TEST(MergeNodeSummary, ANodeThatChangedNothingLeavesTheMastersSummary) {
   std::vector<std::string> conflicts;
   EXPECT_EQ(merge_node_summary(master_final, base, base, base, conflicts), master_final);
   EXPECT_TRUE(conflicts.empty());
+}
+
+struct Count {
+  int n = 0;
+  void on(const lcm::ReceiveBuffer*, const std::string&) { ++n; }
+};
+
+void handle_all(lcm::LCM& lcm) {
+  while (lcm.handleTimeout(0) > 0) {
+  }
+}
+
+// Two processors joined by two device links, as the RM48 and the ODROID on Table 2's USB-serial
+// line (each end made with connect_device()), both nodes: what the ODROID's node publishes goes
+// to the log once and is not sent back to the network (the device direction that lists the same
+// channel has no device behind it).
+TEST(LockstepSimMaster, ADevicePairBetweenTwoNodesCrossesOncePerChannel) {
+  RunOptions opt;
+  opt.publish = false;
+  opt.processor_is_local = [](const std::string& p) { return p != "rm48" && p != "odroid"; };
+  Simulation sim(parse_scenario("name: pair\nduration_s: 1\nseed: 1\nterrain: {type: flat}\n"
+                                "controller: {type: firmware}\n",
+                                "pair.yaml"),
+                 opt);
+  SilHarness& h = sim.harness();
+  const Table2Link& o = table2_link(hal::UartId::kUpperBrain);
+  SimProcessor& odroid = h.add_processor("odroid", 10000);
+  h.connect_device(o.b_to_a, o.a_to_b, odroid, hal::UartId::kUpperBrain, LineConfig{});
+  lcm::LCM net("memq://");
+  LockstepSimMaster master(sim, net, {"rm48", "odroid"});
+  Count on_net, in_log;
+  net.subscribe(o.b_to_a, &Count::on, &on_net);
+  sim.lcm().subscribe(o.b_to_a, &Count::on, &in_log);
+  const uint8_t byte = 0x5a;
+  net.publish(o.b_to_a, &byte, 1);  // the ODROID node's line message
+  handle_all(net);
+  master.pump_lines(0);  // handed on to the simulator's bus, in its place
+  handle_all(sim.lcm());
+  handle_all(net);
+  EXPECT_EQ(in_log.n, 1);
+  EXPECT_EQ(on_net.n, 1);  // only the node's own: nothing echoed back
 }
 
 }  // namespace

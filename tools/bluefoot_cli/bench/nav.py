@@ -24,11 +24,17 @@ def add_arguments(parser):
     parser.add_argument("--min-success", type=float, default=0.9,
                         help="fail below this success rate (default 0.9, the issue's goal)")
     parser.add_argument("--json", action="store_true", help="print the per-seed results as JSON")
+    parser.add_argument("--multiprocess", action="store_true",
+                        help="each run in four lockstep processes, the upper brain the fourth "
+                        "(docs/upper_brain.md, 'As its own process'), each in its own network "
+                        "namespace")
 
 
-def _one(exe, scenario, seed):
-    r = procs.run([exe, "--scenario", scenario, "--seed", str(seed), "--json"],
-                  capture_output=True, text=True)
+def _one(exe, scenario, seed, multiprocess=False):
+    cmd = [exe, "--scenario", scenario, "--seed", str(seed), "--json"]
+    if multiprocess:
+        cmd = runner.in_private_netns(cmd + ["--multiprocess"])
+    r = procs.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         return {"seed": seed, "error": r.stderr.strip() or f"exit {r.returncode}"}
     return json.loads(r.stdout)
@@ -50,7 +56,8 @@ def run(args):
         return 1
     exe = os.path.join(paths.build_dir("host"), "upper_brain", "bluefoot_nav_sim")
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        results = list(pool.map(lambda s: _one(exe, scenario, s), range(1, args.seeds + 1)))
+        results = list(pool.map(lambda s: _one(exe, scenario, s, args.multiprocess),
+                                range(1, args.seeds + 1)))
     if args.json:
         print(json.dumps(results))
         return 0
@@ -78,6 +85,9 @@ def run(args):
     print()
     print(f"success rate {100 * rate:.1f} % ({len(reached)}/{n}), mean SPL {spl:.3f}, "
           f"mean time to goal {sum(times) / max(1, len(times)):.1f} s, "
-          f"upper brain CPU {100 * sum(cpu) / max(1, len(cpu)):.1f} % of one core "
+          f"upper brain CPU {100 * sum(cpu) / max(1, len(cpu)):.1f} % of one core, "
+          f"wall {sum(r['wall_time_s'] for r in ok):.1f} s for "
+          f"{sum(r['sim_time_s'] for r in ok):.1f} simulated s "
+          f"({'four processes' if args.multiprocess else 'one process'} each) "
           f"(goal: success >= {100 * args.min_success:.0f} %)")
     return 0 if rate >= args.min_success and len(ok) == n else 1
