@@ -48,8 +48,12 @@ target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_sim_world bluefoot_sim_li
                                               bluefoot_motion_brain yaml-cpp)
 bluefoot_project_flags(bluefoot_sim_run)
 
-add_executable(bluefoot_sim app/bluefoot_sim_main.cpp app/multiprocess.cpp)
-target_link_libraries(bluefoot_sim PRIVATE bluefoot_sim_run nlohmann_json::nlohmann_json)
+# The clock master and its lockstep nodes as processes (also bluefoot_nav_sim's).
+add_library(bluefoot_sim_multiprocess STATIC app/multiprocess.cpp)
+target_link_libraries(bluefoot_sim_multiprocess PUBLIC bluefoot_sim_run nlohmann_json::nlohmann_json)
+bluefoot_project_flags(bluefoot_sim_multiprocess)
+add_executable(bluefoot_sim app/bluefoot_sim_main.cpp)
+target_link_libraries(bluefoot_sim PRIVATE bluefoot_sim_multiprocess)
 bluefoot_project_flags(bluefoot_sim)
 
 add_executable(bluefoot_sil_demo app/sil_demo_main.cpp)
@@ -89,7 +93,8 @@ bluefoot_project_flags(bluefoot_sim_benchmark)
 target_sources(bluefoot_sim_run PRIVATE scenario/faults.cpp run/lower_brain_sil.cpp
                                         run/ground_station.cpp run/servo_wire_monitor.cpp
                                         run/line_faults.cpp
-                                        run/servo_bus_substeps.cpp run/lockstep_sim.cpp)
+                                        run/servo_bus_substeps.cpp run/lockstep_sim.cpp
+                                        run/summary_merge.cpp)
 target_link_libraries(bluefoot_sim_run PUBLIC bluefoot_lower_brain)
 bluefoot_add_gtest(bluefoot_sim_lower_brain_test
                    SOURCES scenario/faults_test.cpp run/lower_brain_sil_test.cpp

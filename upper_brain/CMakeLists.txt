@@ -119,11 +119,14 @@ bluefoot_add_gtest(upper_xv11_sil_test SOURCES sil/xv11_terrain_test.cpp app/lid
 # The upper brain in the walking simulation, in process (docs/upper_brain.md, "In the loop"):
 # the ODROID's devices on the simulator's side (URG emulator on a simulated line, the RM48 link),
 # kept apart from the PCL/OpenCV code by a header without simulator types.
-add_library(bluefoot_upper_sil_devices STATIC sil/odroid_devices.cpp sil/sim_serial_port.cpp)
+add_library(bluefoot_upper_sil_devices STATIC sil/odroid_devices.cpp sil/sim_serial_port.cpp
+                                              sil/odroid_crossing.cpp)
 target_include_directories(bluefoot_upper_sil_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_upper_sil_devices PUBLIC bluefoot::eigen bluefoot::lcm
                       PRIVATE bluefoot_sim_run bluefoot_lidar_wire)
 bluefoot_project_flags(bluefoot_upper_sil_devices)
+bluefoot_add_gtest(upper_crossing_test SOURCES sil/odroid_crossing_test.cpp
+  LIBS bluefoot_upper_sil_devices bluefoot_sim_run)
 add_library(bluefoot_upper_sil_node STATIC sil/odroid_sil.cpp app/upper_node.cpp)
 target_include_directories(bluefoot_upper_sil_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_upper_sil_node PUBLIC bluefoot_upper_sil_devices
@@ -142,9 +145,8 @@ if(TARGET upper_stairs_walk_sil_test)
     BLUEFOOT_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sim/scenarios")
 endif()
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp)
-target_link_libraries(bluefoot_nav_sim PRIVATE bluefoot_upper_sil_node bluefoot_sim_run
-                                               nlohmann_json::nlohmann_json)
+add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp sil/nav_summary.cpp)
+target_link_libraries(bluefoot_nav_sim PRIVATE bluefoot_upper_sil_node bluefoot_sim_multiprocess)
 bluefoot_project_flags(bluefoot_nav_sim)
 bluefoot_add_gtest(upper_nav_sil_test SOURCES sil/nav_sil_test.cpp sil/nav_metrics.cpp
   LIBS bluefoot_upper_sil_node bluefoot_sim_run)
@@ -152,6 +154,13 @@ if(TARGET upper_nav_sil_test)
   target_compile_definitions(upper_nav_sil_test PRIVATE
     BLUEFOOT_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sim/scenarios")
 endif()
+
+# The upper brain as its own lockstep process (a fourth, beside the simulator, the lower and the
+# motion brain) against the in-process run: the same summary and log (docs/upper_brain.md).
+add_test(NAME upper.multiprocess_nav
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/multiprocess_nav_test.sh
+                 $<TARGET_FILE:bluefoot_nav_sim> ${CMAKE_CURRENT_SOURCE_DIR}/tests/nav_short.yaml)
+set_tests_properties(upper.multiprocess_nav PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS sim)
 
 # The program (tools/bluefoot upper).
 add_executable(bluefoot_upper app/upper_main.cpp app/upper_node.cpp app/lidar_source.cpp)

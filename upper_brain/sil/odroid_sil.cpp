@@ -169,6 +169,10 @@ OdroidSilStats OdroidSil::stats() const {
   return s;
 }
 
+OdroidDevices& OdroidSil::devices() {
+  return *impl_->dev;
+}
+
 const ElevationMap& OdroidSil::map() const {
   return impl_->node->mapper().map();
 }
