@@ -45,7 +45,7 @@ def test_hand_held_recording_with_magnetometer(tmp_path, recording):
     assert r.returncode == 0, r.stderr
     inc, head = errors(recording, out)
     # Consumer 9-axis part, hard/soft iron in microtesla, fast rotations, translations and a
-    # magnetic disturbance (imu_recording.py); measured 1.5 deg and 3.6 deg, worst tilt 5.8 deg.
+    # magnetic disturbance (imu_recording.py); measured 1.48 deg and 3.76 deg, worst tilt 5.59 deg.
     assert rms_deg(inc) < 3.0
     assert rms_deg(head) < 8.0
     assert float(np.degrees(np.max(inc))) < 8.0
