@@ -1,5 +1,6 @@
 """`tools/bluefoot ekf` on generated recordings (accuracy against the generating truth) and on
 malformed files (errors naming line and column, no partial OUT)."""
+import json
 import os
 import subprocess
 import sys
@@ -99,6 +100,37 @@ def test_second_accelerometer_columns(tmp_path, recording):
     assert r.returncode == 0, r.stderr
     inc, _ = errors(recording, out)
     assert rms_deg(inc) < 3.0
+
+
+def test_repeated_stamps_and_gaps_in_a_recording(tmp_path, recording):
+    # A logger's faults: every 50th row written twice (the same stamp), 0.5 s of rows lost while
+    # moving, and 3 s lost (longer than reinit_gap_s: a re-start). One OUT row per IN row, the
+    # events counted, and the inclination still good after the gaps.
+    keep = np.ones(len(recording["t"]), dtype=bool)
+    t = recording["t"] - recording["t"][0]
+    keep[(t > 20.0) & (t < 20.5)] = False
+    keep[(t > 40.0) & (t < 43.0)] = False
+    idx = np.flatnonzero(keep)
+    idx = np.sort(np.concatenate([idx, idx[::50]]))
+    rec = {k: v[idx] for k, v in recording.items()}
+    csv = tmp_path / "in.csv"
+    R.write_csv(rec, csv, accel2=False)
+    r, out = ekf(tmp_path, csv, "--stats")
+    assert r.returncode == 0, r.stderr
+    stats = json.loads([ln for ln in r.stdout.splitlines() if ln.startswith('{"rows"')][-1])
+    assert stats["repeated_time"] >= len(idx[::50]) // 2
+    assert stats["gaps"] >= 2 and stats["reinits"] == 1
+    inc, _ = errors(rec, out)
+    assert np.all(np.isfinite(inc))
+    tt = rec["t"] - rec["t"][0]
+    # The first gap falls in the 4 rad/s segment: what the body did in it is unknown (measured
+    # up to 30 deg off at its end); within 0.5 s the tilt is found again. Measured: 1.98 deg RMS
+    # overall (1.48 without the faults), worst 5.1 deg outside the 0.5 s after each gap, 2.0 deg
+    # RMS after the re-start.
+    settled = ~(((tt > 20.5) & (tt < 21.0)) | ((tt > 43.0) & (tt < 43.5)))
+    assert rms_deg(inc) < 3.0
+    assert float(np.degrees(np.max(inc[settled]))) < 8.0
+    assert rms_deg(inc[tt > 45.0]) < 3.0
 
 
 def test_nan_rows_are_counted_not_fatal(tmp_path):
