@@ -216,13 +216,14 @@ void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>
     T sample = ((info.y2 - info.hph_trace) * T(0.5) * m.gravity * m.gravity - var_rot) * span;
     const T cap = T(30) * density2;
     sample = sample < cap ? sample : cap;
-    // Fading-memory mean with the start value as one window's worth of data: the weight of a
-    // new window is span / (the data behind the mean), until that reaches accel_adapt_tau_s
-    // (the variational-Bayes adaptive filter's forgetting, Sarkka & Nummenmaa 2009). Why the
-    // start value is the sensor's noise, not the prior: the mean falls no faster than the
-    // covariance lets the innovations show (each sample is at least -tr(H P H^T)), so from the
-    // prior (0.1 m/s^2 sqrt(s)) down to a standing robot's noise took 45 s in SIL (mean NIS
-    // 0.82 over the run), while it rises from below within a few windows (at most 30x each).
+    // Fading-memory mean with the start value weighing as accel_adapt_prior_s of data: the
+    // weight of a new window is span / (the data behind the mean), until that reaches
+    // accel_adapt_tau_s (the forgetting of the variational-Bayes adaptive filter, Sarkka &
+    // Nummenmaa 2009). Why the start value is the sensor's noise, not the prior: the mean
+    // falls no faster than the covariance lets the innovations show (each sample is at least
+    // -tr(H P H^T)), so from the prior (0.1 m/s^2 sqrt(s)) down to a standing robot's noise
+    // took 45 s in SIL (mean NIS 0.82 over the run), while it rises from below within a few
+    // windows (at most 30x each).
     s.accel_adapt_s += span;
     const T memory = s.accel_adapt_s < m.accel_adapt_tau_s ? s.accel_adapt_s : m.accel_adapt_tau_s;
     const T a = span < memory ? span / memory : T(1);
