@@ -46,7 +46,7 @@ def test_hand_held_recording_with_magnetometer(tmp_path, recording):
     assert r.returncode == 0, r.stderr
     inc, head = errors(recording, out)
     # Consumer 9-axis part, hard/soft iron in microtesla, fast rotations, translations and a
-    # magnetic disturbance (imu_recording.py); measured 1.48 deg and 3.76 deg, worst tilt 5.59 deg.
+    # magnetic disturbance (imu_recording.py); measured 1.5 deg and 3.6 deg, worst tilt 5.8 deg.
     assert rms_deg(inc) < 3.0
     assert rms_deg(head) < 8.0
     assert float(np.degrees(np.max(inc))) < 8.0
@@ -124,8 +124,8 @@ def test_repeated_stamps_and_gaps_in_a_recording(tmp_path, recording):
     assert np.all(np.isfinite(inc))
     tt = rec["t"] - rec["t"][0]
     # The first gap falls in the 4 rad/s segment: what the body did in it is unknown (measured
-    # up to 30 deg off at its end); within 0.5 s the tilt is found again. Measured: 1.98 deg RMS
-    # overall (1.48 without the faults), worst 5.1 deg outside the 0.5 s after each gap, 2.0 deg
+    # up to 30 deg off at its end); within 0.5 s the tilt is found again. Measured: 1.93 deg RMS
+    # overall (1.51 without the faults), worst 5.1 deg outside the 0.5 s after each gap, 2.0 deg
     # RMS after the re-start.
     settled = ~(((tt > 20.5) & (tt < 21.0)) | ((tt > 43.0) & (tt < 43.5)))
     assert rms_deg(inc) < 3.0

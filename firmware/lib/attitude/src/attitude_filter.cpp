@@ -118,10 +118,12 @@ void start(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const AttitudeInput
   s.mag_reject_s = T(0);
   s.rate_radps = in.gyro_radps - s.gyro_bias;
   reset_window(m, s, in.stamp_us);
-  // A (re-)start knows nothing of the motion: during the warm-up the gravity update uses the
-  // prior accel_dynamic_density; the adaptation then starts from the sensor's own noise.
-  s.accel_noise_density2 = m.accel_noise_density * m.accel_noise_density;
-  s.accel_adapt_s = m.accel_adapt_prior_s;  // the start value weighs as this much data
+  {
+    // A (re-)start knows nothing of the motion: the noise starts from the prior.
+    const T rho = m.accel_dynamic_density > m.accel_dynamic_floor ? m.accel_dynamic_density
+                                                                  : m.accel_dynamic_floor;
+    s.accel_noise_density2 = rho * rho > T(0) ? rho * rho : T(1e-12);
+  }
   s.since_start_s = T(0);
   s.last_stamp_us = in.stamp_us;
   s.gyro_prev = in.gyro_radps;
@@ -197,17 +199,13 @@ void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>
   }
   const Vec3T<T> f_mean = s.accel_sum_B / s.accel_n;
   const T floor2 = m.accel_dynamic_floor * m.accel_dynamic_floor;
-  const bool warmup = s.since_start_s < m.mag_warmup_s;
-  // In the warm-up the innovations carry the start's error, not the noise: the prior holds.
-  const T prior2 = m.accel_dynamic_density * m.accel_dynamic_density;
-  const T adapted2 = s.accel_noise_density2 > floor2 ? s.accel_noise_density2 : floor2;
-  const T density2 = warmup && prior2 > adapted2 ? prior2 : adapted2;
+  const T density2 = s.accel_noise_density2 > floor2 ? s.accel_noise_density2 : floor2;
   // The density covers the sensors' white noise too (its window variance is sigma^2 dt / span).
   const T var_rot = rotation_variance(m, s, span);
   const T var_f = density2 / span + var_rot;
   AccelUpdateInfo<T> info;
   UpdateResult r = ekf_accel_update(m, s, f_mean, var_f, false, &info);
-  if (r != UpdateResult::kRejectedGate && !warmup) {
+  if (r != UpdateResult::kRejectedGate && s.since_start_s >= m.mag_warmup_s) {
     // (Not in the warm-up: there the innovations carry the start's error, not the noise.)
     // Innovation covariance matching: what |y|^2 holds beyond the state's share is the
     // measurement's (2 dof), as a density. One window may raise it by at most a factor 30 (one
@@ -216,17 +214,7 @@ void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>
     T sample = ((info.y2 - info.hph_trace) * T(0.5) * m.gravity * m.gravity - var_rot) * span;
     const T cap = T(30) * density2;
     sample = sample < cap ? sample : cap;
-    // Fading-memory mean with the start value weighing as accel_adapt_prior_s of data: the
-    // weight of a new window is span / (the data behind the mean), until that reaches
-    // accel_adapt_tau_s (the forgetting of the variational-Bayes adaptive filter, Sarkka &
-    // Nummenmaa 2009). Why the start value is the sensor's noise, not the prior: the mean
-    // falls no faster than the covariance lets the innovations show (each sample is at least
-    // -tr(H P H^T)), so from the prior (0.1 m/s^2 sqrt(s)) down to a standing robot's noise
-    // took 45 s in SIL (mean NIS 0.82 over the run), while it rises from below within a few
-    // windows (at most 30x each).
-    s.accel_adapt_s += span;
-    const T memory = s.accel_adapt_s < m.accel_adapt_tau_s ? s.accel_adapt_s : m.accel_adapt_tau_s;
-    const T a = span < memory ? span / memory : T(1);
+    const T a = span < m.accel_adapt_tau_s ? span / m.accel_adapt_tau_s : T(1);
     // A single sample may be negative (the state explained more than all): clamping it would
     // bias the average up; the average itself is kept above the floor.
     s.accel_noise_density2 += a * (sample - s.accel_noise_density2);
@@ -239,15 +227,8 @@ void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>
       s.accel_window_end_us += window_us(m);  // extended by one window
     } else {
       // Long disagreement with a plausible gravity: the tilt is lost, not the sensor.
-      // Forced with the noise this window's own innovation shows beyond the re-opened tilt
-      // (covariance matching on one window, so its NIS is 2): a window that held a transient
-      // the gates caught moves the tilt by little, a lost tilt is still found.
       open_axis(s, m.init_tilt_std * m.init_tilt_std, false);
-      const Mat3T<T> Hh = skew<T>(accel_h(s.q_WB));
-      const T hph = (Hh * s.P.template block<3, 3>(0, 0) * Hh.transpose()).trace();
-      const T shown = (info.y2 - hph) * T(0.5) * m.gravity * m.gravity;
-      const T var_forced = shown > var_f ? shown : var_f;
-      r = ekf_accel_update(m, s, f_mean, var_forced, true, &info);
+      r = ekf_accel_update(m, s, f_mean, var_f, true, &info);
       ++s.counters.accel_recoveries;
     }
   } else if (r == UpdateResult::kRejectedGate) {

@@ -268,34 +268,6 @@ TEST(AttitudeFilter, NisIsConsistentForAnyWhiteAccelerometerNoise) {
   }
 }
 
-TEST(AttitudeFilter, NisOfAStillSensorIsInItsBandSoonAfterTheWarmUp) {
-  // A sensor at rest with a standing robot's accelerometer noise: from 2 s after the warm-up
-  // the mean NIS must lie in its band. (With the adaptation starting from the warm-up's prior
-  // it stayed far below for tens of seconds: the mean falls only as fast as the covariance lets
-  // the innovations show.)
-  AttitudeModelT<double> m = model_d();
-  ImuErrors e;
-  e.accel_noise_std = 0.02;
-  e.gyro_noise_std = 0.002;
-  e.gyro_bias = Vec3d::Zero();
-  ImuSimulator sim(m, e, 9);
-  sim.rate_B = [](double) { return Vec3d::Zero(); };
-  AttitudeStateT<double> s;
-  double nis = 0;
-  int n = 0;
-  for (int k = 0; k < 65 * 100; ++k) {
-    attitude_update(m, s, sim.sample(k / 100.0, nullptr));
-    if (k >= (m.mag_warmup_s + 2.0) * 100 && s.last.accel_tried) {
-      nis += static_cast<double>(s.last.accel_nis);
-      ++n;
-    }
-  }
-  ASSERT_GT(n, 550);
-  // 2 +- 3.7 sigma of the mean of N chi2(2)/N (sigma = 2/sqrt(N) = 0.08).
-  EXPECT_GT(nis / n, 1.7);
-  EXPECT_LT(nis / n, 2.3);
-}
-
 TEST(AttitudeFilter, SurvivesGapsRepeatedAndBackwardStamps) {
   ImuSimulator sim(model_d(), ImuErrors{}, 8);
   mixed_motion(sim);

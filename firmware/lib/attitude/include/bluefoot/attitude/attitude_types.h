@@ -31,11 +31,9 @@ struct AttitudeModelT {
   T gyro_bias_max;       ///< the estimated bias is clamped to +/- this [rad/s]
   // --- accelerometers ---
   T gravity;                ///< [m/s^2]
-  T accel_dynamic_density;  ///< noise density during the warm-up [m/s^2 sqrt(s)]
+  T accel_dynamic_density;  ///< start value of the adapted noise density [m/s^2 sqrt(s)]
   T accel_dynamic_floor;    ///< least adapted noise density [m/s^2 sqrt(s)]
-  T accel_noise_density;    ///< one accelerometer's white noise [m/s^2/sqrt(Hz)]
   T accel_adapt_tau_s;      ///< time constant of the noise adaptation [s]
-  T accel_adapt_prior_s;    ///< the adaptation's start value weighs as this much data [s]
   T accel_window_s;         ///< the specific force is averaged over windows this long [s]
   T accel_norm_gate;        ///< | |f| - g | above this: update skipped [m/s^2]
   T accel_nis_gate;         ///< NIS above this: update skipped (chi-square, 2 dof) [1]
@@ -141,8 +139,7 @@ struct AttitudeStateT {
   uint64_t accel_window_end_us = 0;         ///< the sample nearest this closes it [us]
   T accel_w_sum = T(0);                     ///< sum of |w| of the window's samples [rad/s]
   T accel_noise_density2 = T(0);            ///< adapted density^2 [(m/s^2)^2 s]; 0: not yet
-  T accel_adapt_s = T(0);  ///< data behind the adapted density, its start value included [s]
-  T since_start_s = T(0);  ///< time since the last (re-)start [s]
+  T since_start_s = T(0);                   ///< time since the last (re-)start [s]
   // rest detector
   Vec3T<T> gyro_lp = Vec3T<T>::Zero();
   Vec3T<T> accel_lp = Vec3T<T>::Zero();
