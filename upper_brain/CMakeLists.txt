@@ -39,7 +39,7 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common filters sample_consensus segmen
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs video)
 add_library(bluefoot_upper_terrain STATIC
   terrain/pose_history.cpp terrain/scan_projection.cpp terrain/elevation_map.cpp
-  terrain/pcl_terrain.cpp terrain/terrain_mapper.cpp)
+  terrain/pcl_terrain.cpp terrain/terrain_mapper.cpp terrain/foot_height_correction.cpp)
 target_include_directories(bluefoot_upper_terrain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(bluefoot_upper_terrain SYSTEM PUBLIC ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(bluefoot_upper_terrain PUBLIC bluefoot::eigen bluefoot_lcmtypes
@@ -49,6 +49,8 @@ target_link_libraries(bluefoot_upper_terrain PUBLIC bluefoot::eigen bluefoot_lcm
 bluefoot_project_flags(bluefoot_upper_terrain)
 
 bluefoot_add_gtest(upper_terrain_test SOURCES terrain/terrain_test.cpp LIBS bluefoot_upper_terrain)
+bluefoot_add_gtest(upper_foot_height_test SOURCES terrain/foot_height_correction_test.cpp
+                   LIBS bluefoot_upper_terrain)
 
 # Surface reconstruction on small windows (MLS normals and curvature, greedy triangulation). Apart
 # from bluefoot_upper_terrain: libpcl_surface loads VTK's shared libraries (its optional
@@ -72,6 +74,12 @@ add_library(bluefoot_upper_nav STATIC nav/foothold_cost.cpp nav/potential_field.
 target_link_libraries(bluefoot_upper_nav PUBLIC bluefoot_upper_terrain)
 bluefoot_project_flags(bluefoot_upper_nav)
 bluefoot_add_gtest(upper_nav_test SOURCES nav/nav_test.cpp LIBS bluefoot_upper_nav)
+# Footholds on the MLS surface (apart: bluefoot_upper_surface loads VTK).
+add_library(bluefoot_upper_foothold_surface STATIC nav/foothold_surface.cpp)
+target_link_libraries(bluefoot_upper_foothold_surface PUBLIC bluefoot_upper_nav bluefoot_upper_surface)
+bluefoot_project_flags(bluefoot_upper_foothold_surface)
+bluefoot_add_gtest(upper_foothold_surface_test SOURCES nav/foothold_surface_test.cpp
+  LIBS bluefoot_upper_foothold_surface)
 
 # Goal tracking (OpenCV) and the ray-cast camera renderer of the scene.
 add_library(bluefoot_upper_vision STATIC vision/scene_renderer.cpp vision/goal_tracker.cpp)
@@ -88,7 +96,7 @@ bluefoot_add_gtest(upper_vision_test SOURCES vision/vision_test.cpp LIBS bluefoo
 add_executable(upper_benchmark bench/upper_benchmark.cpp bench/surface_benchmark.cpp
                                bench/xv11_benchmark.cpp)
 target_link_libraries(upper_benchmark PRIVATE bluefoot_upper_nav bluefoot_upper_vision
-                                              bluefoot_upper_surface
+                                              bluefoot_upper_surface bluefoot_upper_foothold_surface
                                               bluefoot_upper_drivers bluefoot_lidar_wire
                                               benchmark::benchmark)
 bluefoot_project_flags(upper_benchmark)
@@ -96,31 +104,49 @@ bluefoot_project_flags(upper_benchmark)
 # The terrain pipeline on the simulator's stairs (ray-cast URG model -> SCIP bytes -> map).
 # sil/sil_world carries the simulator's world (and with it the firmware's EIGEN_NO_MALLOC): its
 # headers expose no Eigen allocation and it is kept apart from the PCL libraries.
-add_library(bluefoot_upper_sil STATIC sil/sil_world.cpp)
+add_library(bluefoot_upper_sil STATIC sil/sil_world.cpp sil/xv11_sil_device.cpp)
 target_include_directories(bluefoot_upper_sil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bluefoot_upper_sil PUBLIC bluefoot::eigen PRIVATE bluefoot_sim_world)
+target_link_libraries(bluefoot_upper_sil PUBLIC bluefoot::eigen PRIVATE bluefoot_sim_world
+                                                                        bluefoot_lidar_wire)
 bluefoot_project_flags(bluefoot_upper_sil)
 bluefoot_add_gtest(upper_stairs_sil_test SOURCES sil/stairs_terrain_test.cpp
   LIBS bluefoot_upper_terrain bluefoot_upper_link bluefoot_upper_drivers bluefoot_lidar_wire
        bluefoot_upper_sil)
+# The program's XV-11 path (app/lidar_source) on the SIL XV-11, in virtual time.
+bluefoot_add_gtest(upper_xv11_sil_test SOURCES sil/xv11_terrain_test.cpp app/lidar_source.cpp
+  LIBS bluefoot_upper_terrain bluefoot_upper_testing bluefoot_upper_sil)
 
 # The upper brain in the walking simulation, in process (docs/upper_brain.md, "In the loop"):
 # the ODROID's devices on the simulator's side (URG emulator on a simulated line, the RM48 link),
 # kept apart from the PCL/OpenCV code by a header without simulator types.
-add_library(bluefoot_upper_sil_devices STATIC sil/odroid_devices.cpp sil/sim_serial_port.cpp)
+add_library(bluefoot_upper_sil_devices STATIC sil/odroid_devices.cpp sil/sim_serial_port.cpp
+                                              sil/odroid_crossing.cpp)
 target_include_directories(bluefoot_upper_sil_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_upper_sil_devices PUBLIC bluefoot::eigen bluefoot::lcm
                       PRIVATE bluefoot_sim_run bluefoot_lidar_wire)
 bluefoot_project_flags(bluefoot_upper_sil_devices)
+bluefoot_add_gtest(upper_crossing_test SOURCES sil/odroid_crossing_test.cpp
+  LIBS bluefoot_upper_sil_devices bluefoot_sim_run)
 add_library(bluefoot_upper_sil_node STATIC sil/odroid_sil.cpp app/upper_node.cpp)
 target_include_directories(bluefoot_upper_sil_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_upper_sil_node PUBLIC bluefoot_upper_sil_devices
-  PRIVATE bluefoot_upper_nav bluefoot_upper_vision bluefoot_upper_link bluefoot_upper_drivers)
+  PRIVATE bluefoot_upper_nav bluefoot_upper_foothold_surface bluefoot_upper_vision
+          bluefoot_upper_link bluefoot_upper_drivers)
 bluefoot_project_flags(bluefoot_upper_sil_node)
+# Stair accuracy on the walking robot (docs/upper_brain.md "Accuracy in SIL").
+add_library(bluefoot_upper_sil_stairs STATIC sil/stairs_accuracy.cpp)
+target_link_libraries(bluefoot_upper_sil_stairs PUBLIC bluefoot_upper_sil_node
+                      PRIVATE bluefoot_upper_terrain)
+bluefoot_project_flags(bluefoot_upper_sil_stairs)
+bluefoot_add_gtest(upper_stairs_walk_sil_test SOURCES sil/stairs_walk_sil_test.cpp
+  LIBS bluefoot_upper_sil_stairs bluefoot_sim_run)
+if(TARGET upper_stairs_walk_sil_test)
+  target_compile_definitions(upper_stairs_walk_sil_test PRIVATE
+    BLUEFOOT_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sim/scenarios")
+endif()
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp)
-target_link_libraries(bluefoot_nav_sim PRIVATE bluefoot_upper_sil_node bluefoot_sim_run
-                                               nlohmann_json::nlohmann_json)
+add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp sil/nav_summary.cpp)
+target_link_libraries(bluefoot_nav_sim PRIVATE bluefoot_upper_sil_node bluefoot_sim_multiprocess)
 bluefoot_project_flags(bluefoot_nav_sim)
 add_library(bluefoot_upper_nav_testing STATIC sil/testing/nav_run.cpp
   sil/testing/nav_seed_results.cpp sil/nav_metrics.cpp)
@@ -150,9 +176,17 @@ if(BLUEFOOT_TARGET STREQUAL "host")
     PROPERTIES FIXTURES_REQUIRED nav_seeds)
 endif()
 
+# The upper brain as its own lockstep process (a fourth, beside the simulator, the lower and the
+# motion brain) against the in-process run: the same summary and log (docs/upper_brain.md).
+add_test(NAME upper.multiprocess_nav
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/multiprocess_nav_test.sh
+                 $<TARGET_FILE:bluefoot_nav_sim> ${CMAKE_CURRENT_SOURCE_DIR}/tests/nav_short.yaml)
+set_tests_properties(upper.multiprocess_nav PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS sim)
+
 # The program (tools/bluefoot upper).
-add_executable(bluefoot_upper app/upper_main.cpp app/upper_node.cpp)
-target_link_libraries(bluefoot_upper PRIVATE bluefoot_upper_nav bluefoot_upper_vision
+add_executable(bluefoot_upper app/upper_main.cpp app/upper_node.cpp app/lidar_source.cpp)
+target_link_libraries(bluefoot_upper PRIVATE bluefoot_upper_nav bluefoot_upper_foothold_surface
+  bluefoot_upper_vision
   bluefoot_upper_link bluefoot_upper_testing bluefoot_upper_sil opencv_videoio)
 target_include_directories(bluefoot_upper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bluefoot_project_flags(bluefoot_upper)

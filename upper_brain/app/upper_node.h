@@ -3,6 +3,7 @@
 // footholds, Table 8). No I/O here: upper_main.cpp wires ports, LCM and files to it.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -10,8 +11,10 @@
 
 #include "link/rm48_link.h"
 #include "nav/foothold_cost.h"
+#include "nav/foothold_surface.h"
 #include "nav/grid_planner.h"
 #include "nav/potential_field.h"
+#include "terrain/foot_height_correction.h"
 #include "terrain/terrain_mapper.h"
 #include "vision/goal_tracker.h"
 #include "vision/scene_renderer.h"
@@ -22,6 +25,9 @@ struct UpperNodeConfig {
   ProjectionModel projection;
   ElevationMapConfig map;
   FootholdModel foothold;
+  /// Footholds on the MLS surface (nav/foothold_surface.h); false: each foot window's own plane.
+  bool foothold_on_surface = true;
+  SurfaceConfig surface;
   PotentialFieldModel nav;
   GridPlannerModel planner;
   bool use_planner = true;  ///< the global layer under the field (nav/grid_planner.h)
@@ -31,6 +37,10 @@ struct UpperNodeConfig {
   double start_delay_s = 3.0;
   /// Re-head the RM48's odometry steps with the EKF yaw (see on_state).
   bool reheaded_odometry = true;
+  /// Hold the odometry's trunk height to the map through the stance feet
+  /// (terrain/foot_height_correction.h).
+  bool foot_height_correction = true;
+  FootHeightConfig foot_height;
   GoalColour colour;
   TrackerConfig tracker;
   CameraModel camera;
@@ -61,6 +71,7 @@ class UpperNode {
   /// The command for this control period.
   UpperCommand command(double dt_s);
   const TerrainMapper& mapper() const { return mapper_; }
+  const FootHeightCorrection& foot_height() const { return foot_height_; }
   const NodeStats& stats() const { return stats_; }
   const TrackState& track() const { return track_; }
   bool have_pose() const { return poses_.size() > 0; }
@@ -78,10 +89,13 @@ class UpperNode {
   std::optional<Eigen::Vector2d> camera_goal_in_body() const;
   double yaw() const;
   std::vector<Eigen::Vector2d> obstacles_in_body() const;
+  /// The four footholds (Table 8 order) for the coming step; false unless all four were found.
+  bool plan_footholds(const TrunkPose& p, double forward_mps, std::array<float, 12>* out) const;
 
   UpperNodeConfig config_;
   PoseHistory poses_;
   TerrainMapper mapper_;
+  FootHeightCorrection foot_height_;
   PotentialField nav_;
   GoalTracker tracker_;
   TrackState track_;
@@ -100,6 +114,9 @@ class UpperNode {
   Eigen::Vector2d last_odom_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d position_ = Eigen::Vector2d::Zero();
   NodeStats stats_;
+  std::array<float, 12> footholds_{};
+  bool have_footholds_ = false;
+  uint64_t footholds_at_scans_ = 0;  ///< stats_.scans when they were planned
 };
 
 }  // namespace bluefoot::upper
