@@ -191,3 +191,7 @@ target_link_libraries(bluefoot_upper PRIVATE bluefoot_upper_nav bluefoot_upper_f
 target_include_directories(bluefoot_upper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bluefoot_project_flags(bluefoot_upper)
 bluefoot_add_pytest(upper.cli ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+# The program's SIL runs pace a URG / XV-11 device model in real time behind a pty, as the real
+# sensors stream whether or not the reader keeps up: sharing a core with another test, the ASan
+# build fell behind and the pty dropped bytes (counted parser errors). It runs alone.
+set_tests_properties(upper.cli PROPERTIES RUN_SERIAL TRUE)
