@@ -119,11 +119,14 @@ bluefoot_add_gtest(upper_xv11_sil_test SOURCES sil/xv11_terrain_test.cpp app/lid
 # The upper brain in the walking simulation, in process (docs/upper_brain.md, "In the loop"):
 # the ODROID's devices on the simulator's side (URG emulator on a simulated line, the RM48 link),
 # kept apart from the PCL/OpenCV code by a header without simulator types.
-add_library(bluefoot_upper_sil_devices STATIC sil/odroid_devices.cpp sil/sim_serial_port.cpp)
+add_library(bluefoot_upper_sil_devices STATIC sil/odroid_devices.cpp sil/sim_serial_port.cpp
+                                              sil/odroid_crossing.cpp)
 target_include_directories(bluefoot_upper_sil_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_upper_sil_devices PUBLIC bluefoot::eigen bluefoot::lcm
                       PRIVATE bluefoot_sim_run bluefoot_lidar_wire)
 bluefoot_project_flags(bluefoot_upper_sil_devices)
+bluefoot_add_gtest(upper_crossing_test SOURCES sil/odroid_crossing_test.cpp
+  LIBS bluefoot_upper_sil_devices bluefoot_sim_run)
 add_library(bluefoot_upper_sil_node STATIC sil/odroid_sil.cpp app/upper_node.cpp)
 target_include_directories(bluefoot_upper_sil_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bluefoot_upper_sil_node PUBLIC bluefoot_upper_sil_devices
@@ -142,19 +145,46 @@ if(TARGET upper_stairs_walk_sil_test)
     BLUEFOOT_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sim/scenarios")
 endif()
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp)
-target_link_libraries(bluefoot_nav_sim PRIVATE bluefoot_upper_sil_node bluefoot_sim_run
-                                               nlohmann_json::nlohmann_json)
+add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp sil/nav_summary.cpp)
+target_link_libraries(bluefoot_nav_sim PRIVATE bluefoot_upper_sil_node bluefoot_sim_multiprocess)
 bluefoot_project_flags(bluefoot_nav_sim)
 # Table 8's footholds adopted by the real motion brain, from a scripted ODROID (docs/gait.md).
 bluefoot_add_gtest(upper_foothold_sil_test SOURCES sil/foothold_sil_test.cpp
   LIBS bluefoot_upper_sil_devices bluefoot_upper_link bluefoot_sim_run bluefoot_exi)
-bluefoot_add_gtest(upper_nav_sil_test SOURCES sil/nav_sil_test.cpp sil/nav_metrics.cpp
-  LIBS bluefoot_upper_sil_node bluefoot_sim_run)
-if(TARGET upper_nav_sil_test)
-  target_compile_definitions(upper_nav_sil_test PRIVATE
-    BLUEFOOT_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sim/scenarios")
+add_library(bluefoot_upper_nav_testing STATIC sil/testing/nav_run.cpp
+  sil/testing/nav_seed_results.cpp sil/nav_metrics.cpp)
+target_link_libraries(bluefoot_upper_nav_testing PUBLIC bluefoot_upper_sil_node bluefoot_sim_run)
+target_include_directories(bluefoot_upper_nav_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+bluefoot_project_flags(bluefoot_upper_nav_testing)
+bluefoot_add_gtest(upper_nav_sil_test SOURCES sil/nav_sil_test.cpp LIBS bluefoot_upper_nav_testing)
+# The ten-seed goal check: one ctest entry per seed (ctest spreads them over the cores), then a
+# summary that needs all ten (the nav_seeds fixture) and asserts the rate and the mean SPL.
+if(BLUEFOOT_TARGET STREQUAL "host")
+  set(_nav_seed_dir ${CMAKE_CURRENT_BINARY_DIR}/nav_seed_results)
+  file(MAKE_DIRECTORY ${_nav_seed_dir})
+  add_executable(upper_nav_seeds_test sil/nav_seeds_test.cpp)
+  add_executable(upper_nav_seeds_summary_test sil/nav_seeds_summary_test.cpp)
+  foreach(_t upper_nav_seeds_test upper_nav_seeds_summary_test)
+    target_link_libraries(${_t} PRIVATE bluefoot_upper_nav_testing GTest::gtest_main)
+    bluefoot_project_flags(${_t})
+  endforeach()
+  foreach(_t upper_nav_sil_test upper_nav_seeds_test upper_nav_seeds_summary_test)
+    target_compile_definitions(${_t} PRIVATE
+      BLUEFOOT_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sim/scenarios"
+      BLUEFOOT_NAV_SEED_DIR="${_nav_seed_dir}")
+  endforeach()
+  gtest_discover_tests(upper_nav_seeds_test DISCOVERY_TIMEOUT 60
+    PROPERTIES FIXTURES_SETUP nav_seeds)
+  gtest_discover_tests(upper_nav_seeds_summary_test DISCOVERY_TIMEOUT 60
+    PROPERTIES FIXTURES_REQUIRED nav_seeds)
 endif()
+
+# The upper brain as its own lockstep process (a fourth, beside the simulator, the lower and the
+# motion brain) against the in-process run: the same summary and log (docs/upper_brain.md).
+add_test(NAME upper.multiprocess_nav
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/multiprocess_nav_test.sh
+                 $<TARGET_FILE:bluefoot_nav_sim> ${CMAKE_CURRENT_SOURCE_DIR}/tests/nav_short.yaml)
+set_tests_properties(upper.multiprocess_nav PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS sim)
 
 # The program (tools/bluefoot upper).
 add_executable(bluefoot_upper app/upper_main.cpp app/upper_node.cpp app/lidar_source.cpp)
@@ -164,3 +194,7 @@ target_link_libraries(bluefoot_upper PRIVATE bluefoot_upper_nav bluefoot_upper_f
 target_include_directories(bluefoot_upper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bluefoot_project_flags(bluefoot_upper)
 bluefoot_add_pytest(upper.cli ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+# The program's SIL runs pace a URG / XV-11 device model in real time behind a pty, as the real
+# sensors stream whether or not the reader keeps up: sharing a core with another test, the ASan
+# build fell behind and the pty dropped bytes (counted parser errors). It runs alone.
+set_tests_properties(upper.cli PROPERTIES RUN_SERIAL TRUE)

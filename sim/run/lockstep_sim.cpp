@@ -26,6 +26,29 @@ void handle_all(lcm::LCM& lcm) {
   }
 }
 
+// True if a processor (not a device) sends on `channel`. Two processors joined by two device
+// links (the RM48's and the ODROID's ends of Table 2's USB-serial line, each made with
+// connect_device()) list each channel twice: once from its sender, once as a device's direction
+// that no device drives. Only the sender's entry crosses.
+bool processor_sends(const SilHarness& h, const std::string& channel) {
+  for (const UartConnection& c : h.connections()) {
+    if (c.channel == channel && !c.from.empty()) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The processor that receives on `channel` ("" if only a device does).
+std::string receiving_processor(const SilHarness& h, const std::string& channel) {
+  for (const UartConnection& c : h.connections()) {
+    if (c.channel == channel && !c.to.empty()) {
+      return c.to;
+    }
+  }
+  return "";
+}
+
 bool is_local(SilHarness& h, const std::string& name) {
   if (name.empty()) {
     return true;  // a device of the world (the servos): always in the simulator's process
@@ -150,7 +173,7 @@ LockstepSimMaster::LockstepSimMaster(Simulation& sim, lcm::LCM& net, std::vector
   for (const UartConnection& c : h.connections()) {
     const bool from_here = is_local(h, c.from);
     const bool to_here = is_local(h, c.to);
-    if (from_here && to_here) {
+    if ((from_here && to_here) || (c.from.empty() && processor_sends(h, c.channel))) {
       continue;
     }
     if (from_here) {
@@ -241,7 +264,17 @@ bool LockstepSimMaster::caught_up() {
       return false;
     }
   }
+  for (const auto& [channel, received] : expected_) {
+    auto it = pub.find(channel);
+    if (it != pub.end() && received() < it->second) {
+      return false;
+    }
+  }
   return true;
+}
+
+void LockstepSimMaster::expect(const std::string& channel, std::function<int64_t()> received) {
+  expected_.emplace_back(channel, std::move(received));
 }
 
 void LockstepSimMaster::step(int64_t t_us) {
@@ -342,7 +375,7 @@ void LockstepSimMaster::publish_link_stats(int64_t t_us) {
         continue;
       }
       msg = it->second;
-      msg.rx_overruns = c.to.empty() ? 0 : rx_overruns(c.channel);
+      msg.rx_overruns = receiving_processor(h, c.channel).empty() ? 0 : rx_overruns(c.channel);
       if (c.channel == bus.a_to_b && sim_.servo_bus() != nullptr) {
         // The direction pin's losses are counted by the wire, which is here.
         const HalfDuplexCounters& hd = sim_.servo_bus()->wire().to_devices();
@@ -382,7 +415,7 @@ std::map<std::string, NodeReport> LockstepSimMaster::finish() {
 // --- node ---
 
 bool run_lockstep_sim_node(Simulation& sim, const std::string& name,
-                           const std::function<bool()>& stop) {
+                           const std::function<bool()>& stop, const NodeSideChannels& side) {
   SilHarness& h = sim.harness();
   const Table2Link& bus = table2_link(hal::UartId::kServoBus);
   const auto outputs = [&h](int64_t utime) {
@@ -414,9 +447,16 @@ bool run_lockstep_sim_node(Simulation& sim, const std::string& name,
   BusForward fwd{&h.lcm(), bus_channel(name), &h, 0};
   lcm::Subscription* fwd_sub = sim.lcm().subscribe(".*", &BusForward::on, &fwd);
   LockstepNodeHooks hooks;
-  hooks.more_published = [&fwd] {
-    return std::vector<std::pair<std::string, int64_t>>{{fwd.channel, fwd.published}};
+  hooks.more_published = [&fwd, &side] {
+    std::vector<std::pair<std::string, int64_t>> p{{fwd.channel, fwd.published}};
+    if (side.published) {
+      for (auto& kv : side.published()) {
+        p.push_back(std::move(kv));
+      }
+    }
+    return p;
   };
+  hooks.more_received = side.received;
   hooks.with_line_stats = [](const bluefoot::lcmt_sim_clock& c) {
     return (c.utime + c.step_us) % Simulation::kRunMetricsPeriod_us == 0;
   };
@@ -466,51 +506,6 @@ void publish_node_report(lcm::LCM& net, const std::string& name, bool ok, int64_
   m.baseline_json = baseline_json;
   m.final_json = final_json;
   net.publish(kReportChannel, &m);
-}
-
-namespace {
-
-const nlohmann::ordered_json& at_or_null(const nlohmann::ordered_json& j, const std::string& key) {
-  static const nlohmann::ordered_json null_json;
-  if (!j.is_object()) {
-    return null_json;
-  }
-  auto it = j.find(key);
-  return it != j.end() ? *it : null_json;
-}
-
-void merge_fields(nlohmann::ordered_json& out, const nlohmann::ordered_json& master_baseline,
-                  const nlohmann::ordered_json& node_baseline,
-                  const nlohmann::ordered_json& node_final, const std::string& path,
-                  std::vector<std::string>& conflicts) {
-  if (node_final.is_object() && (out.is_object() || out.is_null())) {
-    for (auto it = node_final.begin(); it != node_final.end(); ++it) {
-      nlohmann::ordered_json& o = out[it.key()];
-      merge_fields(o, at_or_null(master_baseline, it.key()), at_or_null(node_baseline, it.key()),
-                   it.value(), path + "/" + it.key(), conflicts);
-    }
-    return;
-  }
-  if (node_final == node_baseline) {
-    return;  // nothing of the node's went into it
-  }
-  if (out != master_baseline) {
-    conflicts.push_back(path);
-    return;
-  }
-  out = node_final;
-}
-
-}  // namespace
-
-nlohmann::ordered_json merge_node_summary(const nlohmann::ordered_json& master_final,
-                                          const nlohmann::ordered_json& master_baseline,
-                                          const nlohmann::ordered_json& node_baseline,
-                                          const nlohmann::ordered_json& node_final,
-                                          std::vector<std::string>& conflicts) {
-  nlohmann::ordered_json out = master_final;
-  merge_fields(out, master_baseline, node_baseline, node_final, "", conflicts);
-  return out;
 }
 
 }  // namespace bluefoot::sim
