@@ -148,6 +148,9 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(bluefoot_nav_sim sil/nav_sim_main.cpp sil/nav_metrics.cpp sil/nav_summary.cpp)
 target_link_libraries(bluefoot_nav_sim PRIVATE bluefoot_upper_sil_node bluefoot_sim_multiprocess)
 bluefoot_project_flags(bluefoot_nav_sim)
+# Table 8's footholds adopted by the real motion brain, from a scripted ODROID (docs/gait.md).
+bluefoot_add_gtest(upper_foothold_sil_test SOURCES sil/foothold_sil_test.cpp
+  LIBS bluefoot_upper_sil_devices bluefoot_upper_link bluefoot_sim_run bluefoot_exi)
 add_library(bluefoot_upper_nav_testing STATIC sil/testing/nav_run.cpp
   sil/testing/nav_seed_results.cpp sil/nav_metrics.cpp)
 target_link_libraries(bluefoot_upper_nav_testing PUBLIC bluefoot_upper_sil_node bluefoot_sim_run)

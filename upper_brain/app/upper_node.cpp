@@ -202,7 +202,8 @@ UpperCommand UpperNode::command(double dt) {
   }
   // All four or none (zeros): the RM48's foothold controller keeps its own plan otherwise.
   if (have_footholds_) {
-    c.foothold_m = footholds_;
+    if (config_.send_footholds)
+      c.foothold_m = footholds_;
     ++stats_.footholds;
   }
   return c;

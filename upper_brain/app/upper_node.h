@@ -44,10 +44,15 @@ struct UpperNodeConfig {
   GoalColour colour;
   TrackerConfig tracker;
   CameraModel camera;
-  double goal_radius_m = 0.06;            ///< size of the coloured goal (range from its image)
-  double standing_height_m = 0.12;        ///< trunk above the ground it stands on
-  double obstacle_height_m = 0.06;        ///< higher than a step the gait can take: an obstacle
-  double step_period_s = 0.5;             ///< footholds are planned this far ahead
+  double goal_radius_m = 0.06;      ///< size of the coloured goal (range from its image)
+  double standing_height_m = 0.12;  ///< trunk above the ground it stands on
+  double obstacle_height_m = 0.06;  ///< higher than a step the gait can take: an obstacle
+  double step_period_s = 0.5;       ///< footholds are planned this far ahead
+  /// Send the planned footholds in Table 8 (the RM48 adopts them, docs/gait.md "Given
+  /// footholds"). Off: the plan (v x step_period_s ahead of the current foot) trails the RM48's
+  /// own touch-down by ~2 cm at 0.1 m/s and ignores turning; adopted, it cost nav seed 1 its goal
+  /// and the 10 seeds half their SPL (docs/upper_brain.md). Planned either way (stats, CPU).
+  bool send_footholds = false;
   std::optional<Eigen::Vector2d> goal_W;  ///< a known goal (odometry frame), the mission
   /// Camera sightings nearer than this correct the goal estimate (farther, the range from the
   /// blob's size is too coarse: a 6 cm ball is a few rendered pixels across at 2 m).

@@ -23,7 +23,15 @@ nlohmann::ordered_json nav_summary_json(const sim::Scenario& sc, const sim::RunS
     firmware = {{"state", static_cast<int>(rig->app().state())},
                 {"odroid_packets", c.odroid_packets},
                 {"odroid_rejected", c.odroid_rejected},
-                {"faults", c.faults}};
+                {"faults", c.faults},
+                // Table 8's footholds (docs/gait.md, "Given footholds").
+                {"footholds",
+                 {{"given", c.footholds_given},
+                  {"adopted", c.footholds_adopted},
+                  {"far", c.footholds_far},
+                  {"stale", c.footholds_stale},
+                  {"unreachable", c.footholds_unreachable},
+                  {"nonfinite", c.footholds_nonfinite}}}};
   }
   nlohmann::ordered_json j;
   j["scenario"] = sc.name;
