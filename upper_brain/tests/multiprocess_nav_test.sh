@@ -8,41 +8,12 @@
 # bytes, frames rendered from the crossed exposures and the goal seen in them, commands the RM48
 # took), and the two LCM logs must be the same bytes.
 #   multiprocess_nav_test.sh <bluefoot_nav_sim> <scenario> [duration_s]   (ctest; exit 77 = skip)
-# SIGTERM, SIGINT or SIGHUP stop the programs and remove the temporary folder (exit 128 +
-# signal); the master takes its nodes along (their parent-death signal is set).
+# Signals: as multi_vs_inproc.sh says.
 set -eu
-SIM=$1
-SCENARIO=$2
-DURATION=${3:-}
 . "$(dirname "$0")/../../sim/tests/netns_lo.sh"
 netns_lo multiprocess_nav_test "$0" "$@"
-OUT=$(mktemp -d)
-PID=""
-stop() {
-  trap - EXIT INT TERM HUP
-  [ -n "$PID" ] && kill -TERM $PID 2>/dev/null || true
-  [ -n "$PID" ] && wait $PID 2>/dev/null || true
-  rm -rf "$OUT"
-  echo "multiprocess_nav_test: stopped by SIG$1" >&2
-  exit "$2"
-}
-trap 'rm -rf "$OUT"' EXIT
-trap 'stop HUP 129' HUP
-trap 'stop INT 130' INT
-trap 'stop TERM 143' TERM
-ARGS="--scenario $SCENARIO --json"
-[ -n "$DURATION" ] && ARGS="$ARGS --duration $DURATION"
-"$SIM" $ARGS --log "$OUT/multi.lcmlog" --multiprocess > "$OUT/multi.json" &
-PID=$!
-wait $PID
-"$SIM" $ARGS --log "$OUT/inproc.lcmlog" > "$OUT/inproc.json" &
-PID=$!
-wait $PID
-PID=""
-if ! cmp -s "$OUT/multi.lcmlog" "$OUT/inproc.lcmlog"; then
-  echo "multiprocess_nav_test: the logs differ: $(cmp "$OUT/multi.lcmlog" "$OUT/inproc.lcmlog" 2>&1)"
-  exit 1
-fi
+. "$(dirname "$0")/../../sim/tests/multi_vs_inproc.sh"
+multi_vs_inproc multiprocess_nav_test "$1" "$2" "${3:-}"
 python3 - "$OUT" <<'PY'
 import json, sys
 d = sys.argv[1]
