@@ -121,6 +121,20 @@ void read_fit(const pcl::MLSResult& fit, const Eigen::Vector3d& query, int min_n
   out->status = SurfaceStatus::kOk;
 }
 
+// PCL's MLS set up the same way for one window and for a batch of cells: a polynomial of the
+// configured order over the search radius, normals computed, the fits kept for their curvature.
+void configure_mls(pcl::MovingLeastSquares<pcl::PointXYZ, pcl::PointNormal>& mls,
+                   const Cloud::Ptr& cloud, const pcl::search::KdTree<pcl::PointXYZ>::Ptr& tree,
+                   const SurfaceConfig& config) {
+  mls.setInputCloud(cloud);
+  mls.setSearchMethod(tree);
+  mls.setPolynomialOrder(config.polynomial_order);
+  mls.setSearchRadius(config.search_radius_m);
+  mls.setComputeNormals(true);
+  mls.setCacheMLSResults(true);
+  mls.setProjectionMethod(pcl::MLSResult::SIMPLE);
+}
+
 }  // namespace
 
 SurfacePatch reconstruct_surface(const ElevationMap& map, double x_m, double y_m,
@@ -150,13 +164,7 @@ SurfacePatch reconstruct_surface(const ElevationMap& map, double x_m, double y_m
     return out;
   }
   pcl::MovingLeastSquares<pcl::PointXYZ, pcl::PointNormal> mls;
-  mls.setInputCloud(cloud);
-  mls.setSearchMethod(tree);
-  mls.setPolynomialOrder(config.polynomial_order);
-  mls.setSearchRadius(config.search_radius_m);
-  mls.setComputeNormals(true);
-  mls.setCacheMLSResults(true);
-  mls.setProjectionMethod(pcl::MLSResult::SIMPLE);
+  configure_mls(mls, cloud, tree, config);
   if (!config.whole_window && !config.mesh) {
     // One fit, at the query's cell (its neighbourhood is still the whole window).
     mls.setIndices(pcl::IndicesPtr(new pcl::Indices{static_cast<pcl::index_t>(q)}));
@@ -227,14 +235,8 @@ void fit_surfaces(const ElevationMap& map, int ci, int cj, int half_cells, const
   pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
   tree->setInputCloud(cloud);
   pcl::MovingLeastSquares<pcl::PointXYZ, pcl::PointNormal> mls;
-  mls.setInputCloud(cloud);
+  configure_mls(mls, cloud, tree, config);
   mls.setIndices(fitted);
-  mls.setSearchMethod(tree);
-  mls.setPolynomialOrder(config.polynomial_order);
-  mls.setSearchRadius(config.search_radius_m);
-  mls.setComputeNormals(true);
-  mls.setCacheMLSResults(true);
-  mls.setProjectionMethod(pcl::MLSResult::SIMPLE);
   NormalCloud smoothed;
   mls.process(smoothed);
   const std::vector<pcl::MLSResult>& fits = mls.getMLSResults();
