@@ -3,8 +3,8 @@
 // samples (bias, noise, quantisation of the scenario's imu keys) on its hal::Imu, and a
 // processor at the IMU rate runs the filter on them exactly as the application will. Asserts
 // roll/pitch RMS < 1 deg and yaw drift < 2 deg/min with the magnetometer, nominal and with a 20 %
-// larger gyro bias and noise. The NIS of the gravity update is printed (docs/attitude.md: it
-// lies far below its chi-square band here, by design of the dynamic-acceleration noise).
+// larger gyro bias and noise, and the mean NIS of the gravity update within its chi-square band
+// (docs/attitude.md: 0.82 before the adapted noise could fall as fast as it rises).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -86,6 +86,10 @@ void expect_accurate(const SilResult& r) {
   EXPECT_LT(std::fabs(r.drift_radpm), 2.0 * kDeg);
   EXPECT_GT(r.counters.mag_used, 4000U);
   EXPECT_EQ(r.counters.rejected_nonfinite, 0U);
+  // Mean NIS of the ~600 gravity updates: chi2(2)/N is 2 +- 0.08 (1 sigma) for independent
+  // windows; the band is the trotting test's (consecutive innovations are correlated).
+  EXPECT_GT(r.nis_mean, 1.7);
+  EXPECT_LT(r.nis_mean, 2.3);
   std::printf(
       "attitude SIL: rms %.3f deg, max %.3f deg, yaw drift %.3f deg/min, NIS %.2f, "
       "accel used %u rejected %u/%u, mag used %u\n",

@@ -123,6 +123,7 @@ void start(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const AttitudeInput
     const T rho = m.accel_dynamic_density > m.accel_dynamic_floor ? m.accel_dynamic_density
                                                                   : m.accel_dynamic_floor;
     s.accel_noise_density2 = rho * rho > T(0) ? rho * rho : T(1e-12);
+    s.accel_recent_density2 = s.accel_noise_density2;
   }
   s.since_start_s = T(0);
   s.last_stamp_us = in.stamp_us;
@@ -219,6 +220,22 @@ void accel_step(const AttitudeModelT<T>& m, AttitudeStateT<T>& s, const Vec3T<T>
     // bias the average up; the average itself is kept above the floor.
     s.accel_noise_density2 += a * (sample - s.accel_noise_density2);
     s.accel_noise_density2 = s.accel_noise_density2 > floor2 ? s.accel_noise_density2 : floor2;
+    // The mean rises within a few windows but falls no faster than tau allows (each sample is
+    // at least -tr(H P H^T)): from the start value to a standing robot's noise that took 45 s,
+    // and the NIS of those 45 s was far below its band. A short-memory mean of the same
+    // samples caps it: the long mean may exceed it at most accel_adapt_fall_ratio-fold (white
+    // noise alone brings the short mean that low almost never), so it falls as fast as the
+    // data say and the steady state is the long mean's.
+    const T tau_recent = m.accel_adapt_recent_s;
+    const T a_recent = span < tau_recent ? span / tau_recent : T(1);
+    s.accel_recent_density2 += a_recent * (sample - s.accel_recent_density2);
+    // A negative short mean says the covariance is too large (after a start or a re-opened
+    // tilt the state's share dominates), not that the noise is small: no cap from it.
+    if (s.accel_recent_density2 > T(0)) {
+      const T recent2 = s.accel_recent_density2 > floor2 ? s.accel_recent_density2 : floor2;
+      const T cap2 = m.accel_adapt_fall_ratio * recent2;
+      s.accel_noise_density2 = s.accel_noise_density2 < cap2 ? s.accel_noise_density2 : cap2;
+    }
   }
   const T limit = m.accel_recover_s;
   if (r == UpdateResult::kRejectedNis) {

@@ -14,6 +14,8 @@ AttitudeModelT<T> attitude_model_from(const params::AttitudeParams& p, const Rob
   m.accel_dynamic_density = T(p.accel_dynamic_density);
   m.accel_dynamic_floor = T(p.accel_dynamic_floor);
   m.accel_adapt_tau_s = T(p.accel_adapt_tau_s);
+  m.accel_adapt_recent_s = T(p.accel_adapt_recent_s);
+  m.accel_adapt_fall_ratio = T(p.accel_adapt_fall_ratio);
   m.accel_window_s = T(p.accel_window_s);
   m.accel_norm_gate = T(p.accel_norm_gate);
   m.accel_nis_gate = T(p.accel_nis_gate);

@@ -30,16 +30,18 @@ struct AttitudeModelT {
   T gyro_bias_init_std;  ///< prior std of each bias component [rad/s]
   T gyro_bias_max;       ///< the estimated bias is clamped to +/- this [rad/s]
   // --- accelerometers ---
-  T gravity;                ///< [m/s^2]
-  T accel_dynamic_density;  ///< start value of the adapted noise density [m/s^2 sqrt(s)]
-  T accel_dynamic_floor;    ///< least adapted noise density [m/s^2 sqrt(s)]
-  T accel_adapt_tau_s;      ///< time constant of the noise adaptation [s]
-  T accel_window_s;         ///< the specific force is averaged over windows this long [s]
-  T accel_norm_gate;        ///< | |f| - g | above this: update skipped [m/s^2]
-  T accel_nis_gate;         ///< NIS above this: update skipped (chi-square, 2 dof) [1]
-  T accel_recover_s;        ///< window extended this long: re-opened (NIS) or dropped (norm) [s]
-  Vec3T<T> accel1_B_m;      ///< mounting point of accelerometer 1 in B [m]
-  Vec3T<T> accel2_B_m;      ///< mounting point of accelerometer 2 in B [m]
+  T gravity;                 ///< [m/s^2]
+  T accel_dynamic_density;   ///< start value of the adapted noise density [m/s^2 sqrt(s)]
+  T accel_dynamic_floor;     ///< least adapted noise density [m/s^2 sqrt(s)]
+  T accel_adapt_tau_s;       ///< time constant of the noise adaptation [s]
+  T accel_adapt_recent_s;    ///< time constant of its short-memory companion [s]
+  T accel_adapt_fall_ratio;  ///< the adapted density^2 is at most this times the companion's [1]
+  T accel_window_s;          ///< the specific force is averaged over windows this long [s]
+  T accel_norm_gate;         ///< | |f| - g | above this: update skipped [m/s^2]
+  T accel_nis_gate;          ///< NIS above this: update skipped (chi-square, 2 dof) [1]
+  T accel_recover_s;         ///< window extended this long: re-opened (NIS) or dropped (norm) [s]
+  Vec3T<T> accel1_B_m;       ///< mounting point of accelerometer 1 in B [m]
+  Vec3T<T> accel2_B_m;       ///< mounting point of accelerometer 2 in B [m]
   // --- magnetometer (any unit; only directions and ratios are used) ---
   T mag_heading_std;      ///< heading measurement noise [rad]
   T mag_norm_gate;        ///< | |m| / reference - 1 | above this: rejected [1]
@@ -139,6 +141,7 @@ struct AttitudeStateT {
   uint64_t accel_window_end_us = 0;         ///< the sample nearest this closes it [us]
   T accel_w_sum = T(0);                     ///< sum of |w| of the window's samples [rad/s]
   T accel_noise_density2 = T(0);            ///< adapted density^2 [(m/s^2)^2 s]; 0: not yet
+  T accel_recent_density2 = T(0);           ///< the same over a short memory [(m/s^2)^2 s]
   T since_start_s = T(0);                   ///< time since the last (re-)start [s]
   // rest detector
   Vec3T<T> gyro_lp = Vec3T<T>::Zero();
