@@ -21,10 +21,13 @@ class ElevationMap;
 
 struct OdroidSilConfig {
   OdroidDevicesConfig devices;
-  bool camera = true;           ///< render frames and track the goal
-  int frame_every_steps = 3;    ///< command every 3rd step (33 Hz at 10 ms)
-  int camera_every_steps = 10;  ///< a camera frame every 10th (10 Hz: the ray caster is the cost)
-  bool publish_map = true;      ///< lcmt_elevation_map on the run's LCM at 10 Hz
+  bool camera = true;         ///< render frames and track the goal
+  int frame_every_steps = 3;  ///< command every 3rd step (33 Hz at 10 ms)
+  /// A frame on a command step that is also a multiple of this: every 30th step at 10 ms, so
+  /// 3.3 Hz, not the 10 Hz this was meant to give (the ray caster is the cost; changing it moves
+  /// every nav figure, left for a run of the 50 seeds).
+  int camera_every_steps = 10;
+  bool publish_map = true;  ///< lcmt_elevation_map on the run's LCM at 10 Hz
 };
 
 struct OdroidSilStats {
