@@ -357,16 +357,7 @@ int main(int argc, char** argv) {
     }
   }
   const std::vector<std::string>& nodes = multiprocess_nodes();
-  if (!node_name.empty()) {
-    opt.processor_is_local = [node_name](const std::string& p) { return p == node_name; };
-    opt.node_lcm = net.get();
-    opt.log_path.clear();
-    opt.progress = nullptr;
-  } else if (multiprocess) {
-    opt.processor_is_local = [&nodes](const std::string& p) {
-      return std::find(nodes.begin(), nodes.end(), p) == nodes.end();
-    };
-  }
+  assign_lockstep_role(opt, node_name, multiprocess, nodes, net.get());
   RunSummary r;
   nlohmann::ordered_json j;
   try {

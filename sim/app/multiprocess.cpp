@@ -94,6 +94,20 @@ nlohmann::ordered_json reparse(const nlohmann::ordered_json& j) {
 
 }  // namespace
 
+void assign_lockstep_role(RunOptions& opt, const std::string& node_name, bool multiprocess,
+                          const std::vector<std::string>& nodes, lcm::LCM* node_lcm) {
+  if (!node_name.empty()) {
+    opt.processor_is_local = [node_name](const std::string& p) { return p == node_name; };
+    opt.node_lcm = node_lcm;
+    opt.log_path.clear();
+    opt.progress = nullptr;
+  } else if (multiprocess) {
+    opt.processor_is_local = [nodes](const std::string& p) {
+      return std::find(nodes.begin(), nodes.end(), p) == nodes.end();
+    };
+  }
+}
+
 int run_multiprocess_master(Simulation& sim, lcm::LCM& net, const std::vector<std::string>& nodes,
                             const std::vector<std::string>& node_args, const Summarize& summarize,
                             RunSummary& r, nlohmann::ordered_json& j,

@@ -28,6 +28,11 @@ inline constexpr int kExitLockstep = 6;
 /// The summary of a run (`sim --json`) as the program prints it.
 using Summarize = std::function<nlohmann::ordered_json(const RunSummary&)>;
 
+/// Which processors this process runs: only `node_name` on a node (stepped over `node_lcm`, no log
+/// or progress of its own); on a master every processor not in `nodes`; in one process, all.
+void assign_lockstep_role(RunOptions& opt, const std::string& node_name, bool multiprocess,
+                          const std::vector<std::string>& nodes, lcm::LCM* node_lcm);
+
 /// The clock master's run of `sim` (built with the nodes' processors not local): starts the nodes
 /// with `node_args`, runs, stops them and merges their summaries into `j`. Returns 0 or
 /// kExitLockstep (a message on stderr); throws what Simulation::run() throws (the nodes are

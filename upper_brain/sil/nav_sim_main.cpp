@@ -216,16 +216,7 @@ int main(int argc, char** argv) {
       std::fflush(stderr);
     };
   }
-  if (!node_name.empty()) {
-    opt.processor_is_local = [node_name](const std::string& p) { return p == node_name; };
-    opt.node_lcm = net.get();
-    opt.log_path.clear();
-    opt.progress = nullptr;
-  } else if (multiprocess) {
-    opt.processor_is_local = [](const std::string& p) {
-      return std::find(nav_nodes().begin(), nav_nodes().end(), p) == nav_nodes().end();
-    };
-  }
+  sim::assign_lockstep_role(opt, node_name, multiprocess, nav_nodes(), net.get());
   sim::RunSummary r;
   nlohmann::ordered_json j;
   const bool upper_here = node_name.empty() ? !multiprocess : node_name == "odroid";
